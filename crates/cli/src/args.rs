@@ -1,0 +1,257 @@
+//! Options shared by several commands, and their conversion to the libraries' types
+//! (degrees to radians happen here, at the edge).
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use boresight_solver::{NorthReference, ProbeModel, QcLimits, SiteField, SolveModel, wmm_field};
+use clap::ValueEnum;
+
+/// Depth and position unit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum Units {
+    #[default]
+    M,
+    Ft,
+}
+
+impl Units {
+    /// The course length DLS is quoted per: 30 m or 100 ft.
+    pub fn dls_course(self) -> f64 {
+        match self {
+            Units::M => 30.0,
+            Units::Ft => 100.0,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Units::M => "m",
+            Units::Ft => "ft",
+        }
+    }
+}
+
+/// The misalignment solve (domain.md §3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum ModelArg {
+    #[default]
+    Exact,
+    #[value(name = "paper-eq10")]
+    PaperEq10,
+}
+
+impl From<ModelArg> for SolveModel {
+    fn from(m: ModelArg) -> Self {
+        match m {
+            ModelArg::Exact => SolveModel::Exact,
+            ModelArg::PaperEq10 => SolveModel::PaperEq10,
+        }
+    }
+}
+
+/// Accelerometer unit of a raw log.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum AccelUnit {
+    /// g, gravity convention.
+    #[default]
+    G,
+    /// m/s², gravity convention (divided by 9.80665).
+    Mps2,
+}
+
+impl AccelUnit {
+    pub fn to_g(self) -> f64 {
+        match self {
+            AccelUnit::G => 1.0,
+            AccelUnit::Mps2 => 1.0 / 9.80665,
+        }
+    }
+}
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct SensorArgs {
+    /// The probe's sensor model (TOML); absent = an ideal orthogonal probe.
+    #[arg(long, value_name = "PROBE.toml")]
+    pub calibration: Option<PathBuf>,
+    /// Misalignment solve: exact (S⁻¹) or the paper's eq. 10 as printed, for comparison.
+    #[arg(long, value_enum, default_value_t = ModelArg::Exact)]
+    pub model: ModelArg,
+    /// Unit of the accelerometer readings.
+    #[arg(long, value_enum, default_value_t = AccelUnit::G)]
+    pub accel_unit: AccelUnit,
+}
+
+impl SensorArgs {
+    pub fn probe(&self) -> Result<ProbeModel> {
+        match &self.calibration {
+            Some(path) => Ok(ProbeModel::load(path)?),
+            None => Ok(ProbeModel::ideal()),
+        }
+    }
+}
+
+/// A site for the World Magnetic Model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Site {
+    pub latitude: f64,
+    pub longitude: f64,
+    pub altitude_m: f64,
+}
+
+fn parse_site(text: &str) -> Result<Site, String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let number = |s: &str| {
+        s.parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("'{s}' is not a number"))
+    };
+    match parts.as_slice() {
+        [lat, lon] => Ok(Site {
+            latitude: number(lat)?,
+            longitude: number(lon)?,
+            altitude_m: 0.0,
+        }),
+        [lat, lon, alt] => Ok(Site {
+            latitude: number(lat)?,
+            longitude: number(lon)?,
+            altitude_m: number(alt)?,
+        }),
+        _ => Err("expected LAT,LON or LAT,LON,ALT_M (degrees, metres)".to_string()),
+    }
+}
+
+fn parse_date(text: &str) -> Result<(i32, u8, u8), String> {
+    let bad = || format!("'{text}' is not a date of the form YYYY-MM-DD");
+    let mut it = text.trim().splitn(3, '-');
+    let year = it.next().and_then(|s| s.parse().ok()).ok_or_else(bad)?;
+    let month = it.next().and_then(|s| s.parse().ok()).ok_or_else(bad)?;
+    let day = it.next().and_then(|s| s.parse().ok()).ok_or_else(bad)?;
+    Ok((year, month, day))
+}
+
+/// A finite number (clap's f64 parser accepts NaN and inf).
+pub fn finite(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        _ => Err(format!("'{text}' is not a finite number")),
+    }
+}
+
+/// A positive, finite number.
+pub fn positive(text: &str) -> Result<f64, String> {
+    match finite(text)? {
+        v if v > 0.0 => Ok(v),
+        _ => Err(format!("'{text}' must be positive")),
+    }
+}
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct NorthArgs {
+    /// Magnetic declination in degrees, east positive (overrides the WMM value).
+    #[arg(long, value_name = "DEG", value_parser = finite, allow_hyphen_values = true)]
+    pub declination: Option<f64>,
+    /// Wellhead for the World Magnetic Model: declination, dip and B_total.
+    #[arg(long, value_name = "LAT,LON[,ALT_M]", value_parser = parse_site, requires = "date", allow_hyphen_values = true)]
+    pub site: Option<Site>,
+    /// Survey date for the World Magnetic Model.
+    #[arg(long, value_name = "YYYY-MM-DD", value_parser = parse_date, requires = "site")]
+    pub date: Option<(i32, u8, u8)>,
+    /// Grid convergence in degrees: azimuths become grid (grid = true − convergence).
+    #[arg(long, value_name = "DEG", value_parser = finite, allow_hyphen_values = true)]
+    pub grid_convergence: Option<f64>,
+}
+
+impl NorthArgs {
+    /// The WMM field at the site, when a site was given.
+    pub fn site_field(&self) -> Result<Option<SiteField>> {
+        match (self.site, self.date) {
+            (Some(s), Some(date)) => wmm_field(s.latitude, s.longitude, s.altitude_m, date)
+                .map(Some)
+                .context("--site/--date"),
+            _ => Ok(None),
+        }
+    }
+
+    pub fn north(&self, site: Option<&SiteField>) -> NorthReference {
+        let declination = match (self.declination, site) {
+            (Some(d), _) => d.to_radians(),
+            (None, Some(s)) => s.declination,
+            (None, None) => 0.0,
+        };
+        NorthReference::new(
+            declination,
+            self.grid_convergence.unwrap_or(0.0).to_radians(),
+        )
+    }
+}
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct QcArgs {
+    /// Reference gravity in g.
+    #[arg(long, value_name = "G", value_parser = positive, default_value = "1.0")]
+    pub ref_gravity: f64,
+    /// Reference total field in nT (default: WMM at --site, else not checked).
+    #[arg(long, value_name = "NT", value_parser = positive)]
+    pub ref_b_total: Option<f64>,
+    /// Reference dip in degrees (default: WMM at --site, else not checked).
+    #[arg(long, value_name = "DEG", value_parser = finite, allow_hyphen_values = true)]
+    pub ref_dip: Option<f64>,
+    /// Gravity tolerance in g.
+    #[arg(long, value_name = "G", value_parser = positive, default_value = "0.003")]
+    pub tol_g: f64,
+    /// Total-field tolerance in nT.
+    #[arg(long, value_name = "NT", value_parser = positive, default_value = "300")]
+    pub tol_b: f64,
+    /// Dip tolerance in degrees.
+    #[arg(long, value_name = "DEG", value_parser = positive, default_value = "0.25")]
+    pub tol_dip: f64,
+    /// Below this inclination (degrees) azimuth and toolface are flagged LOWINC.
+    #[arg(long, value_name = "DEG", value_parser = finite, default_value = "0.5")]
+    pub low_inc: f64,
+    /// Exit with status 3 when any station is flagged.
+    #[arg(long)]
+    pub strict: bool,
+}
+
+impl QcArgs {
+    pub fn limits(&self, site: Option<&SiteField>) -> Result<QcLimits> {
+        if let Some(dip) = self.ref_dip
+            && !(-90.0..=90.0).contains(&dip)
+        {
+            bail!("--ref-dip {dip}: a dip lies within [-90, 90] degrees");
+        }
+        Ok(QcLimits {
+            gravity: self.ref_gravity,
+            b_total: self.ref_b_total.or(site.map(|s| s.b_total)),
+            dip: self.ref_dip.map(f64::to_radians).or(site.map(|s| s.dip)),
+            tol_gravity: self.tol_g,
+            tol_b_total: self.tol_b,
+            tol_dip: self.tol_dip.to_radians(),
+            low_inclination: self.low_inc.to_radians(),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sites_and_dates_parse() {
+        assert_eq!(
+            parse_site("60.5,-3.25"),
+            Ok(Site {
+                latitude: 60.5,
+                longitude: -3.25,
+                altitude_m: 0.0
+            })
+        );
+        assert_eq!(parse_site("1,2,30").map(|s| s.altitude_m), Ok(30.0));
+        assert!(parse_site("1").is_err() && parse_site("a,b").is_err());
+        assert_eq!(parse_date("2026-03-04"), Ok((2026, 3, 4)));
+        assert!(parse_date("2026-03").is_err());
+        assert!(finite("nan").is_err() && finite("inf").is_err() && finite("-2.5") == Ok(-2.5));
+    }
+}

@@ -1,0 +1,6 @@
+//! One module per subcommand: `Args` (clap), `run` (I/O and wiring) and pure functions
+//! that build the output table, so that tests can call them without files.
+
+pub mod check;
+pub mod solve;
+pub mod trajectory;

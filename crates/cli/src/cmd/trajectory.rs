@@ -1,0 +1,224 @@
+//! `boresight trajectory SURVEY -o OUT`: a station list -> positions (interface.md).
+
+use std::path::PathBuf;
+
+use anyhow::{Result, anyhow, bail};
+use boresight_survey::{Method, Point, Station, SurveyError, TieIn, Trajectory};
+use clap::ValueEnum;
+
+use crate::Outcome;
+use crate::args::{Units, finite, positive};
+use crate::output::write_table;
+use crate::survey_input::{SurveyColumns, read_survey};
+use crate::table::{Table, Values};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum MethodArg {
+    #[default]
+    MinimumCurvature,
+    Tangential,
+    BalancedTangential,
+    AverageAngle,
+    RadiusOfCurvature,
+}
+
+impl From<MethodArg> for Method {
+    fn from(m: MethodArg) -> Self {
+        match m {
+            MethodArg::MinimumCurvature => Method::MinimumCurvature,
+            MethodArg::Tangential => Method::Tangential,
+            MethodArg::BalancedTangential => Method::BalancedTangential,
+            MethodArg::AverageAngle => Method::AverageAngle,
+            MethodArg::RadiusOfCurvature => Method::RadiusOfCurvature,
+        }
+    }
+}
+
+/// `MD,INC,AZI,TVD,NORTH,EAST`, angles in degrees.
+pub fn parse_tie_in(text: &str) -> Result<TieIn, String> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(finite)
+        .collect::<Result<_, _>>()?;
+    match v.as_slice() {
+        [md, inc, azi, tvd, north, east] => Ok(TieIn {
+            md: *md,
+            inc: inc.to_radians(),
+            azi: azi.to_radians(),
+            tvd: *tvd,
+            north: *north,
+            east: *east,
+        }),
+        _ => Err("expected MD,INC,AZI,TVD,NORTH,EAST (six numbers)".into()),
+    }
+}
+
+fn parse_mds(text: &str) -> Result<Vec<f64>, String> {
+    text.split(',').map(finite).collect()
+}
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Station list: CSV, Parquet or JSON with md, inc, azi (aliases accepted).
+    #[arg(value_name = "SURVEY")]
+    pub survey: PathBuf,
+    /// Output: .csv, .json or .parquet; - for CSV on standard output.
+    #[arg(short, long, value_name = "OUT")]
+    pub output: PathBuf,
+    /// The known point the survey starts from; inserted as the first row when its MD is
+    /// above the first station.
+    #[arg(long, value_name = "MD,INC,AZI,TVD,NORTH,EAST", value_parser = parse_tie_in, allow_hyphen_values = true)]
+    pub tie_in: Option<TieIn>,
+    /// Vertical-section azimuth in degrees (default: the closure azimuth at TD).
+    #[arg(long, value_name = "DEG", value_parser = finite, allow_hyphen_values = true)]
+    pub vs_azimuth: Option<f64>,
+    /// Depth and position unit; DLS per 30 m or per 100 ft.
+    #[arg(long, value_enum, default_value_t = Units::M)]
+    pub units: Units,
+    /// How the path between stations is modelled.
+    #[arg(long, value_enum, default_value_t = MethodArg::MinimumCurvature)]
+    pub method: MethodArg,
+    /// Output rows at exactly these MDs (interpolated on the arc) instead of the stations.
+    #[arg(long, value_name = "MD[,MD...]", value_parser = parse_mds, conflicts_with = "step")]
+    pub at: Option<Vec<f64>>,
+    /// The stations plus a row every M along hole.
+    #[arg(long, value_name = "M", value_parser = positive)]
+    pub step: Option<f64>,
+    /// Decimals in CSV and JSON (default: the shortest form that reads back exactly).
+    #[arg(long, value_name = "N")]
+    pub precision: Option<usize>,
+}
+
+/// Which rows to output.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub enum Rows {
+    #[default]
+    Stations,
+    At(Vec<f64>),
+    Step(f64),
+}
+
+/// Survey columns (degrees) to stations (radians).
+pub fn stations(survey: &SurveyColumns) -> Vec<Station> {
+    (0..survey.md.len())
+        .map(|i| Station {
+            md: survey.md[i],
+            inc: survey.inc[i].to_radians(),
+            azi: survey.azi[i].to_radians(),
+        })
+        .collect()
+}
+
+/// The trajectory table: `md, inc, azi, tvd, north, east, dls, vsec`, degrees and DLS per
+/// the unit's course length. Pure: no I/O.
+pub fn render(points: &[Point], units: Units) -> Table {
+    let course = units.dls_course();
+    let col = |f: &dyn Fn(&Point) -> f64| Values::F64(points.iter().map(f).collect());
+    let mut t = Table::default();
+    t.push("md", col(&|p| p.md));
+    t.push("inc", col(&|p| p.inc.to_degrees()));
+    t.push("azi", col(&|p| p.azi.to_degrees()));
+    t.push("tvd", col(&|p| p.tvd));
+    t.push("north", col(&|p| p.north));
+    t.push("east", col(&|p| p.east));
+    t.push("dls", col(&|p| (p.dls * course).to_degrees()));
+    t.push("vsec", col(&|p| p.vsec));
+    t
+}
+
+/// Computes the trajectory, naming the file's line when a station is at fault.
+pub fn compute(
+    survey: &SurveyColumns,
+    source: &str,
+    tie_in: &TieIn,
+    method: Method,
+    vs_azimuth_deg: Option<f64>,
+) -> Result<Trajectory> {
+    let mut t = Trajectory::compute(&stations(survey), tie_in, method)
+        .map_err(|e| survey_error(e, survey, source))?;
+    t.set_vs_azimuth(vs_azimuth_deg.map(f64::to_radians));
+    Ok(t)
+}
+
+fn survey_error(e: SurveyError, survey: &SurveyColumns, source: &str) -> anyhow::Error {
+    match e.row().and_then(|r| survey.lines.get(r)) {
+        Some(line) => anyhow!("{source}: line {line}: {e}"),
+        None => anyhow!("{source}: {e}"),
+    }
+}
+
+/// The rows asked for.
+pub fn select(t: &Trajectory, rows: &Rows) -> Result<Vec<Point>> {
+    Ok(match rows {
+        Rows::Stations => t.points().to_vec(),
+        Rows::At(mds) => t.at_mds(mds).map_err(|e| anyhow!("--at: {e}"))?,
+        Rows::Step(step) => t.with_step(*step).map_err(|e| anyhow!("--step: {e}"))?,
+    })
+}
+
+pub fn metadata(
+    t: &Trajectory,
+    units: Units,
+    tie_in: &TieIn,
+    input: &str,
+) -> Vec<(String, String)> {
+    vec![
+        ("tool".into(), format!("boresight {}", env!("CARGO_PKG_VERSION"))),
+        ("input".into(), input.into()),
+        ("units".into(), units.name().into()),
+        ("method".into(), t.method().name().into()),
+        ("vs_azimuth_deg".into(), t.vs_azimuth().to_degrees().to_string()),
+        (
+            "tie_in".into(),
+            format!(
+                "{},{},{},{},{},{}",
+                tie_in.md,
+                tie_in.inc.to_degrees(),
+                tie_in.azi.to_degrees(),
+                tie_in.tvd,
+                tie_in.north,
+                tie_in.east
+            ),
+        ),
+        ("dls_per".into(), format!("{} {}", units.dls_course(), units.name())),
+    ]
+}
+
+/// The summary line on stderr: TD, TVD, closure.
+pub fn summary(t: &Trajectory, units: Units) -> String {
+    let u = units.name();
+    match t.points().last() {
+        Some(p) => {
+            let c = t.closure();
+            format!(
+                "{} points, TD {:.2} {u} MD, TVD {:.2} {u}, closure {:.2} {u} at {:.2}°",
+                t.points().len(),
+                p.md,
+                p.tvd,
+                c.distance,
+                c.azimuth.to_degrees()
+            )
+        }
+        None => "no points".into(),
+    }
+}
+
+pub fn run(args: &Args) -> Result<Outcome> {
+    let source = args.survey.display().to_string();
+    let survey = read_survey(&args.survey)?;
+    if survey.md.is_empty() {
+        bail!("{source}: no stations");
+    }
+    let tie_in = args.tie_in.unwrap_or_default();
+    let t = compute(&survey, &source, &tie_in, args.method.into(), args.vs_azimuth)?;
+    let rows = match (&args.at, args.step) {
+        (Some(mds), _) => Rows::At(mds.clone()),
+        (None, Some(step)) => Rows::Step(step),
+        (None, None) => Rows::Stations,
+    };
+    let mut table = render(&select(&t, &rows)?, args.units);
+    table.metadata = metadata(&t, args.units, &tie_in, &source);
+    write_table(&table, &args.output, args.precision)?;
+    eprintln!("trajectory: {}", summary(&t, args.units));
+    Ok(Outcome::Success)
+}

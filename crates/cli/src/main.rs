@@ -1,0 +1,75 @@
+//! `boresight`: borehole survey probe logs to well trajectories.
+//!
+//! The binary only wires the library crates together: it parses options, reads and writes
+//! files, and maps failures to exit codes (interface.md, "Exit codes and errors"). The
+//! maths lives in `boresight-solver` and `boresight-survey`.
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+mod args;
+mod cmd;
+mod output;
+mod survey_input;
+mod table;
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "boresight",
+    version,
+    about = "Borehole survey probe logs to well trajectories",
+    long_about = "Borehole survey probe logs to well trajectories: station readings to inclination, azimuth, toolface and dip with the tilted-fluxgate sensor model solved exactly; stations to positions by minimum curvature; CSV, JSON and Parquet out."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Raw readings averaged per station (md, gx..bz) -> angles and QC.
+    Solve(cmd::solve::Args),
+    /// A station list (md, inc, azi) -> trajectory.
+    Trajectory(cmd::trajectory::Args),
+    /// Regression check of a trajectory against a golden one.
+    Check(cmd::check::Args),
+}
+
+/// What a command reports besides success: exit statuses of interface.md.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// 0.
+    Success,
+    /// 1: `check` found a difference beyond tolerance.
+    Differences,
+    /// 3: `--strict` and some station was flagged.
+    Flagged,
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            // --help and --version go to stdout with status 0; usage errors exit 2.
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+        }
+    };
+    let result = match &cli.command {
+        Command::Solve(a) => cmd::solve::run(a),
+        Command::Trajectory(a) => cmd::trajectory::run(a),
+        Command::Check(a) => cmd::check::run(a),
+    };
+    match result {
+        Ok(Outcome::Success) => ExitCode::SUCCESS,
+        Ok(Outcome::Differences) => ExitCode::from(1),
+        Ok(Outcome::Flagged) => ExitCode::from(3),
+        Err(e) => {
+            // One line: the context chain joined by ": ".
+            let message = format!("{e:#}").replace(['\n', '\r'], " ");
+            eprintln!("boresight: error: {message}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,48 @@
+//! Writing results: the format from the extension, `-` for CSV on standard output, and
+//! never a partial file: a temporary file beside the target is renamed over it at the end.
+
+use std::io::{BufWriter, Write};
+use std::path::Path;
+
+use anyhow::{Context, Result};
+
+use crate::table::{Format, Table};
+
+/// Writes `table` to `path` (or CSV to standard output for `-`).
+pub fn write_table(table: &Table, path: &Path, precision: Option<usize>) -> Result<()> {
+    if path == Path::new("-") {
+        let stdout = std::io::stdout();
+        let mut out = BufWriter::new(stdout.lock());
+        table
+            .write_csv(&mut out, precision)
+            .and_then(|()| out.flush())
+            .context("writing to standard output")?;
+        return Ok(());
+    }
+    let format = Format::from_path(path)?;
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    let named = || path.display().to_string();
+    let mut tmp = tempfile::Builder::new()
+        .prefix(".boresight-")
+        .suffix(".tmp")
+        .tempfile_in(dir)
+        .with_context(|| format!("{}: cannot create a file in {}", named(), dir.display()))?;
+    match format {
+        Format::Csv | Format::Json => {
+            let mut out = BufWriter::with_capacity(1 << 20, tmp.as_file_mut());
+            let written = if format == Format::Csv {
+                table.write_csv(&mut out, precision)
+            } else {
+                table.write_json(&mut out, precision)
+            };
+            written.and_then(|()| out.flush()).with_context(named)?;
+        }
+        Format::Parquet => table.write_parquet(tmp.as_file_mut()).with_context(named)?,
+    }
+    tmp.persist(path)
+        .map_err(|e| anyhow::anyhow!("{}: {}", named(), e.error))?;
+    Ok(())
+}

@@ -1,0 +1,191 @@
+//! Survey quality control (domain.md §6): every station is compared with the site's
+//! reference; a failed check flags the station, it never drops it.
+
+use std::fmt;
+
+use crate::BodyAngles;
+
+/// One quality flag, as written in the `qc` column.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(u8)]
+pub enum QcFlag {
+    /// |G_total − G| beyond tolerance.
+    Gravity = 1,
+    /// |B_total − B| beyond tolerance.
+    Field = 2,
+    /// |dip − ν| beyond tolerance.
+    Dip = 4,
+    /// Inclination below the limit: magnetic toolface and azimuth are not trusted.
+    LowInclination = 8,
+    /// The readings of the station scattered more than a still tool's.
+    Noisy = 16,
+    /// The log was cut inside this station.
+    Truncated = 32,
+}
+
+impl QcFlag {
+    pub const ALL: [QcFlag; 6] = [
+        QcFlag::Gravity,
+        QcFlag::Field,
+        QcFlag::Dip,
+        QcFlag::LowInclination,
+        QcFlag::Noisy,
+        QcFlag::Truncated,
+    ];
+
+    /// The name in the `qc` column (interface.md).
+    pub fn name(self) -> &'static str {
+        match self {
+            QcFlag::Gravity => "G",
+            QcFlag::Field => "B",
+            QcFlag::Dip => "DIP",
+            QcFlag::LowInclination => "LOWINC",
+            QcFlag::Noisy => "NOISY",
+            QcFlag::Truncated => "TRUNCATED",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|f| f.name() == name)
+    }
+}
+
+/// A set of flags; empty for a station that passes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct QcFlags(u8);
+
+impl QcFlags {
+    pub fn empty() -> Self {
+        Self(0)
+    }
+
+    pub fn insert(&mut self, flag: QcFlag) {
+        self.0 |= flag as u8;
+    }
+
+    pub fn contains(self, flag: QcFlag) -> bool {
+        self.0 & flag as u8 != 0
+    }
+
+    pub fn is_empty(self) -> bool {
+        self.0 == 0
+    }
+
+    pub fn iter(self) -> impl Iterator<Item = QcFlag> {
+        QcFlag::ALL.into_iter().filter(move |f| self.contains(*f))
+    }
+
+    /// Reads the `;`-joined form back; `None` names an unknown flag.
+    pub fn parse(text: &str) -> Result<Self, String> {
+        let mut flags = Self::empty();
+        for part in text.split(';').map(str::trim).filter(|p| !p.is_empty()) {
+            flags.insert(QcFlag::from_name(part).ok_or_else(|| part.to_string())?);
+        }
+        Ok(flags)
+    }
+}
+
+impl fmt::Display for QcFlags {
+    /// The `qc` column: names joined by `;`, empty when the station passes.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, flag) in self.iter().enumerate() {
+            if i > 0 {
+                f.write_str(";")?;
+            }
+            f.write_str(flag.name())?;
+        }
+        Ok(())
+    }
+}
+
+/// References and tolerances. Units: g, nT, radians. A reference that is `None` is not
+/// checked (the field and dip are unknown until given or taken from WMM).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QcLimits {
+    pub gravity: f64,
+    pub b_total: Option<f64>,
+    pub dip: Option<f64>,
+    pub tol_gravity: f64,
+    pub tol_b_total: f64,
+    pub tol_dip: f64,
+    /// Below this inclination the azimuth is not trusted (`LOWINC`).
+    pub low_inclination: f64,
+}
+
+impl Default for QcLimits {
+    /// 1 g, 3 mg, 300 nT, 0.25° (ISCWSA eBook §22-1), `LOWINC` below 0.5°.
+    fn default() -> Self {
+        Self {
+            gravity: 1.0,
+            b_total: None,
+            dip: None,
+            tol_gravity: 0.003,
+            tol_b_total: 300.0,
+            tol_dip: 0.25f64.to_radians(),
+            low_inclination: 0.5f64.to_radians(),
+        }
+    }
+}
+
+impl QcLimits {
+    /// The flags that the solved angles earn. A NaN fails every check it enters.
+    pub fn check(&self, angles: &BodyAngles) -> QcFlags {
+        let mut flags = QcFlags::empty();
+        let within = |value: f64, reference: f64, tol: f64| (value - reference).abs() <= tol;
+        if !within(angles.g_total, self.gravity, self.tol_gravity) {
+            flags.insert(QcFlag::Gravity);
+        }
+        if let Some(b) = self.b_total
+            && !within(angles.b_total, b, self.tol_b_total)
+        {
+            flags.insert(QcFlag::Field);
+        }
+        if let Some(dip) = self.dip
+            && !within(angles.dip, dip, self.tol_dip)
+        {
+            flags.insert(QcFlag::Dip);
+        }
+        if !(angles.inclination >= self.low_inclination) {
+            flags.insert(QcFlag::LowInclination);
+        }
+        flags
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn angles(inc_deg: f64, g: f64, b: f64, dip_deg: f64) -> BodyAngles {
+        BodyAngles {
+            inclination: inc_deg.to_radians(),
+            toolface: 0.0,
+            azimuth_mag: 0.0,
+            dip: dip_deg.to_radians(),
+            g_total: g,
+            b_total: b,
+        }
+    }
+
+    #[test]
+    fn flags_follow_the_tolerances() {
+        let limits = QcLimits {
+            b_total: Some(50_000.0),
+            dip: Some(70f64.to_radians()),
+            ..QcLimits::default()
+        };
+        assert!(limits.check(&angles(30.0, 1.002, 50_250.0, 70.2)).is_empty());
+        let f = limits.check(&angles(0.3, 1.004, 49_600.0, 69.7));
+        assert_eq!(f.to_string(), "G;B;DIP;LOWINC");
+        assert_eq!(QcFlags::parse("G;B;DIP;LOWINC"), Ok(f));
+        let nan = limits.check(&angles(f64::NAN, f64::NAN, f64::NAN, f64::NAN));
+        assert_eq!(nan.to_string(), "G;B;DIP;LOWINC");
+    }
+
+    #[test]
+    fn unknown_references_are_not_checked() {
+        let f = QcLimits::default().check(&angles(30.0, 1.0, 1.0, -80.0));
+        assert!(f.is_empty());
+        assert_eq!(QcFlags::parse("G;XYZ"), Err("XYZ".to_string()));
+    }
+}
