@@ -50,10 +50,18 @@ pub enum Outcome {
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
-        Err(e) => {
-            // --help and --version go to stdout with status 0; usage errors exit 2.
+        Err(e) if !e.use_stderr() => {
+            // --help and --version go to stdout with status 0.
             let _ = e.print();
-            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            // Usage errors: one line, status 2 (clap's own text spans several).
+            let text = e.render().to_string();
+            let first = text.lines().next().unwrap_or("bad usage");
+            let first = first.strip_prefix("error: ").unwrap_or(first);
+            eprintln!("boresight: error: {first} (see --help)");
+            return ExitCode::from(2);
         }
     };
     let result = match &cli.command {

@@ -41,10 +41,7 @@ fn normalized(name: &str) -> String {
             _ => {}
         }
     }
-    let mut s = out
-        .split_whitespace()
-        .collect::<Vec<_>>()
-        .join("_");
+    let mut s = out.split_whitespace().collect::<Vec<_>>().join("_");
     for suffix in ["_deg", "_m", "_ft"] {
         if let Some(t) = s.strip_suffix(suffix) {
             s = t.to_string();
@@ -63,7 +60,11 @@ fn find_columns(path: &Path, names: &[String]) -> Result<[usize; 3]> {
     let mut found = [0usize; 3];
     for (k, (role, aliases)) in ROLES.iter().enumerate() {
         let exact: Vec<usize> = (0..names.len())
-            .filter(|&i| aliases.iter().any(|a| names[i].trim().eq_ignore_ascii_case(a)))
+            .filter(|&i| {
+                aliases
+                    .iter()
+                    .any(|a| names[i].trim().eq_ignore_ascii_case(a))
+            })
             .collect();
         let loose: Vec<usize> = (0..names.len())
             .filter(|&i| aliases.contains(&normalized(&names[i]).as_str()))
@@ -119,7 +120,11 @@ fn read_via_table(path: &Path) -> Result<SurveyColumns> {
         if let Some(row) = v.iter().position(|x| x.is_nan())
             && matches!(values, Values::OptF64(_) | Values::F64(_))
         {
-            bail!("{}: row {}: column '{name}' is empty or not a number", path.display(), row + 1);
+            bail!(
+                "{}: row {}: column '{name}' is empty or not a number",
+                path.display(),
+                row + 1
+            );
         }
         Ok(v)
     };
@@ -135,7 +140,11 @@ fn read_via_table(path: &Path) -> Result<SurveyColumns> {
 /// The fast CSV path: `#` comment lines, a header, then one row per line.
 fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
     let text = std::str::from_utf8(bytes).map_err(|e| {
-        let line = bytes[..e.valid_up_to()].iter().filter(|b| **b == b'\n').count() + 1;
+        let line = bytes[..e.valid_up_to()]
+            .iter()
+            .filter(|b| **b == b'\n')
+            .count()
+            + 1;
         anyhow!("{}: line {line}: not valid UTF-8", path.display())
     })?;
     let mut lines = text.split('\n').enumerate();
@@ -146,7 +155,11 @@ fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
             None => bail!("{}: empty file (no header)", path.display()),
         }
     };
-    let names: Vec<String> = header.trim_end_matches('\r').split(',').map(|s| s.trim().to_string()).collect();
+    let names: Vec<String> = header
+        .trim_end_matches('\r')
+        .split(',')
+        .map(|s| s.trim().to_string())
+        .collect();
     let idx = find_columns(path, &names)?;
     let need = idx.iter().copied().max().unwrap_or(0) + 1;
     let estimate = bytes.len() / 24;
@@ -213,12 +226,19 @@ mod tests {
     #[test]
     fn csv_fast_path_reads_and_names_bad_cells() {
         let p = Path::new("s.csv");
-        let ok = parse_csv(p, b"# comment\nMD,Incl,Az,other\n0,0,0,x\n100,1.5,359.5,y\r\n").expect("ok");
+        let ok = parse_csv(
+            p,
+            b"# comment\nMD,Incl,Az,other\n0,0,0,x\n100,1.5,359.5,y\r\n",
+        )
+        .expect("ok");
         assert_eq!(ok.md, vec![0.0, 100.0]);
         assert_eq!(ok.azi, vec![0.0, 359.5]);
         assert_eq!(ok.lines, vec![3, 4]);
         let e = parse_csv(p, b"md,inc,azi\n0,0,0\n10,abc,0\n").expect_err("bad cell");
-        assert_eq!(e.to_string(), "s.csv: line 3, column 'inc': 'abc' is not a finite number");
+        assert_eq!(
+            e.to_string(),
+            "s.csv: line 3, column 'inc': 'abc' is not a finite number"
+        );
         let e = parse_csv(p, b"md,inc,azi\n0,0\n").expect_err("short row");
         assert!(e.to_string().starts_with("s.csv: line 2: 2 fields"), "{e}");
         let e = parse_csv(p, b"md,inclination\n").expect_err("no azi");

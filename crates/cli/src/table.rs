@@ -80,7 +80,12 @@ pub enum Format {
 
 impl Format {
     pub fn from_path(path: &Path) -> Result<Self> {
-        match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+        match path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase)
+            .as_deref()
+        {
             Some("csv") => Ok(Format::Csv),
             Some("json") => Ok(Format::Json),
             Some("parquet") | Some("pq") => Ok(Format::Parquet),
@@ -238,7 +243,13 @@ fn read_csv_table(path: &Path) -> Result<Table> {
     for (name, column) in names.into_iter().zip(cells) {
         let numbers: Option<Vec<Option<f64>>> = column
             .iter()
-            .map(|c| if c.is_empty() { Some(None) } else { c.parse().ok().map(Some) })
+            .map(|c| {
+                if c.is_empty() {
+                    Some(None)
+                } else {
+                    c.parse().ok().map(Some)
+                }
+            })
             .collect();
         let values = match numbers {
             Some(v) if v.iter().all(Option::is_some) => {
@@ -273,7 +284,14 @@ fn csv_kind(e: &csv::Error) -> String {
 fn read_json_table(path: &Path) -> Result<Table> {
     let text = std::fs::read_to_string(path).with_context(|| path.display().to_string())?;
     let records: Vec<serde_json::Map<String, serde_json::Value>> = serde_json::from_str(&text)
-        .map_err(|e| anyhow::anyhow!("{}: line {}, column {}: {e}", path.display(), e.line(), e.column()))?;
+        .map_err(|e| {
+            anyhow::anyhow!(
+                "{}: line {}, column {}: {e}",
+                path.display(),
+                e.line(),
+                e.column()
+            )
+        })?;
     let mut table = Table::default();
     let Some(first) = records.first() else {
         return Ok(table);

@@ -20,8 +20,8 @@ fn readings(probe: &ProbeModel, n: usize) -> Vec<(Vector3<f64>, Vector3<f64>)> {
             let t = i as f64;
             let att = Attitude {
                 inclination: 0.05 + (t * 0.37) % 3.0,
-                azimuth: (t * 1.7) % 6.28,
-                toolface: (t * 2.3) % 6.28,
+                azimuth: (t * 1.7) % std::f64::consts::TAU,
+                toolface: (t * 2.3) % std::f64::consts::TAU,
             };
             let (g, m) = ideal_body_vectors(&att, &field);
             probe.raw_from_true(&g, &m)
@@ -61,8 +61,8 @@ fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("solve");
     group.throughput(Throughput::Elements(data.len() as u64));
     for model in [SolveModel::Exact, SolveModel::PaperEq10] {
-        let solver = Solver::new(probe.clone(), model, NorthReference::new(0.05, 0.0))
-            .expect("valid");
+        let solver =
+            Solver::new(probe.clone(), model, NorthReference::new(0.05, 0.0)).expect("valid");
         group.bench_function(model.name(), |b| {
             b.iter(|| {
                 let mut acc = 0.0;

@@ -105,11 +105,10 @@ impl ProbeModel {
 
     /// Parses the text of a calibration file; `origin` names it in errors.
     pub fn from_toml(text: &str, origin: &Path) -> Result<Self, CalibrationFileError> {
-        let layout: FileLayout =
-            toml::from_str(text).map_err(|e| CalibrationFileError::Toml {
-                path: origin.to_path_buf(),
-                message: one_line(&e, text),
-            })?;
+        let layout: FileLayout = toml::from_str(text).map_err(|e| CalibrationFileError::Toml {
+            path: origin.to_path_buf(),
+            message: one_line(&e, text),
+        })?;
         let model = |section: Option<TriadSection>, key: &str| {
             section
                 .unwrap_or_default()
@@ -254,7 +253,10 @@ scale = [1.001, 0.999, 1.0005]
     #[test]
     fn bad_files_name_the_file_and_key() {
         let e = error_of("[magnetometer]\nbeta3 = 1.0\n");
-        assert!(e.starts_with("probe.toml: line 2, column 1: ") && e.contains("beta3"), "{e}");
+        assert!(
+            e.starts_with("probe.toml: line 2, column 1: ") && e.contains("beta3"),
+            "{e}"
+        );
         let e = error_of("[gyro]\n");
         assert!(e.contains("gyro"), "{e}");
         let e = error_of("[magnetometer]\nbias = [1.0, nan, 0.0]\n");
@@ -262,7 +264,10 @@ scale = [1.001, 0.999, 1.0005]
         let e = error_of("[accelerometer]\nscale = [1.0, 0.0, 1.0]\n");
         assert!(e.contains("accelerometer.scale[1]"), "{e}");
         let e = error_of("[magnetometer]\naxes = [[1,0,0],[1,0,0],[0,0,1]]\n");
-        assert!(e.contains("magnetometer.axes") && e.contains("ill-conditioned"), "{e}");
+        assert!(
+            e.contains("magnetometer.axes") && e.contains("ill-conditioned"),
+            "{e}"
+        );
         let e = error_of("[magnetometer]\nbeta1 = 20.0\naxes = [[1,0,0],[0,1,0],[0,0,1]]\n");
         assert!(e.contains("either"), "{e}");
         let e = error_of("[magnetometer]\nbias = [1.0, 2.0]\n");

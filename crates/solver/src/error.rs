@@ -11,7 +11,9 @@ pub enum ModelError {
     #[error("{key}[{axis}] is zero: a scale factor must be non-zero")]
     ZeroScale { key: String, axis: usize },
     /// The sensitivity axes are (nearly) linearly dependent: S⁻¹ would amplify noise.
-    #[error("{key} is singular or ill-conditioned (condition number {condition:.3e}, at most {limit:.0e} allowed)")]
+    #[error(
+        "{key} is singular or ill-conditioned (condition number {condition:.3e}, at most {limit:.0e} allowed)"
+    )]
     IllConditioned {
         key: String,
         condition: f64,
@@ -21,7 +23,9 @@ pub enum ModelError {
     #[error("{section}: give either the mounting angles or `axes`, not both")]
     AnglesAndAxes { section: String },
     /// The paper's eq. 10 divides by the diagonal of S.
-    #[error("{key}: the paper's eq. 10 divides by the diagonal of the axes matrix, and element [{index}][{index}] is {value}")]
+    #[error(
+        "{key}: the paper's eq. 10 divides by the diagonal of the axes matrix, and element [{index}][{index}] is {value}"
+    )]
     Eq10Diagonal {
         key: String,
         index: usize,

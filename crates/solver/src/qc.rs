@@ -145,7 +145,7 @@ impl QcLimits {
         {
             flags.insert(QcFlag::Dip);
         }
-        if !(angles.inclination >= self.low_inclination) {
+        if angles.inclination.is_nan() || angles.inclination < self.low_inclination {
             flags.insert(QcFlag::LowInclination);
         }
         flags
@@ -174,7 +174,11 @@ mod tests {
             dip: Some(70f64.to_radians()),
             ..QcLimits::default()
         };
-        assert!(limits.check(&angles(30.0, 1.002, 50_250.0, 70.2)).is_empty());
+        assert!(
+            limits
+                .check(&angles(30.0, 1.002, 50_250.0, 70.2))
+                .is_empty()
+        );
         let f = limits.check(&angles(0.3, 1.004, 49_600.0, 69.7));
         assert_eq!(f.to_string(), "G;B;DIP;LOWINC");
         assert_eq!(QcFlags::parse("G;B;DIP;LOWINC"), Ok(f));

@@ -31,7 +31,12 @@ mod tests {
 
     #[test]
     fn rotations_are_orthonormal() {
-        for m in [rot_x(0.3), rot_y(-1.1), rot_z(2.9), body_from_earth(0.4, 2.0, -0.7)] {
+        for m in [
+            rot_x(0.3),
+            rot_y(-1.1),
+            rot_z(2.9),
+            body_from_earth(0.4, 2.0, -0.7),
+        ] {
             let e = (m * m.transpose() - Matrix3::identity()).abs().max();
             assert!(e < 1e-15, "{e}");
             assert!((m.determinant() - 1.0).abs() < 1e-15);

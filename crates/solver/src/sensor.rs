@@ -35,7 +35,11 @@ impl MountingAngles {
         let fx = rot_y(self.beta1 + self.delta_beta1) * rot_z(self.delta_x);
         let fy = rot_x(self.beta2 + self.delta_beta2) * rot_z(self.delta_y);
         let fz = rot_x(self.lambda) * rot_y(self.epsilon);
-        Matrix3::from_rows(&[fx.row(0).clone_owned(), fy.row(1).clone_owned(), fz.row(2).clone_owned()])
+        Matrix3::from_rows(&[
+            fx.row(0).clone_owned(),
+            fy.row(1).clone_owned(),
+            fz.row(2).clone_owned(),
+        ])
     }
 
     /// The values with the names the calibration file gives them, for error messages.
@@ -290,7 +294,13 @@ mod tests {
         assert!(err.to_string().contains("magnetometer.axes"), "{err}");
         let zero = Matrix3::zeros();
         assert!(
-            TriadModel::new("accelerometer", zero, Vector3::zeros(), Vector3::repeat(1.0)).is_err()
+            TriadModel::new(
+                "accelerometer",
+                zero,
+                Vector3::zeros(),
+                Vector3::repeat(1.0)
+            )
+            .is_err()
         );
     }
 

@@ -77,7 +77,10 @@ fn eq10_errs_by_more_than_half_a_degree_at_30_degrees_and_exact_does_not() {
     let eq10 = worst_azimuth_error(&probe, SolveModel::PaperEq10);
     let exact = worst_azimuth_error(&probe, SolveModel::Exact);
     assert!(eq10 > 0.5, "eq. 10 worst azimuth error {eq10}°");
-    assert!(eq10 < 2.0, "eq. 10 worst azimuth error {eq10}° (domain.md: about 1.2°)");
+    assert!(
+        eq10 < 2.0,
+        "eq. 10 worst azimuth error {eq10}° (domain.md: about 1.2°)"
+    );
     assert!(exact < 1e-9, "exact worst azimuth error {exact}°");
 }
 
@@ -100,8 +103,12 @@ fn eq10_is_exact_without_misalignment() {
 #[test]
 fn azimuth_error_vs_exact_reports_the_difference() {
     let probe = tilted_probe(30.0, 0.3);
-    let solver = Solver::new(probe.clone(), SolveModel::PaperEq10, NorthReference::default())
-        .expect("valid");
+    let solver = Solver::new(
+        probe.clone(),
+        SolveModel::PaperEq10,
+        NorthReference::default(),
+    )
+    .expect("valid");
     let att = Attitude {
         inclination: 1.0,
         azimuth: 2.0,

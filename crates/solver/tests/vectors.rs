@@ -32,7 +32,11 @@ fn check_rows(table: &NumberTable, solver: &Solver, mag_cols: [&str; 3]) {
             "row {i}: d_inc {d_inc:e} d_azi {d_azi:e} d_tf {d_tf:e} d_dip {d_dip:e}"
         );
         assert!((a.g_total - 1.0).abs() < 1e-11, "row {i}: G {}", a.g_total);
-        assert!((a.b_total - 50_000.0).abs() < 1e-6, "row {i}: B {}", a.b_total);
+        assert!(
+            (a.b_total - 50_000.0).abs() < 1e-6,
+            "row {i}: B {}",
+            a.b_total
+        );
     }
 }
 

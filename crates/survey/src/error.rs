@@ -16,7 +16,11 @@ pub enum SurveyError {
     #[error(
         "the hole turns through 180° between MD {md_from} and {md_to}: minimum curvature is undefined for a reversal"
     )]
-    Reversal { row: usize, md_from: f64, md_to: f64 },
+    Reversal {
+        row: usize,
+        md_from: f64,
+        md_to: f64,
+    },
     #[error("the tie-in MD {tie_in} is below the first station's MD {first}")]
     TieInBelowFirstStation { tie_in: f64, first: f64 },
     #[error("MD {md} is outside the trajectory ({first} to {last})")]

@@ -27,7 +27,7 @@ impl Trajectory {
             (Some(f), Some(l)) => (f, l),
             _ => return Err(SurveyError::Empty),
         };
-        if !(md >= first.md && md <= last.md) {
+        if md.is_nan() || md < first.md || md > last.md {
             return Err(SurveyError::OutsideTrajectory {
                 md,
                 first: first.md,
@@ -64,7 +64,10 @@ impl Trajectory {
             }
             _ => {
                 let azi = (a.azi + x * angle_step(a.azi, b.azi)).rem_euclid(TAU);
-                (a.inc + x * (b.inc - a.inc), if azi >= TAU { 0.0 } else { azi })
+                (
+                    a.inc + x * (b.inc - a.inc),
+                    if azi >= TAU { 0.0 } else { azi },
+                )
             }
         };
         let (d, _) = increment(self.method, md - a.md, &da, &Direction::new(inc, azi));
@@ -89,7 +92,7 @@ impl Trajectory {
 
     /// The stations plus a point every `step` along hole from the first point.
     pub fn with_step(&self, step: f64) -> Result<Vec<Point>, SurveyError> {
-        if !(step > 0.0 && step.is_finite()) {
+        if !step.is_finite() || step <= 0.0 {
             return Err(SurveyError::Step(step));
         }
         let (first, last) = match (self.points.first(), self.points.last()) {
@@ -291,15 +294,22 @@ mod tests {
         let pts: Vec<Station> = t0
             .points()
             .iter()
-            .map(|p| Station { md: p.md, inc: p.inc, azi: p.azi })
+            .map(|p| Station {
+                md: p.md,
+                inc: p.inc,
+                azi: p.azi,
+            })
             .collect();
-        let t = Trajectory::compute(&pts, &TieIn::default(), Method::RadiusOfCurvature)
-            .expect("valid");
+        let t =
+            Trajectory::compute(&pts, &TieIn::default(), Method::RadiusOfCurvature).expect("valid");
         // Down through 700 in the build, and up through it again in the last leg.
         let target = 700.0;
         let mds = t.mds_at_tvd(target);
         assert_eq!(mds.len(), 2, "{mds:?}");
-        assert!(mds[0] > 500.0 && mds[0] < 1500.0 && mds[1] > 1500.0, "{mds:?}");
+        assert!(
+            mds[0] > 500.0 && mds[0] < 1500.0 && mds[1] > 1500.0,
+            "{mds:?}"
+        );
         for md in mds {
             assert!((t.at_md(md).expect("inside").tvd - target).abs() < 1e-8);
         }
@@ -310,7 +320,12 @@ mod tests {
         let t = build_and_turn();
         let pts = t.with_step(300.0).expect("step");
         let mds: Vec<f64> = pts.iter().map(|p| p.md).collect();
-        assert_eq!(mds, vec![0.0, 300.0, 500.0, 600.0, 900.0, 1200.0, 1500.0, 1800.0, 2000.0]);
+        assert_eq!(
+            mds,
+            vec![
+                0.0, 300.0, 500.0, 600.0, 900.0, 1200.0, 1500.0, 1800.0, 2000.0
+            ]
+        );
         assert!(t.with_step(0.0).is_err());
     }
 }

@@ -130,7 +130,12 @@ pub(crate) fn angle_step(a: f64, b: f64) -> f64 {
 
 /// (ΔN, ΔE, ΔTVD) over a course length `dmd` from d1 to d2, and the dogleg β.
 #[inline]
-pub(crate) fn increment(method: Method, dmd: f64, d1: &Direction, d2: &Direction) -> ([f64; 3], f64) {
+pub(crate) fn increment(
+    method: Method,
+    dmd: f64,
+    d1: &Direction,
+    d2: &Direction,
+) -> ([f64; 3], f64) {
     let (s, beta) = dogleg(d1, d2);
     let delta = match method {
         Method::MinimumCurvature | Method::BalancedTangential => {
@@ -190,8 +195,8 @@ mod tests {
     #[test]
     fn dogleg_matches_the_acos_form_where_that_is_accurate() {
         let (a, b) = (dir(30.0, 40.0), dir(47.0, 12.0));
-        let cos_beta = (b.inc - a.inc).cos()
-            - a.inc.sin() * b.inc.sin() * (1.0 - (b.azi - a.azi).cos());
+        let cos_beta =
+            (b.inc - a.inc).cos() - a.inc.sin() * b.inc.sin() * (1.0 - (b.azi - a.azi).cos());
         let (_, beta) = dogleg(&a, &b);
         assert!((beta - cos_beta.acos()).abs() < 1e-14);
     }
@@ -216,7 +221,12 @@ mod tests {
 
     #[test]
     fn average_angle_wraps_through_north() {
-        let (d, _) = increment(Method::AverageAngle, 100.0, &dir(90.0, 350.0), &dir(90.0, 10.0));
+        let (d, _) = increment(
+            Method::AverageAngle,
+            100.0,
+            &dir(90.0, 350.0),
+            &dir(90.0, 10.0),
+        );
         assert!((d[0] - 100.0).abs() < 1e-12 && d[1].abs() < 1e-12, "{d:?}");
     }
 

@@ -164,13 +164,10 @@ impl Trajectory {
 
     /// Distance and azimuth from the origin to the last point (TD).
     pub fn closure(&self) -> Closure {
-        self.points
-            .last()
-            .map(closure_of)
-            .unwrap_or(Closure {
-                distance: 0.0,
-                azimuth: 0.0,
-            })
+        self.points.last().map(closure_of).unwrap_or(Closure {
+            distance: 0.0,
+            azimuth: 0.0,
+        })
     }
 }
 
@@ -303,15 +300,30 @@ mod tests {
         let tie = TieIn::default();
         let mc = Method::MinimumCurvature;
         let e = Trajectory::compute(&[st(0.0, 0.0, 0.0), st(10.0, 181.0, 0.0)], &tie, mc);
-        assert!(matches!(e, Err(SurveyError::Inclination { row: 1, .. })), "{e:?}");
+        assert!(
+            matches!(e, Err(SurveyError::Inclination { row: 1, .. })),
+            "{e:?}"
+        );
         let e = Trajectory::compute(&[st(0.0, 0.0, 0.0), st(10.0, 1.0, -1.0)], &tie, mc);
         assert!(matches!(e, Err(SurveyError::Azimuth { row: 1, .. })));
         let e = Trajectory::compute(&[st(0.0, 0.0, 0.0), st(0.0, 1.0, 1.0)], &tie, mc);
-        assert!(matches!(e, Err(SurveyError::MdNotIncreasing { row: 1, .. })));
+        assert!(matches!(
+            e,
+            Err(SurveyError::MdNotIncreasing { row: 1, .. })
+        ));
         let e = Trajectory::compute(&[st(0.0, 0.0, 0.0), st(5.0, f64::NAN, 1.0)], &tie, mc);
-        assert_eq!(e, Err(SurveyError::NonFinite { row: 1, column: "inc" }));
+        assert_eq!(
+            e,
+            Err(SurveyError::NonFinite {
+                row: 1,
+                column: "inc"
+            })
+        );
         let e = Trajectory::compute(&[st(0.0, 90.0, 0.0), st(5.0, 90.0, 180.0)], &tie, mc);
-        assert!(matches!(e, Err(SurveyError::Reversal { row: 1, .. })), "{e:?}");
+        assert!(
+            matches!(e, Err(SurveyError::Reversal { row: 1, .. })),
+            "{e:?}"
+        );
         assert_eq!(Trajectory::compute(&[], &tie, mc), Err(SurveyError::Empty));
     }
 

@@ -62,7 +62,7 @@ impl Difference {
     }
 
     pub fn is_failure(&self) -> bool {
-        !(self.delta <= self.tolerance)
+        self.delta.is_nan() || self.delta > self.tolerance
     }
 }
 
@@ -79,7 +79,8 @@ fn numbers(t: &Table, name: &str) -> Option<Vec<f64>> {
 
 /// Compares `out` with `golden`. Pure: no I/O.
 pub fn compare(out: &Table, golden: &Table, tol_pos: f64, tol_angle: f64) -> Result<Comparison> {
-    let out_md = numbers(out, "md").ok_or_else(|| anyhow!("the result has no numeric md column"))?;
+    let out_md =
+        numbers(out, "md").ok_or_else(|| anyhow!("the result has no numeric md column"))?;
     let gold_md =
         numbers(golden, "md").ok_or_else(|| anyhow!("the golden file has no numeric md column"))?;
     let mut order: Vec<usize> = (0..out_md.len()).collect();
@@ -180,7 +181,11 @@ pub fn compare(out: &Table, golden: &Table, tol_pos: f64, tol_angle: f64) -> Res
 }
 
 fn flag_set(text: &str) -> Vec<&str> {
-    let mut v: Vec<&str> = text.split(';').map(str::trim).filter(|s| !s.is_empty()).collect();
+    let mut v: Vec<&str> = text
+        .split(';')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .collect();
     v.sort_unstable();
     v
 }
@@ -222,7 +227,10 @@ pub fn report(cmp: &Comparison, out: &str, golden: &str, show: usize) -> String 
             } else {
                 format!(" by {:.6} (tolerance {})", d.delta, d.tolerance)
             };
-            s.push_str(&format!("    MD {}: {}{delta}: {}\n", d.md, d.column, d.detail));
+            s.push_str(&format!(
+                "    MD {}: {}{delta}: {}\n",
+                d.md, d.column, d.detail
+            ));
         }
     }
     s
@@ -231,7 +239,10 @@ pub fn report(cmp: &Comparison, out: &str, golden: &str, show: usize) -> String 
 pub fn run(args: &Args) -> Result<Outcome> {
     let out = read_table(&args.output)?;
     let golden = read_table(&args.golden)?;
-    let (o, g) = (args.output.display().to_string(), args.golden.display().to_string());
+    let (o, g) = (
+        args.output.display().to_string(),
+        args.golden.display().to_string(),
+    );
     let cmp = compare(&out, &golden, args.tol_pos, args.tol_angle)
         .map_err(|e| anyhow!("{o} / {g}: {e}"))?;
     print!("{}", report(&cmp, &o, &g, args.show));

@@ -50,7 +50,10 @@ pub fn read_raw_stations(path: &Path, accel_to_g: f64) -> Result<Vec<RawStation>
     let header = reader.headers().map_err(|e| csv_error(path, &e))?.clone();
     let find = |name: &str| header.iter().position(|h| h.eq_ignore_ascii_case(name));
     let mut idx = [0usize; 7];
-    for (k, name) in ["md", "gx", "gy", "gz", "bx", "by", "bz"].iter().enumerate() {
+    for (k, name) in ["md", "gx", "gy", "gz", "bx", "by", "bz"]
+        .iter()
+        .enumerate()
+    {
         idx[k] = find(name).ok_or_else(|| {
             anyhow!(
                 "{}: no column '{name}' (the header has: {})",
@@ -141,7 +144,10 @@ pub fn render(stations: &[RawStation], solver: &Solver, limits: &QcLimits) -> (T
         qc.push(flags.to_string());
         all_flags.push(flags);
         if solver.model() != boresight_solver::SolveModel::Exact {
-            let d = solver.azimuth_error_vs_exact(&s.accel, &s.mag).to_degrees().abs();
+            let d = solver
+                .azimuth_error_vs_exact(&s.accel, &s.mag)
+                .to_degrees()
+                .abs();
             if worst.is_none_or(|(w, _)| d > w) {
                 worst = Some((d, s.md));
             }
@@ -186,8 +192,16 @@ impl Summary {
         if self.flagged == 0 {
             s.push_str(", all pass QC");
         } else {
-            let detail: Vec<String> = self.per_flag.iter().map(|(f, n)| format!("{f} {n}")).collect();
-            s.push_str(&format!(", {} flagged ({})", self.flagged, detail.join(", ")));
+            let detail: Vec<String> = self
+                .per_flag
+                .iter()
+                .map(|(f, n)| format!("{f} {n}"))
+                .collect();
+            s.push_str(&format!(
+                ", {} flagged ({})",
+                self.flagged,
+                detail.join(", ")
+            ));
         }
         if let Some((d, md)) = self.worst_model_difference {
             s.push_str(&format!(
@@ -203,22 +217,37 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let site = args.north.site_field()?;
     let north = args.north.north(site.as_ref());
     let limits = args.qc.limits(site.as_ref())?;
-    let solver = Solver::new(probe, args.sensor.model.into(), north)
-        .with_context(|| match &args.sensor.calibration {
-            Some(p) => p.display().to_string(),
-            None => "--model".to_string(),
+    let solver =
+        Solver::new(probe, args.sensor.model.into(), north).with_context(|| {
+            match &args.sensor.calibration {
+                Some(p) => p.display().to_string(),
+                None => "--model".to_string(),
+            }
         })?;
     let stations = read_raw_stations(&args.raw, args.sensor.accel_unit.to_g())?;
     let (mut table, summary) = render(&stations, &solver, &limits);
     table.metadata = vec![
-        ("tool".into(), format!("boresight {}", env!("CARGO_PKG_VERSION"))),
+        (
+            "tool".into(),
+            format!("boresight {}", env!("CARGO_PKG_VERSION")),
+        ),
         ("input".into(), args.raw.display().to_string()),
         ("model".into(), solver.model().name().into()),
-        ("declination_deg".into(), north.declination.to_degrees().to_string()),
-        ("grid_convergence_deg".into(), north.grid_convergence.to_degrees().to_string()),
+        (
+            "declination_deg".into(),
+            north.declination.to_degrees().to_string(),
+        ),
+        (
+            "grid_convergence_deg".into(),
+            north.grid_convergence.to_degrees().to_string(),
+        ),
         (
             "calibration".into(),
-            args.sensor.calibration.as_ref().map(|p| p.display().to_string()).unwrap_or_else(|| "ideal".into()),
+            args.sensor
+                .calibration
+                .as_ref()
+                .map(|p| p.display().to_string())
+                .unwrap_or_else(|| "ideal".into()),
         ),
     ];
     write_table(&table, &args.output, args.precision)?;

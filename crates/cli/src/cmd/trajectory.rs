@@ -36,10 +36,7 @@ impl From<MethodArg> for Method {
 
 /// `MD,INC,AZI,TVD,NORTH,EAST`, angles in degrees.
 pub fn parse_tie_in(text: &str) -> Result<TieIn, String> {
-    let v: Vec<f64> = text
-        .split(',')
-        .map(finite)
-        .collect::<Result<_, _>>()?;
+    let v: Vec<f64> = text.split(',').map(finite).collect::<Result<_, _>>()?;
     match v.as_slice() {
         [md, inc, azi, tvd, north, east] => Ok(TieIn {
             md: *md,
@@ -53,8 +50,15 @@ pub fn parse_tie_in(text: &str) -> Result<TieIn, String> {
     }
 }
 
-fn parse_mds(text: &str) -> Result<Vec<f64>, String> {
-    text.split(',').map(finite).collect()
+/// A comma-separated list of MDs (one clap value, not several).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MdList(pub Vec<f64>);
+
+fn parse_mds(text: &str) -> Result<MdList, String> {
+    text.split(',')
+        .map(finite)
+        .collect::<Result<_, _>>()
+        .map(MdList)
 }
 
 #[derive(Debug, clap::Args)]
@@ -80,7 +84,7 @@ pub struct Args {
     pub method: MethodArg,
     /// Output rows at exactly these MDs (interpolated on the arc) instead of the stations.
     #[arg(long, value_name = "MD[,MD...]", value_parser = parse_mds, conflicts_with = "step")]
-    pub at: Option<Vec<f64>>,
+    pub at: Option<MdList>,
     /// The stations plus a row every M along hole.
     #[arg(long, value_name = "M", value_parser = positive)]
     pub step: Option<f64>,
@@ -163,11 +167,17 @@ pub fn metadata(
     input: &str,
 ) -> Vec<(String, String)> {
     vec![
-        ("tool".into(), format!("boresight {}", env!("CARGO_PKG_VERSION"))),
+        (
+            "tool".into(),
+            format!("boresight {}", env!("CARGO_PKG_VERSION")),
+        ),
         ("input".into(), input.into()),
         ("units".into(), units.name().into()),
         ("method".into(), t.method().name().into()),
-        ("vs_azimuth_deg".into(), t.vs_azimuth().to_degrees().to_string()),
+        (
+            "vs_azimuth_deg".into(),
+            t.vs_azimuth().to_degrees().to_string(),
+        ),
         (
             "tie_in".into(),
             format!(
@@ -180,7 +190,10 @@ pub fn metadata(
                 tie_in.east
             ),
         ),
-        ("dls_per".into(), format!("{} {}", units.dls_course(), units.name())),
+        (
+            "dls_per".into(),
+            format!("{} {}", units.dls_course(), units.name()),
+        ),
     ]
 }
 
@@ -210,9 +223,15 @@ pub fn run(args: &Args) -> Result<Outcome> {
         bail!("{source}: no stations");
     }
     let tie_in = args.tie_in.unwrap_or_default();
-    let t = compute(&survey, &source, &tie_in, args.method.into(), args.vs_azimuth)?;
+    let t = compute(
+        &survey,
+        &source,
+        &tie_in,
+        args.method.into(),
+        args.vs_azimuth,
+    )?;
     let rows = match (&args.at, args.step) {
-        (Some(mds), _) => Rows::At(mds.clone()),
+        (Some(mds), _) => Rows::At(mds.0.clone()),
         (None, Some(step)) => Rows::Step(step),
         (None, None) => Rows::Stations,
     };

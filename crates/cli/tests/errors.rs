@@ -1,0 +1,134 @@
+//! Bad input exits 2 with one line naming the file and the place at fault, without a
+//! panic, and leaves an existing output file untouched.
+
+use std::path::Path;
+
+use crate::util::{boresight, fixture};
+
+/// Runs `args` with `-o OUT` where OUT already exists; checks exit 2, one stderr line
+/// containing every `needles`, and OUT unchanged.
+fn fails(args: &[&str], needles: &[&str]) {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("out.csv");
+    std::fs::write(&out, "precious\n").expect("write");
+    let assert = boresight().args(args).arg("-o").arg(&out).assert().code(2);
+    let stderr = String::from_utf8_lossy(&assert.get_output().stderr).to_string();
+    assert_eq!(stderr.trim_end().lines().count(), 1, "one line: {stderr}");
+    assert!(
+        !stderr.contains("panicked") && !stderr.contains("backtrace"),
+        "{stderr}"
+    );
+    for n in needles {
+        assert!(stderr.contains(n), "{n:?} not in {stderr:?}");
+    }
+    assert_eq!(
+        std::fs::read_to_string(&out).expect("still there"),
+        "precious\n"
+    );
+    let leftovers: Vec<_> = std::fs::read_dir(dir.path()).expect("dir").collect();
+    assert_eq!(leftovers.len(), 1, "no temporary file left behind");
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).expect("write");
+    p.display().to_string()
+}
+
+#[test]
+fn bad_inputs_name_the_fault() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let d = dir.path();
+    let empty = write(d, "empty.csv", "");
+    fails(&["trajectory", &empty], &["empty.csv", "empty"]);
+    let short = write(d, "short.csv", "md,inc,azi\n0,0,0\n10,1\n");
+    fails(&["trajectory", &short], &["short.csv", "line 3"]);
+    let garbage = write(d, "garbage.csv", "md,inc,azi\n0,0,0\n10,x1,2\n");
+    fails(
+        &["trajectory", &garbage],
+        &["garbage.csv", "line 3", "inc", "x1"],
+    );
+    let missing = write(d, "missing.csv", "md,inclination\n0,0\n");
+    fails(&["trajectory", &missing], &["missing.csv", "azi"]);
+    let inc = write(d, "inc.csv", "md,inc,azi\n0,0,0\n10,190,0\n");
+    fails(&["trajectory", &inc], &["inc.csv", "line 3", "190"]);
+    let order = write(d, "order.csv", "md,inc,azi\n0,0,0\n10,1,0\n5,1,0\n");
+    fails(
+        &["trajectory", &order],
+        &["order.csv", "line 4", "does not increase"],
+    );
+    let rev = write(d, "rev.csv", "md,inc,azi\n0,90,0\n10,90,180\n");
+    fails(&["trajectory", &rev], &["rev.csv", "line 3", "180"]);
+    let raw_bad = write(
+        d,
+        "raw.csv",
+        "md,gx,gy,gz,bx,by,bz\n100,0,0,1,20000,0,40000\n130,0,0,1,abc,0,40000\n",
+    );
+    fails(&["solve", &raw_bad], &["raw.csv", "line 3", "bx", "abc"]);
+    let raw_cols = write(d, "rawcols.csv", "md,gx,gy,gz,bx,by\n100,0,0,1,20000,0\n");
+    fails(&["solve", &raw_cols], &["rawcols.csv", "bz"]);
+    let toml = write(d, "probe.toml", "[magnetometer]\nbeta3 = 1.0\n");
+    fails(
+        &[
+            "solve",
+            &fixture("solve/stations.csv"),
+            "--calibration",
+            &toml,
+        ],
+        &["probe.toml", "beta3", "line 2"],
+    );
+    let nan_toml = write(d, "nan.toml", "[accelerometer]\nbias = [0.0, nan, 0.0]\n");
+    fails(
+        &[
+            "solve",
+            &fixture("solve/stations.csv"),
+            "--calibration",
+            &nan_toml,
+        ],
+        &["nan.toml", "accelerometer.bias"],
+    );
+    fails(
+        &[
+            "solve",
+            &fixture("solve/stations.csv"),
+            "--declination",
+            "abc",
+        ],
+        &["--declination", "abc"],
+    );
+    fails(
+        &[
+            "trajectory",
+            &fixture("reference/iscwsa1_mwd_rev5_wellpath_cov.csv"),
+            "--at",
+            "1e9",
+        ],
+        &["--at", "outside"],
+    );
+    fails(
+        &[
+            "solve",
+            &fixture("solve/stations.csv"),
+            "--site",
+            "95,0",
+            "--date",
+            "2026-01-01",
+        ],
+        &["latitude"],
+    );
+    fails(&["solve", "/no/such/file.csv"], &["/no/such/file.csv"]);
+}
+
+#[test]
+fn unknown_output_extension_is_refused() {
+    boresight()
+        .args([
+            "trajectory",
+            &fixture("reference/iscwsa1_mwd_rev5_wellpath_cov.csv"),
+            "-o",
+            "out.xlsx",
+        ])
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("out.xlsx"));
+}

@@ -1,0 +1,6 @@
+//! The CLI, end to end, through the built binary (assert_cmd).
+
+mod errors;
+mod solve;
+mod trajectory;
+mod util;

@@ -1,0 +1,5 @@
+//! Integration tests of the survey crate: published listings and properties.
+
+mod common;
+mod properties;
+mod reference;

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Regression checks: run the tool on every bundled fixture and `check` the result against
+# its golden file. This is what a survey team's CI does with its own logs; copy it.
+#
+#   scripts/regress.sh [path/to/boresight]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=${1:-target/release/boresight}
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+fail=0
+run() { # name, tolerances..., -- , command args...
+  local name=$1 golden=$2; shift 2
+  local tol=()
+  while [ "$1" != "--" ]; do tol+=("$1"); shift; done; shift
+  if "$bin" "$@" -o "$out/$name.csv" 2>"$out/$name.log" && "$bin" check "$out/$name.csv" "$golden" "${tol[@]}"; then
+    :
+  else
+    echo "regression FAILED: $name"; cat "$out/$name.log"; fail=1
+  fi
+}
+# Published listings, within their printed rounding (fixtures/reference/SOURCES.md).
+run well-9H fixtures/golden/well-9H.csv --tol-pos 1e-6 --tol-angle 1e-6 -- \
+  trajectory fixtures/reference/wellpathpy_well-9H_full.csv --units ft --vs-azimuth 177.43
+run iscwsa1 fixtures/golden/iscwsa1.csv --tol-pos 0.01 -- \
+  trajectory fixtures/reference/iscwsa1_mwd_rev5_wellpath_cov.csv
+run iscwsa2 fixtures/golden/iscwsa2.csv --tol-pos 0.04 -- \
+  trajectory fixtures/reference/iscwsa2_mwd_rev5_wellpath_cov.csv --units ft
+run iscwsa3 fixtures/golden/iscwsa3.csv --tol-pos 0.04 -- \
+  trajectory fixtures/reference/iscwsa3_mwd_rev5_wellpath_cov.csv
+run clearance fixtures/golden/clearance-reference.csv --tol-pos 0.05 -- \
+  trajectory fixtures/reference/clearance_set_reference_well.csv
+# Station readings of a tilted-fluxgate probe made by an independent implementation.
+run solve-tilted fixtures/solve/truth.csv --tol-angle 1e-9 -- \
+  solve fixtures/solve/stations.csv --calibration fixtures/solve/probe.toml --declination 3.5
+exit $fail
