@@ -8,8 +8,9 @@ use anyhow::{Context, Result};
 
 use crate::table::{Format, Table};
 
-/// Writes `table` to `path` (or CSV to standard output for `-`).
-pub fn write_table(table: &Table, path: &Path, precision: Option<usize>) -> Result<()> {
+/// Writes `table` to `path` (or CSV to standard output for `-`). Takes the table by value:
+/// Parquet columns are handed to polars without a copy.
+pub fn write_table(table: Table, path: &Path, precision: Option<usize>) -> Result<()> {
     if path == Path::new("-") {
         let stdout = std::io::stdout();
         let mut out = BufWriter::new(stdout.lock());
@@ -40,7 +41,7 @@ pub fn write_table(table: &Table, path: &Path, precision: Option<usize>) -> Resu
             };
             written.and_then(|()| out.flush()).with_context(named)?;
         }
-        Format::Parquet => table.write_parquet(tmp.as_file_mut()).with_context(named)?,
+        Format::Parquet => table.into_parquet(tmp.as_file_mut()).with_context(named)?,
     }
     tmp.persist(path)
         .map_err(|e| anyhow::anyhow!("{}: {}", named(), e.error))?;

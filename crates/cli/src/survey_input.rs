@@ -5,9 +5,10 @@
 //! a file with quoted fields goes through the `csv` crate. Parquet and JSON go through the
 //! table reader.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Result, anyhow, bail};
+use rayon::prelude::*;
 
 use crate::table::{Format, Values, read_table};
 
@@ -17,8 +18,45 @@ pub struct SurveyColumns {
     pub md: Vec<f64>,
     pub inc: Vec<f64>,
     pub azi: Vec<f64>,
-    /// The 1-based line of the file each row came from (for CSV; row order otherwise).
-    pub lines: Vec<usize>,
+    /// Where the rows came from, to name a row's line in an error.
+    pub rows: RowSource,
+}
+
+/// How row numbers map to lines of the file, worked out only when an error needs it
+/// (a million-row survey should not carry a million line numbers).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub enum RowSource {
+    /// Row r is the r-th data line after the header of this CSV file.
+    Csv(PathBuf),
+    /// Row r is record r + 1 (Parquet, JSON).
+    #[default]
+    Records,
+}
+
+impl SurveyColumns {
+    /// "line N" (CSV) or "record N" of row `r`.
+    pub fn place_of_row(&self, r: usize) -> String {
+        match &self.rows {
+            RowSource::Records => format!("record {}", r + 1),
+            RowSource::Csv(path) => match std::fs::read(path) {
+                Ok(bytes) => data_lines(&bytes).nth(r).map_or_else(
+                    || format!("row {}", r + 1),
+                    |(line, _)| format!("line {line}"),
+                ),
+                Err(_) => format!("row {}", r + 1),
+            },
+        }
+    }
+}
+
+/// The data lines of a CSV text after its header: (1-based line, text).
+fn data_lines(bytes: &[u8]) -> impl Iterator<Item = (usize, &[u8])> {
+    bytes
+        .split(|b| *b == b'\n')
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.strip_suffix(b"\r").unwrap_or(l)))
+        .filter(|(_, l)| !l.is_empty() && !l.starts_with(b"#"))
+        .skip(1)
 }
 
 const ROLES: [(&str, &[&str]); 3] = [
@@ -97,8 +135,9 @@ pub fn read_survey(path: &Path) -> Result<SurveyColumns> {
         )
     })? {
         Format::Csv => {
-            let bytes = std::fs::read(path).map_err(|e| anyhow!("{}: {e}", path.display()))?;
-            if bytes.contains(&b'"') {
+            let file = std::fs::File::open(path).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+            let bytes = map_file(&file).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+            if memchr::memchr(b'"', &bytes).is_some() {
                 read_via_table(path)
             } else {
                 parse_csv(path, &bytes)
@@ -128,85 +167,202 @@ fn read_via_table(path: &Path) -> Result<SurveyColumns> {
         }
         Ok(v)
     };
-    let md = column(0)?;
     Ok(SurveyColumns {
-        lines: (1..=md.len()).collect(),
+        md: column(0)?,
         inc: column(1)?,
         azi: column(2)?,
-        md,
+        rows: RowSource::Records,
     })
 }
 
-/// The fast CSV path: `#` comment lines, a header, then one row per line.
-fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
-    let text = std::str::from_utf8(bytes).map_err(|e| {
-        let line = bytes[..e.valid_up_to()]
-            .iter()
-            .filter(|b| **b == b'\n')
-            .count()
-            + 1;
-        anyhow!("{}: line {line}: not valid UTF-8", path.display())
-    })?;
-    let mut lines = text.split('\n').enumerate();
-    let header = loop {
-        match lines.next() {
-            Some((_, l)) if l.trim().is_empty() || l.starts_with('#') => continue,
-            Some((_, l)) => break l,
-            None => bail!("{}: empty file (no header)", path.display()),
-        }
+/// The file's bytes, memory-mapped: a large survey is parsed in place, without a copy
+/// and without the page faults of a fresh buffer.
+pub fn map_file(file: &std::fs::File) -> std::io::Result<memmap2::Mmap> {
+    // SAFETY: the map is read-only and lives only while the survey is parsed; a file
+    // changed underneath by another process could give wrong numbers (never undefined
+    // behaviour in this code, which only reads bytes), as any reader would.
+    #[allow(unsafe_code)]
+    unsafe {
+        memmap2::Mmap::map(file)
+    }
+}
+
+/// The next line of `bytes` from `pos`: (line without `\r\n`, position after it).
+#[inline]
+fn next_line(bytes: &[u8], pos: usize) -> (&[u8], usize) {
+    let rest = &bytes[pos..];
+    let (line, next) = match memchr::memchr(b'\n', rest) {
+        Some(i) => (&rest[..i], pos + i + 1),
+        None => (rest, bytes.len()),
     };
-    let names: Vec<String> = header
-        .trim_end_matches('\r')
-        .split(',')
-        .map(|s| s.trim().to_string())
-        .collect();
-    let idx = find_columns(path, &names)?;
+    (line.strip_suffix(b"\r").unwrap_or(line), next)
+}
+
+/// A cell that did not parse: the byte offset of its line and what went wrong.
+struct CellError {
+    offset: usize,
+    message: String,
+}
+
+/// Parses the data lines of `body` into the three output slices (each at least as long
+/// as `body` has lines); returns how many rows it wrote.
+fn parse_chunk(
+    body: &[u8],
+    base: usize,
+    idx: [usize; 3],
+    names: &[String],
+    out: [&mut [f64]; 3],
+) -> Result<usize, CellError> {
     let need = idx.iter().copied().max().unwrap_or(0) + 1;
-    let estimate = bytes.len() / 24;
-    let mut out = SurveyColumns {
-        md: Vec::with_capacity(estimate),
-        inc: Vec::with_capacity(estimate),
-        azi: Vec::with_capacity(estimate),
-        lines: Vec::with_capacity(estimate),
-    };
-    let mut fields: Vec<&str> = Vec::with_capacity(names.len());
-    for (i, line) in lines {
-        let line = line.strip_suffix('\r').unwrap_or(line);
-        if line.is_empty() || line.starts_with('#') {
+    let [md, inc, azi] = out;
+    let mut fields: [&[u8]; 64] = [&[]; 64];
+    let mut rows = 0;
+    let mut pos = 0;
+    while pos < body.len() {
+        let start = pos;
+        let (line, next) = next_line(body, pos);
+        pos = next;
+        if line.is_empty() || line[0] == b'#' {
             continue;
         }
-        fields.clear();
-        fields.extend(line.splitn(need + 1, ',').take(need));
-        if fields.len() < need {
-            bail!(
-                "{}: line {}: {} fields, but column '{}' is field {}",
-                path.display(),
-                i + 1,
-                fields.len(),
-                names[need - 1],
-                need
-            );
-        }
-        let value = |k: usize| -> Result<f64> {
-            let cell = fields[idx[k]].trim();
-            match fast_float2::parse::<f64, _>(cell) {
-                Ok(v) if v.is_finite() => Ok(v),
-                _ => Err(anyhow!(
-                    "{}: line {}, column '{}': '{}' is not a finite number",
-                    path.display(),
-                    i + 1,
-                    names[idx[k]],
-                    cell
-                )),
+        let mut count = 0;
+        let mut rest = line;
+        while count < need {
+            match memchr::memchr(b',', rest) {
+                Some(i) => {
+                    fields[count] = &rest[..i];
+                    rest = &rest[i + 1..];
+                    count += 1;
+                }
+                None => {
+                    fields[count] = rest;
+                    count += 1;
+                    break;
+                }
             }
-        };
-        let (md, inc, azi) = (value(0)?, value(1)?, value(2)?);
-        out.md.push(md);
-        out.inc.push(inc);
-        out.azi.push(azi);
-        out.lines.push(i + 1);
+        }
+        if count < need {
+            return Err(CellError {
+                offset: base + start,
+                message: format!(
+                    "{count} fields, but column '{}' is field {need}",
+                    names[need - 1]
+                ),
+            });
+        }
+        let mut values = [0.0; 3];
+        for (k, v) in values.iter_mut().enumerate() {
+            let cell = fields[idx[k]].trim_ascii();
+            *v = match fast_float2::parse::<f64, _>(cell) {
+                Ok(x) if x.is_finite() => x,
+                _ => {
+                    return Err(CellError {
+                        offset: base + start,
+                        message: format!(
+                            "column '{}': '{}' is not a finite number",
+                            names[idx[k]],
+                            String::from_utf8_lossy(cell)
+                        ),
+                    });
+                }
+            };
+        }
+        md[rows] = values[0];
+        inc[rows] = values[1];
+        azi[rows] = values[2];
+        rows += 1;
     }
-    Ok(out)
+    Ok(rows)
+}
+
+/// The fast CSV path: `#` comment lines, a header, then one row per line, parsed in
+/// parallel in pieces of about a megabyte cut at line ends.
+fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
+    let mut pos = 0;
+    let mut header_line = 0;
+    let header = loop {
+        if pos >= bytes.len() {
+            bail!("{}: empty file (no header)", path.display());
+        }
+        let (line, next) = next_line(bytes, pos);
+        header_line += 1;
+        pos = next;
+        if !line.trim_ascii().is_empty() && line[0] != b'#' {
+            break line;
+        }
+    };
+    let header = std::str::from_utf8(header).map_err(|_| {
+        anyhow!(
+            "{}: line {header_line}: the header is not UTF-8",
+            path.display()
+        )
+    })?;
+    let names: Vec<String> = header.split(',').map(|s| s.trim().to_string()).collect();
+    let idx = find_columns(path, &names)?;
+    if idx.iter().any(|i| *i >= 64) {
+        bail!(
+            "{}: md, inc and azi must be among the first 64 columns",
+            path.display()
+        );
+    }
+    let body = &bytes[pos..];
+    // Pieces cut after a newline; each holds at most (its newlines + 1) rows.
+    let pieces = (body.len() >> 20).clamp(1, 256);
+    let mut cuts = vec![0];
+    for k in 1..pieces {
+        let target = (k * body.len() / pieces).max(cuts[cuts.len() - 1]);
+        if let Some(i) = memchr::memchr(b'\n', &body[target..]) {
+            cuts.push(target + i + 1);
+        }
+    }
+    cuts.push(body.len());
+    cuts.dedup();
+    let capacity: Vec<usize> = cuts
+        .windows(2)
+        .map(|w| memchr::memchr_iter(b'\n', &body[w[0]..w[1]]).count() + 1)
+        .collect();
+    let total: usize = capacity.iter().sum();
+    let (mut md, mut inc, mut azi) = (vec![0.0; total], vec![0.0; total], vec![0.0; total]);
+    let mut jobs = Vec::with_capacity(capacity.len());
+    {
+        let (mut m, mut i, mut a) = (&mut md[..], &mut inc[..], &mut azi[..]);
+        for (w, cap) in cuts.windows(2).zip(&capacity) {
+            let (m0, m1) = std::mem::take(&mut m).split_at_mut(*cap);
+            let (i0, i1) = std::mem::take(&mut i).split_at_mut(*cap);
+            let (a0, a1) = std::mem::take(&mut a).split_at_mut(*cap);
+            jobs.push((w[0], w[1], [m0, i0, a0]));
+            (m, i, a) = (m1, i1, a1);
+        }
+    }
+    let written: Vec<Result<usize, CellError>> = jobs
+        .into_par_iter()
+        .map(|(from, to, out)| parse_chunk(&body[from..to], from, idx, &names, out))
+        .collect();
+    // Close the gaps that comment or blank lines left in the pieces.
+    let mut filled = 0;
+    let mut start = 0;
+    for (result, cap) in written.into_iter().zip(&capacity) {
+        let n = result.map_err(|e| {
+            let line = header_line + 1 + memchr::memchr_iter(b'\n', &body[..e.offset]).count();
+            anyhow!("{}: line {line}: {}", path.display(), e.message)
+        })?;
+        if start != filled {
+            for v in [&mut md, &mut inc, &mut azi] {
+                v.copy_within(start..start + n, filled);
+            }
+        }
+        filled += n;
+        start += cap;
+    }
+    for v in [&mut md, &mut inc, &mut azi] {
+        v.truncate(filled);
+    }
+    Ok(SurveyColumns {
+        md,
+        inc,
+        azi,
+        rows: RowSource::Csv(path.to_path_buf()),
+    })
 }
 
 #[cfg(test)]
@@ -225,19 +381,36 @@ mod tests {
 
     #[test]
     fn csv_fast_path_reads_and_names_bad_cells() {
+        // Many pieces: a long file with a comment line inside and a bad cell near the end.
+        let mut long = String::from("md,inc,azi\n");
+        for i in 0..200_000 {
+            long.push_str(&format!("{i},1.0,2.0\n"));
+            if i == 123_456 {
+                long.push_str("# a comment in the middle\n");
+            }
+        }
+        let ok = parse_csv(Path::new("long.csv"), long.as_bytes()).expect("ok");
+        assert_eq!(ok.md.len(), 200_000);
+        assert!(ok.md.iter().enumerate().all(|(i, m)| *m == i as f64));
+        long.push_str("200000,x,2\n");
+        let e = parse_csv(Path::new("long.csv"), long.as_bytes()).expect_err("bad");
+        assert!(
+            e.to_string()
+                .starts_with("long.csv: line 200003: column 'inc'"),
+            "{e}"
+        );
         let p = Path::new("s.csv");
         let ok = parse_csv(
             p,
-            b"# comment\nMD,Incl,Az,other\n0,0,0,x\n100,1.5,359.5,y\r\n",
+            b"# comment\nMD,Incl,Az,other\n0,0,0,x\n# note\n\n100,1.5,359.5,y\r\n",
         )
         .expect("ok");
         assert_eq!(ok.md, vec![0.0, 100.0]);
         assert_eq!(ok.azi, vec![0.0, 359.5]);
-        assert_eq!(ok.lines, vec![3, 4]);
         let e = parse_csv(p, b"md,inc,azi\n0,0,0\n10,abc,0\n").expect_err("bad cell");
         assert_eq!(
             e.to_string(),
-            "s.csv: line 3, column 'inc': 'abc' is not a finite number"
+            "s.csv: line 3: column 'inc': 'abc' is not a finite number"
         );
         let e = parse_csv(p, b"md,inc,azi\n0,0\n").expect_err("short row");
         assert!(e.to_string().starts_with("s.csv: line 2: 2 fields"), "{e}");

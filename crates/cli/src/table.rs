@@ -7,8 +7,8 @@ use std::path::Path;
 
 use anyhow::{Context, Result, bail};
 use polars::prelude::{
-    Column, DataFrame, DataType, KeyValueMetadata, ParquetCompression, ParquetReader,
-    ParquetWriter, PlSmallStr, SerReader,
+    Column, DataFrame, DataType, Float64Chunked, IntoColumn, KeyValueMetadata, ParquetCompression,
+    ParquetReader, ParquetWriter, PlSmallStr, SerReader,
 };
 
 /// One column's values.
@@ -170,22 +170,24 @@ impl Table {
         Ok(())
     }
 
-    /// Parquet: f64 and utf8 columns, the metadata as file key-value metadata.
-    pub fn write_parquet(&self, out: &mut std::fs::File) -> Result<()> {
+    /// Parquet: f64 and utf8 columns, the metadata as file key-value metadata. The f64
+    /// vectors become polars' buffers as they are (no copy).
+    pub fn into_parquet(self, out: &mut std::fs::File) -> Result<()> {
+        let rows = self.rows();
         let columns: Vec<Column> = self
             .columns
-            .iter()
+            .into_iter()
             .map(|(name, values)| {
                 let name = PlSmallStr::from(name.as_str());
                 match values {
-                    Values::F64(v) => Column::new(name, v),
+                    Values::F64(v) => Float64Chunked::from_vec(name, v).into_column(),
                     Values::OptF64(v) => Column::new(name, v),
                     Values::Str(v) => Column::new(name, v),
                 }
             })
             .collect();
-        let mut df = DataFrame::new(self.rows(), columns).context("building the table")?;
-        let metadata = KeyValueMetadata::from_static(self.metadata.clone());
+        let mut df = DataFrame::new(rows, columns).context("building the table")?;
+        let metadata = KeyValueMetadata::from_static(self.metadata);
         ParquetWriter::new(out)
             .with_compression(ParquetCompression::Snappy)
             .with_key_value_metadata(Some(metadata))

@@ -2,7 +2,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::angle::{wrap_pi, wrap_tau};
+use crate::angle::{atan2, wrap_pi, wrap_tau};
 use crate::{ModelError, NorthReference, ProbeModel, TriadModel};
 
 /// How the fluxgate readings are turned into orthogonal body components (domain.md §3).
@@ -47,21 +47,24 @@ pub struct BodyAngles {
 /// The inverse of domain.md §2 for orthogonal body vectors `g` (any unit) and `m`.
 ///
 /// Trig-free where it can be: cos φ, sin φ, cos θ, sin θ come from ratios of the gravity
-/// components, so one solve costs four `atan2` and three square roots.
+/// components, so one solve costs four `atan2` ([`crate::angle::atan2`]) and three square
+/// roots.
 pub fn angles_from_body(g: &Vector3<f64>, m: &Vector3<f64>) -> BodyAngles {
     let (gx, gy, gz) = (g.x, g.y, g.z);
     let rho = (gx * gx + gy * gy).sqrt();
     let g_total = (rho * rho + gz * gz).sqrt();
-    let inclination = rho.atan2(gz);
+    let inclination = atan2(rho, gz);
     // At θ = 0 the toolface is undefined: take φ = 0, so that the azimuth becomes the
     // magnetic toolface of the vertical tool (and stays continuous with the vectors).
     let (sin_tf, cos_tf, toolface) = if rho > 0.0 {
-        (gy / rho, -gx / rho, wrap_tau(gy.atan2(-gx)))
+        let k = rho.recip();
+        (gy * k, -gx * k, wrap_tau(atan2(gy, -gx)))
     } else {
         (0.0, 1.0, 0.0)
     };
     let (sin_inc, cos_inc) = if g_total > 0.0 {
-        (rho / g_total, gz / g_total)
+        let k = g_total.recip();
+        (rho * k, gz * k)
     } else {
         (0.0, 1.0)
     };
@@ -74,8 +77,8 @@ pub fn angles_from_body(g: &Vector3<f64>, m: &Vector3<f64>) -> BodyAngles {
     BodyAngles {
         inclination,
         toolface,
-        azimuth_mag: wrap_tau(east.atan2(north)),
-        dip: down.atan2(horizontal),
+        azimuth_mag: wrap_tau(atan2(east, north)),
+        dip: atan2(down, horizontal),
         g_total,
         b_total: (mx * mx + my * my + mz * mz).sqrt(),
     }

@@ -57,7 +57,7 @@ pub(crate) struct Direction {
 }
 
 impl Direction {
-    #[inline]
+    #[inline(always)]
     pub fn new(inc: f64, azi: f64) -> Self {
         let (sin_inc, cos_inc) = inc.sin_cos();
         let (sin_azi, cos_azi) = azi.sin_cos();
@@ -85,7 +85,7 @@ impl Direction {
 /// The dogleg β between two directions, from the half-angle form of domain.md §8:
 /// `sin(β/2) = sqrt(sin²(ΔI/2) + sin I1 sin I2 sin²(ΔA/2))`, which keeps every digit of a
 /// small dogleg where the acos form loses half of them. Returns sin(β/2) and β.
-#[inline]
+#[inline(always)]
 pub(crate) fn dogleg(d1: &Direction, d2: &Direction) -> (f64, f64) {
     let s_di = (0.5 * (d2.inc - d1.inc)).sin();
     let s_da = (0.5 * (d2.azi - d1.azi)).sin();
@@ -96,7 +96,7 @@ pub(crate) fn dogleg(d1: &Direction, d2: &Direction) -> (f64, f64) {
 
 /// The ratio factor `RF = (2/β) tan(β/2)`, written with s = sin(β/2) as
 /// `s / (cos(β/2) · β/2)`, and its series `1 + β²/12 + β⁴/120` for small β.
-#[inline]
+#[inline(always)]
 pub(crate) fn ratio_factor(s: f64, beta: f64) -> f64 {
     if beta < 1e-4 {
         let b2 = beta * beta;
@@ -129,7 +129,7 @@ pub(crate) fn angle_step(a: f64, b: f64) -> f64 {
 }
 
 /// (ΔN, ΔE, ΔTVD) over a course length `dmd` from d1 to d2, and the dogleg β.
-#[inline]
+#[inline(always)]
 pub(crate) fn increment(
     method: Method,
     dmd: f64,

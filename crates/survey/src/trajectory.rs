@@ -2,8 +2,57 @@
 
 use std::f64::consts::TAU;
 
+use rayon::prelude::*;
+
 use crate::SurveyError;
 use crate::method::{Direction, Method, increment, is_reversal};
+
+/// Stations per unit of parallel work. Fixed, so results are the same on any machine.
+const CHUNK: usize = 1 << 16;
+
+/// Fills `out` with the stations of `slice` (rows from `first_row`), their DLS and their
+/// positions relative to the station before the slice (`prev_md`, `prev_dir`); returns the
+/// slice's total displacement (north, east, TVD).
+fn chunk_increments(
+    method: Method,
+    mut prev_md: f64,
+    mut prev_dir: Direction,
+    slice: &[Station],
+    first_row: usize,
+    out: &mut [Point],
+) -> Result<[f64; 3], SurveyError> {
+    let (mut north, mut east, mut tvd) = (0.0, 0.0, 0.0);
+    for (k, (station, p)) in slice.iter().zip(out.iter_mut()).enumerate() {
+        let row = first_row + k;
+        let s = checked(row, station, Some(prev_md))?;
+        let next = Direction::new(s.inc, s.azi);
+        let dmd = s.md - prev_md;
+        let (d, beta) = increment(method, dmd, &prev_dir, &next);
+        if is_reversal(beta) {
+            return Err(SurveyError::Reversal {
+                row,
+                md_from: prev_md,
+                md_to: s.md,
+            });
+        }
+        north += d[0];
+        east += d[1];
+        tvd += d[2];
+        *p = Point {
+            md: s.md,
+            inc: s.inc,
+            azi: s.azi,
+            tvd,
+            north,
+            east,
+            dls: beta / dmd,
+            vsec: 0.0,
+        };
+        prev_md = s.md;
+        prev_dir = next;
+    }
+    Ok([north, east, tvd])
+}
 
 /// One survey station: measured depth and direction (radians).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -77,7 +126,6 @@ impl Trajectory {
                 first: first.md,
             });
         }
-        let mut points = Vec::with_capacity(stations.len() + 1);
         let tie_point = Point {
             md: tie_in.md,
             inc: tie_in.inc,
@@ -88,47 +136,53 @@ impl Trajectory {
             dls: 0.0,
             vsec: 0.0,
         };
-        let (mut previous, mut dir) = if tie_in.md < first.md {
-            points.push(tie_point);
-            (tie_point, Direction::new(tie_in.inc, tie_in.azi))
+        let head = if tie_in.md < first.md {
+            tie_point
         } else {
             // The tie-in is the first station: its position, the station's direction.
             let s = checked(0, first, None)?;
-            let p = Point {
+            Point {
                 inc: s.inc,
                 azi: s.azi,
                 ..tie_point
-            };
-            points.push(p);
-            (p, Direction::new(s.inc, s.azi))
+            }
         };
         let skip = usize::from(tie_in.md == first.md);
-        for (row, station) in stations.iter().enumerate().skip(skip) {
-            let s = checked(row, station, Some(previous.md))?;
-            let next = Direction::new(s.inc, s.azi);
-            let dmd = s.md - previous.md;
-            let (d, beta) = increment(method, dmd, &dir, &next);
-            if is_reversal(beta) {
-                return Err(SurveyError::Reversal {
-                    row,
-                    md_from: previous.md,
-                    md_to: s.md,
-                });
-            }
-            let point = Point {
-                md: s.md,
-                inc: s.inc,
-                azi: s.azi,
-                north: previous.north + d[0],
-                east: previous.east + d[1],
-                tvd: previous.tvd + d[2],
-                dls: beta / dmd,
-                vsec: 0.0,
-            };
-            points.push(point);
-            previous = point;
-            dir = next;
+        let rest = &stations[skip..];
+        let mut points = vec![head; rest.len() + 1];
+        // Chunks of a fixed size, so that the result does not depend on the thread count:
+        // each chunk sums its own increments from zero, then the chunks are shifted by
+        // the running total of those before them.
+        let outcome: Vec<Result<[f64; 3], SurveyError>> = points[1..]
+            .par_chunks_mut(CHUNK)
+            .enumerate()
+            .map(|(k, out)| {
+                let start = k * CHUNK;
+                let (prev_md, prev_dir) = match start.checked_sub(1).map(|i| &rest[i]) {
+                    Some(p) => (p.md, Direction::new(p.inc, p.azi)),
+                    None => (head.md, Direction::new(head.inc, head.azi)),
+                };
+                let slice = &rest[start..start + out.len()];
+                chunk_increments(method, prev_md, prev_dir, slice, skip + start, out)
+            })
+            .collect();
+        let mut offset = [head.north, head.east, head.tvd];
+        let mut offsets = Vec::with_capacity(outcome.len());
+        for total in outcome {
+            let total = total?;
+            offsets.push(offset);
+            offset = std::array::from_fn(|k| offset[k] + total[k]);
         }
+        points[1..]
+            .par_chunks_mut(CHUNK)
+            .zip(offsets)
+            .for_each(|(out, o)| {
+                for p in out {
+                    p.north += o[0];
+                    p.east += o[1];
+                    p.tvd += o[2];
+                }
+            });
         let mut trajectory = Self {
             points,
             method,

@@ -250,7 +250,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
                 .unwrap_or_else(|| "ideal".into()),
         ),
     ];
-    write_table(&table, &args.output, args.precision)?;
+    write_table(table, &args.output, args.precision)?;
     eprintln!("solve: {}", summary.line());
     Ok(if args.qc.strict && summary.flagged > 0 {
         Outcome::Flagged

@@ -145,8 +145,8 @@ pub fn compute(
 }
 
 fn survey_error(e: SurveyError, survey: &SurveyColumns, source: &str) -> anyhow::Error {
-    match e.row().and_then(|r| survey.lines.get(r)) {
-        Some(line) => anyhow!("{source}: line {line}: {e}"),
+    match e.row() {
+        Some(r) => anyhow!("{source}: {}: {e}", survey.place_of_row(r)),
         None => anyhow!("{source}: {e}"),
     }
 }
@@ -237,7 +237,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     };
     let mut table = render(&select(&t, &rows)?, args.units);
     table.metadata = metadata(&t, args.units, &tie_in, &source);
-    write_table(&table, &args.output, args.precision)?;
+    write_table(table, &args.output, args.precision)?;
     eprintln!("trajectory: {}", summary(&t, args.units));
     Ok(Outcome::Success)
 }
