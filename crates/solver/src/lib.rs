@@ -20,6 +20,7 @@ pub mod forward;
 mod north;
 mod qc;
 pub mod rotation;
+pub mod sample;
 mod sensor;
 mod solve;
 
@@ -29,5 +30,6 @@ pub use forward::{Attitude, EarthField};
 pub use nalgebra::{Matrix3, Vector3};
 pub use north::{NorthReference, SiteField, WmmError, wmm_field};
 pub use qc::{QcFlag, QcFlags, QcLimits};
+pub use sample::Sample;
 pub use sensor::{MountingAngles, ProbeModel, TriadModel};
 pub use solve::{BodyAngles, SolveModel, Solver, StationSolution, angles_from_body, paper_eq10};

@@ -1,0 +1,206 @@
+//! Readings of separate channels (accelerometer, fluxgates, depth, temperature), each at
+//! its own rate, to samples at the accelerometer's timestamps: the other channels are
+//! interpolated linearly between their readings around each sample (interface.md: "depth is
+//! interpolated to the sensor timestamps"). Memory holds only the accelerometer readings
+//! that wait for the slower channels to pass them.
+
+use std::collections::VecDeque;
+
+use boresight_solver::{Sample, Vector3};
+
+/// One reading of one channel, in the tool's units (g, nT, m, °C).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Reading {
+    Accel { t_ns: i64, g: Vector3<f64> },
+    Mag { t_ns: i64, nt: Vector3<f64> },
+    Depth { t_ns: i64, md: f64 },
+    Temp { t_ns: i64, celsius: f64 },
+}
+
+impl Reading {
+    pub fn t_ns(&self) -> i64 {
+        match *self {
+            Reading::Accel { t_ns, .. }
+            | Reading::Mag { t_ns, .. }
+            | Reading::Depth { t_ns, .. }
+            | Reading::Temp { t_ns, .. } => t_ns,
+        }
+    }
+}
+
+/// A channel's last two readings: enough to interpolate at any time between them.
+#[derive(Debug, Clone, Copy, Default)]
+struct Track<T: Copy> {
+    previous: Option<(i64, T)>,
+    latest: Option<(i64, T)>,
+}
+
+trait Lerp: Copy {
+    fn lerp(a: Self, b: Self, w: f64) -> Self;
+}
+
+impl Lerp for f64 {
+    fn lerp(a: f64, b: f64, w: f64) -> f64 {
+        a + (b - a) * w
+    }
+}
+
+impl Lerp for Vector3<f64> {
+    fn lerp(a: Self, b: Self, w: f64) -> Self {
+        a + (b - a) * w
+    }
+}
+
+impl<T: Lerp> Track<T> {
+    fn push(&mut self, t: i64, v: T) {
+        self.previous = self.latest;
+        self.latest = Some((t, v));
+    }
+
+    /// Whether a value at `t` is known without waiting: the channel has passed `t`.
+    fn covers(&self, t: i64) -> bool {
+        matches!(self.latest, Some((lt, _)) if lt >= t)
+    }
+
+    /// The value at `t`: interpolated between the two readings around it, else the
+    /// nearest reading held.
+    fn at(&self, t: i64) -> Option<T> {
+        match (self.previous, self.latest) {
+            (Some((t0, v0)), Some((t1, v1))) if t0 <= t && t <= t1 && t1 > t0 => {
+                Some(T::lerp(v0, v1, (t - t0) as f64 / (t1 - t0) as f64))
+            }
+            (Some((t0, v0)), Some(_)) if t < t0 => Some(v0),
+            (_, Some((_, v))) => Some(v),
+            _ => None,
+        }
+    }
+}
+
+/// Turns time-ordered readings into samples.
+#[derive(Debug)]
+pub struct Assembler {
+    pending: VecDeque<(i64, Vector3<f64>)>,
+    mag: Track<Vector3<f64>>,
+    depth: Track<f64>,
+    temp: Track<f64>,
+    /// How long an accelerometer reading waits for the other channels to pass its time
+    /// before the last values are held (a log whose depth stops, or a stand run).
+    max_wait_ns: i64,
+    /// Accelerometer readings before the first fluxgate reading have no field: dropped.
+    pub dropped_without_mag: u64,
+}
+
+impl Assembler {
+    pub fn new(max_wait_ns: i64) -> Self {
+        Self {
+            pending: VecDeque::new(),
+            mag: Track::default(),
+            depth: Track::default(),
+            temp: Track::default(),
+            max_wait_ns,
+            dropped_without_mag: 0,
+        }
+    }
+
+    /// Feeds one reading; emits every sample that is now complete.
+    pub fn push(&mut self, r: Reading, emit: &mut dyn FnMut(Sample)) {
+        match r {
+            Reading::Accel { t_ns, g } => self.pending.push_back((t_ns, g)),
+            Reading::Mag { t_ns, nt } => self.mag.push(t_ns, nt),
+            Reading::Depth { t_ns, md } => self.depth.push(t_ns, md),
+            Reading::Temp { t_ns, celsius } => self.temp.push(t_ns, celsius),
+        }
+        self.drain(r.t_ns(), false, emit);
+    }
+
+    /// Emits what is left at the end of the log, holding the last values.
+    pub fn finish(&mut self, emit: &mut dyn FnMut(Sample)) {
+        self.drain(i64::MAX, true, emit);
+    }
+
+    fn drain(&mut self, now: i64, end: bool, emit: &mut dyn FnMut(Sample)) {
+        while let Some(&(t, g)) = self.pending.front() {
+            // A channel that has not passed t yet may still be coming: wait for it, but
+            // not longer than max_wait (a log without depth, or whose depth stopped).
+            let waited_enough = end || now.saturating_sub(t) > self.max_wait_ns;
+            let ready = self.mag.covers(t) && self.depth.covers(t) && self.temp.covers(t);
+            if !(ready || waited_enough) {
+                break;
+            }
+            self.pending.pop_front();
+            match self.mag.at(t) {
+                Some(mag) => emit(Sample {
+                    t_ns: t,
+                    accel: g,
+                    mag,
+                    md: self.depth.at(t),
+                    temp: self.temp.at(t),
+                }),
+                None => self.dropped_without_mag += 1,
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f64) -> Vector3<f64> {
+        Vector3::new(x, 0.0, 0.0)
+    }
+
+    #[test]
+    fn interpolates_slow_channels_at_accelerometer_times() {
+        let mut a = Assembler::new(1_000);
+        let mut out = Vec::new();
+        let mut emit = |s: Sample| out.push(s);
+        a.push(Reading::Depth { t_ns: 0, md: 100.0 }, &mut emit);
+        a.push(
+            Reading::Mag {
+                t_ns: 0,
+                nt: v(10.0),
+            },
+            &mut emit,
+        );
+        a.push(Reading::Accel { t_ns: 0, g: v(1.0) }, &mut emit);
+        a.push(Reading::Accel { t_ns: 5, g: v(1.0) }, &mut emit);
+        a.push(
+            Reading::Mag {
+                t_ns: 10,
+                nt: v(20.0),
+            },
+            &mut emit,
+        );
+        a.push(
+            Reading::Depth {
+                t_ns: 10,
+                md: 101.0,
+            },
+            &mut emit,
+        );
+        a.push(
+            Reading::Accel {
+                t_ns: 12,
+                g: v(1.0),
+            },
+            &mut emit,
+        );
+        a.finish(&mut emit);
+        assert_eq!(out.len(), 3);
+        assert_eq!(out[1].mag, v(15.0));
+        assert_eq!(out[1].md, Some(100.5));
+        assert_eq!(out[2].md, Some(101.0)); // held after the last reading
+        assert_eq!(out[0].temp, None);
+    }
+
+    #[test]
+    fn accelerometer_before_any_field_is_dropped() {
+        let mut a = Assembler::new(10);
+        let mut n = 0;
+        a.push(Reading::Accel { t_ns: 0, g: v(1.0) }, &mut |_| n += 1);
+        a.finish(&mut |_| n += 1);
+        assert_eq!(n, 0);
+        assert_eq!(a.dropped_without_mag, 1);
+    }
+}

@@ -1,0 +1,409 @@
+//! Probe logs to time-ordered samples (interface.md, "Raw probe logs").
+//!
+//! One streaming API whatever the format: [`Log::open`] maps the file, [`Log::read`] hands
+//! every sample to a callback in time order and returns a [`ReadReport`] (channels, counts,
+//! spans, warnings). Units are converted here, at the edge: ROS specific force to gravity
+//! (g = −f / 9.80665), tesla to nT, m/s² to g where asked. The slower channels (depth,
+//! temperature, and fluxgates at their own rate) are interpolated to the accelerometer's
+//! timestamps. Memory stays flat: samples are not collected.
+
+mod assemble;
+pub mod cdr;
+mod csv_log;
+mod error;
+mod json;
+mod mcap_log;
+pub mod write;
+
+use std::collections::VecDeque;
+use std::path::{Path, PathBuf};
+
+use boresight_solver::Sample;
+
+pub use assemble::{Assembler, Reading};
+pub use error::ReadError;
+pub use mcap_log::{ChannelInfo, Role, STANDARD_GRAVITY};
+
+/// Choices that change how a log is read.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReadOptions {
+    pub accel_topic: Option<String>,
+    pub mag_topic: Option<String>,
+    pub depth_topic: Option<String>,
+    pub temp_topic: Option<String>,
+    /// Factor from the log's accelerometer unit to g for JSON and CSV logs (1, or
+    /// 1/9.80665 for m/s²). ROS 2 logs are always m/s² of specific force.
+    pub accel_to_g: f64,
+    /// Go on past a chunk whose CRC or compression is bad, with a warning.
+    pub skip_corrupt: bool,
+    /// How far readings may arrive out of time order and still be put back in order.
+    pub reorder_window_ns: i64,
+}
+
+impl Default for ReadOptions {
+    fn default() -> Self {
+        Self {
+            accel_topic: None,
+            mag_topic: None,
+            depth_topic: None,
+            temp_topic: None,
+            accel_to_g: 1.0,
+            skip_corrupt: false,
+            reorder_window_ns: 1_000_000_000,
+        }
+    }
+}
+
+/// Counts and times of one channel.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ChannelStats {
+    pub count: u64,
+    pub first_ns: Option<i64>,
+    pub last_ns: Option<i64>,
+}
+
+impl ChannelStats {
+    pub fn add(&mut self, t: i64) {
+        self.count += 1;
+        self.first_ns = Some(self.first_ns.map_or(t, |f| f.min(t)));
+        self.last_ns = Some(self.last_ns.map_or(t, |l| l.max(t)));
+    }
+
+    pub fn merge(&mut self, o: &ChannelStats) {
+        self.count += o.count;
+        for t in [o.first_ns, o.last_ns].into_iter().flatten() {
+            self.first_ns = Some(self.first_ns.map_or(t, |f| f.min(t)));
+            self.last_ns = Some(self.last_ns.map_or(t, |l| l.max(t)));
+        }
+    }
+
+    /// Messages per second over the channel's span.
+    pub fn rate_hz(&self) -> Option<f64> {
+        match (self.first_ns, self.last_ns) {
+            (Some(a), Some(b)) if b > a && self.count > 1 => {
+                Some((self.count - 1) as f64 / ((b - a) as f64 * 1e-9))
+            }
+            _ => None,
+        }
+    }
+}
+
+/// The two kinds of log.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    Mcap,
+    Csv,
+}
+
+/// A channel of an MCAP log and what was read from it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChannelSummary {
+    pub info: ChannelInfo,
+    pub stats: ChannelStats,
+}
+
+/// Where a log was cut short.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Truncation {
+    /// Byte offset of the record the file ends inside (or the file length).
+    pub record_offset: u64,
+    pub file_len: u64,
+    /// Whether the file ends exactly at a record boundary (nothing lost but the summary).
+    pub clean: bool,
+}
+
+/// What a read found besides the samples.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ReadReport {
+    pub format: Option<Format>,
+    pub channels: Vec<ChannelSummary>,
+    /// CSV column names.
+    pub columns: Vec<String>,
+    /// Samples handed on.
+    pub samples: u64,
+    pub first_ns: Option<i64>,
+    pub last_ns: Option<i64>,
+    /// Readings older than ones already handed on (time going backward), dropped.
+    pub out_of_order: u64,
+    pub truncation: Option<Truncation>,
+    pub warnings: Vec<String>,
+    pub has_depth: bool,
+    pub has_temperature: bool,
+}
+
+impl ReadReport {
+    /// One line for a log cut short: what was recovered and where the cut is.
+    pub fn truncation_warning(&self) -> Option<String> {
+        let t = self.truncation?;
+        let span = match (self.first_ns, self.last_ns) {
+            (Some(a), Some(b)) => format!(", {:.3} s of data", (b - a) as f64 * 1e-9),
+            _ => String::new(),
+        };
+        let messages: u64 = self.channels.iter().map(|c| c.stats.count).sum();
+        let place = if t.clean {
+            format!("at byte {} (no summary or footer)", t.file_len)
+        } else {
+            format!(
+                "at byte {} inside the record at byte {}",
+                t.file_len, t.record_offset
+            )
+        };
+        Some(format!(
+            "log cut short {place}: recovered {messages} complete messages, {} samples{span}",
+            self.samples
+        ))
+    }
+}
+
+/// A log file, memory-mapped.
+#[derive(Debug)]
+pub struct Log {
+    path: PathBuf,
+    map: Option<memmap2::Mmap>,
+    format: Format,
+}
+
+/// Maps a file read-only.
+pub fn map_file(path: &Path) -> Result<Option<memmap2::Mmap>, ReadError> {
+    let io = |source| ReadError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let len = file.metadata().map_err(io)?.len();
+    if len == 0 {
+        return Ok(None); // an empty file cannot be mapped
+    }
+    // SAFETY: read-only map of a file that the tool only reads. Another process changing
+    // it meanwhile can make the numbers wrong (as with any reader), never this code unsound:
+    // every access is bounds-checked on the slice.
+    #[allow(unsafe_code)]
+    let map = unsafe { memmap2::Mmap::map(&file) }.map_err(io)?;
+    Ok(Some(map))
+}
+
+impl Log {
+    /// Opens a log: MCAP by its magic (or a `.mcap` name), CSV otherwise.
+    pub fn open(path: &Path) -> Result<Log, ReadError> {
+        let map = map_file(path)?;
+        let bytes: &[u8] = map.as_deref().unwrap_or(&[]);
+        if bytes.is_empty() {
+            return Err(ReadError::Empty {
+                path: path.to_path_buf(),
+            });
+        }
+        let magic = mcap::MAGIC;
+        let n = bytes.len().min(magic.len());
+        let is_mcap_name = path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("mcap"));
+        let format = if bytes[..n] == magic[..n] {
+            Format::Mcap
+        } else if is_mcap_name || bytes.iter().take(4096).any(|b| *b == 0) {
+            // Named MCAP without its magic, or binary: not a log this tool reads.
+            return Err(ReadError::UnknownFormat {
+                path: path.to_path_buf(),
+            });
+        } else {
+            Format::Csv
+        };
+        Ok(Log {
+            path: path.to_path_buf(),
+            map,
+            format,
+        })
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    pub fn format(&self) -> Format {
+        self.format
+    }
+
+    pub fn len(&self) -> u64 {
+        self.bytes().len() as u64
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.bytes().is_empty()
+    }
+
+    fn bytes(&self) -> &[u8] {
+        self.map.as_deref().unwrap_or(&[])
+    }
+
+    /// Reads every sample in time order into `sink`.
+    pub fn read(
+        &self,
+        opts: &ReadOptions,
+        sink: &mut dyn FnMut(Sample),
+    ) -> Result<ReadReport, ReadError> {
+        let mut report = ReadReport {
+            format: Some(self.format),
+            ..ReadReport::default()
+        };
+        let mut guard = TimeGuard::default();
+        let mut emit = |s: Sample| {
+            if guard.admit(s.t_ns) {
+                sink(s);
+            }
+        };
+        match self.format {
+            Format::Csv => {
+                let layout = csv_log::layout(&self.path, self.bytes())?;
+                report.columns = layout.names.clone();
+                report.has_depth = layout.has_depth();
+                report.has_temperature = layout.has_temperature();
+                csv_log::read(
+                    &self.path,
+                    self.bytes(),
+                    &layout,
+                    opts.accel_to_g,
+                    &mut |s, _| emit(s),
+                )?;
+            }
+            Format::Mcap => self.read_mcap(opts, &mut emit, &mut report)?,
+        }
+        report.samples = guard.admitted;
+        report.first_ns = guard.first;
+        report.last_ns = guard.last;
+        report.out_of_order += guard.dropped;
+        if guard.dropped > 0 {
+            report.warnings.push(format!(
+                "{} samples whose time went backward were dropped",
+                guard.dropped
+            ));
+        }
+        Ok(report)
+    }
+
+    fn read_mcap(
+        &self,
+        opts: &ReadOptions,
+        emit: &mut dyn FnMut(Sample),
+        report: &mut ReadReport,
+    ) -> Result<(), ReadError> {
+        let log = mcap_log::McapLog {
+            path: &self.path,
+            bytes: self.bytes(),
+            opts,
+        };
+        let mut assembler = Assembler::new(2_000_000_000);
+        let mut reorder = Reorder::new(opts.reorder_window_ns);
+        let (infos, pass) = log.read(&mut |readings| {
+            for r in readings {
+                reorder.push(*r, &mut |r| assembler.push(r, emit));
+            }
+        })?;
+        reorder.finish(&mut |r| assembler.push(r, emit));
+        assembler.finish(emit);
+        let has = |role: Role| infos.iter().any(|c| c.role == Some(role));
+        let available: Vec<String> = infos.iter().map(|c| c.topic.clone()).collect();
+        for (role, what) in [(Role::Accel, "accelerometer"), (Role::Mag, "magnetometer")] {
+            if !has(role) && pass.cut.is_none_or(|(_, len)| len > 8) {
+                return Err(ReadError::MissingChannel {
+                    path: self.path.clone(),
+                    what,
+                    available: available.clone(),
+                });
+            }
+        }
+        report.has_depth = has(Role::Depth);
+        report.has_temperature = has(Role::Temp);
+        report.out_of_order += reorder.dropped;
+        report.channels = infos
+            .into_iter()
+            .map(|info| ChannelSummary {
+                stats: pass.stats.get(&info.id).copied().unwrap_or_default(),
+                info,
+            })
+            .collect();
+        report.truncation = pass.cut.map(|(offset, len)| Truncation {
+            record_offset: offset as u64,
+            file_len: len as u64,
+            clean: offset == len,
+        });
+        report.warnings.extend(pass.warnings);
+        if assembler.dropped_without_mag > 0 {
+            report.warnings.push(format!(
+                "{} accelerometer readings before the first fluxgate reading were dropped",
+                assembler.dropped_without_mag
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Puts readings back in time order within a window; a reading older than one already
+/// handed on is dropped and counted.
+#[derive(Debug)]
+struct Reorder {
+    buf: VecDeque<Reading>,
+    window: i64,
+    newest: i64,
+    last_out: i64,
+    dropped: u64,
+}
+
+impl Reorder {
+    fn new(window: i64) -> Self {
+        Self {
+            buf: VecDeque::new(),
+            window,
+            newest: i64::MIN,
+            last_out: i64::MIN,
+            dropped: 0,
+        }
+    }
+
+    fn push(&mut self, r: Reading, out: &mut dyn FnMut(Reading)) {
+        let t = r.t_ns();
+        if t < self.last_out {
+            self.dropped += 1;
+            return;
+        }
+        let mut i = self.buf.len();
+        while i > 0 && self.buf[i - 1].t_ns() > t {
+            i -= 1;
+        }
+        self.buf.insert(i, r);
+        self.newest = self.newest.max(t);
+        let horizon = self.newest.saturating_sub(self.window);
+        while self.buf.front().is_some_and(|f| f.t_ns() <= horizon) {
+            if let Some(r) = self.buf.pop_front() {
+                self.last_out = r.t_ns();
+                out(r);
+            }
+        }
+    }
+
+    fn finish(&mut self, out: &mut dyn FnMut(Reading)) {
+        while let Some(r) = self.buf.pop_front() {
+            out(r);
+        }
+    }
+}
+
+/// Drops samples whose time goes backward.
+#[derive(Debug, Default)]
+struct TimeGuard {
+    last: Option<i64>,
+    first: Option<i64>,
+    admitted: u64,
+    dropped: u64,
+}
+
+impl TimeGuard {
+    fn admit(&mut self, t: i64) -> bool {
+        if self.last.is_some_and(|l| t < l) {
+            self.dropped += 1;
+            return false;
+        }
+        self.first.get_or_insert(t);
+        self.last = Some(t);
+        self.admitted += 1;
+        true
+    }
+}

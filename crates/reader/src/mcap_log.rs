@@ -1,0 +1,743 @@
+//! MCAP logs (interface.md: "MCAP, JSON encoding" and "MCAP, ROS 2"), read in place from a
+//! memory map. With a summary and chunk index the chunks are decoded in parallel batches;
+//! without one (a recorder that lost power writes none) the records are walked in file
+//! order, and a file cut short gives back every complete message, from complete chunks
+//! and from the readable part of the last one.
+
+use std::collections::HashMap;
+use std::io::Read;
+use std::path::Path;
+
+use boresight_solver::Vector3;
+use rayon::prelude::*;
+
+use crate::assemble::Reading;
+use crate::{ChannelStats, ReadError, ReadOptions, cdr, json};
+
+const MAGIC: &[u8] = mcap::MAGIC;
+const OP_HEADER: u8 = 0x01;
+const OP_FOOTER: u8 = 0x02;
+const OP_SCHEMA: u8 = 0x03;
+const OP_CHANNEL: u8 = 0x04;
+const OP_MESSAGE: u8 = 0x05;
+const OP_CHUNK: u8 = 0x06;
+const OP_DATA_END: u8 = 0x0F;
+
+/// Standard gravity: ROS reports m/s² (REP-145), the tool works in g.
+pub const STANDARD_GRAVITY: f64 = 9.80665;
+
+/// What a channel gives the tool.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Role {
+    Accel,
+    Mag,
+    Depth,
+    Temp,
+}
+
+impl Role {
+    pub fn name(self) -> &'static str {
+        match self {
+            Role::Accel => "accelerometer",
+            Role::Mag => "magnetometer",
+            Role::Depth => "depth",
+            Role::Temp => "temperature",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Codec {
+    Json,
+    CdrImu,
+    CdrMagneticField,
+    CdrFloat64,
+    CdrTemperature,
+}
+
+/// A channel as the file declares it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChannelInfo {
+    pub id: u16,
+    pub topic: String,
+    pub message_encoding: String,
+    pub schema_name: String,
+    pub schema_encoding: String,
+    pub role: Option<Role>,
+}
+
+#[derive(Debug, Clone)]
+struct Wanted {
+    role: Role,
+    codec: Codec,
+    topic: String,
+}
+
+/// Schemas and channels seen so far, and which channel serves which role.
+#[derive(Debug, Default)]
+struct Channels {
+    schemas: HashMap<u16, (String, String, Vec<u8>)>,
+    infos: Vec<ChannelInfo>,
+    wanted: HashMap<u16, Wanted>,
+    chosen: HashMap<Role, String>,
+}
+
+/// The role a channel would take by the rules of interface.md: the override topics
+/// first, then the schema name, then the conventional topic.
+fn role_of(topic: &str, schema: &str, opts: &ReadOptions) -> Option<Role> {
+    let overrides = [
+        (Role::Accel, &opts.accel_topic),
+        (Role::Mag, &opts.mag_topic),
+        (Role::Depth, &opts.depth_topic),
+        (Role::Temp, &opts.temp_topic),
+    ];
+    for (role, t) in overrides {
+        if t.as_deref() == Some(topic) {
+            return Some(role);
+        }
+    }
+    let overridden = |role: Role| overrides.iter().any(|(r, t)| *r == role && t.is_some());
+    let by_schema = match schema {
+        "sensor_msgs/msg/Imu" => Some(Role::Accel),
+        "sensor_msgs/msg/MagneticField" => Some(Role::Mag),
+        "sensor_msgs/msg/Temperature" => Some(Role::Temp),
+        "std_msgs/msg/Float64" if topic == "/depth" => Some(Role::Depth),
+        _ => None,
+    };
+    let by_topic = match topic {
+        "/probe/accel" => Some(Role::Accel),
+        "/probe/mag" => Some(Role::Mag),
+        "/probe/depth" => Some(Role::Depth),
+        "/probe/temperature" => Some(Role::Temp),
+        _ => None,
+    };
+    by_schema.or(by_topic).filter(|r| !overridden(*r))
+}
+
+impl Channels {
+    fn add_schema(&mut self, id: u16, name: String, encoding: String, data: Vec<u8>) {
+        self.schemas.insert(id, (name, encoding, data));
+    }
+
+    fn add_channel(
+        &mut self,
+        path: &Path,
+        id: u16,
+        schema_id: u16,
+        topic: String,
+        message_encoding: String,
+        opts: &ReadOptions,
+    ) -> Result<(), ReadError> {
+        if self.infos.iter().any(|c| c.id == id) {
+            return Ok(()); // the summary repeats the channels of the data section
+        }
+        let (schema_name, schema_encoding, schema_data) =
+            self.schemas.get(&schema_id).cloned().unwrap_or_default();
+        let role = role_of(&topic, &schema_name, opts);
+        let topic_error = |message: String| ReadError::Topic {
+            path: path.to_path_buf(),
+            topic: topic.clone(),
+            message,
+        };
+        if let Some(role) = role {
+            let codec = match (message_encoding.as_str(), schema_name.as_str(), role) {
+                ("json", _, _) => Codec::Json,
+                ("cdr", "sensor_msgs/msg/Imu", Role::Accel) => Codec::CdrImu,
+                ("cdr", "sensor_msgs/msg/MagneticField", Role::Mag) => Codec::CdrMagneticField,
+                ("cdr", "std_msgs/msg/Float64", Role::Depth) => Codec::CdrFloat64,
+                ("cdr", "sensor_msgs/msg/Temperature", Role::Temp) => Codec::CdrTemperature,
+                (enc, schema, role) => {
+                    return Err(topic_error(format!(
+                        "a {} channel must be JSON or one of the ROS 2 messages of interface.md; this one is {enc} '{schema}'",
+                        role.name()
+                    )));
+                }
+            };
+            if codec != Codec::Json {
+                if schema_encoding != "ros2msg" {
+                    return Err(topic_error(format!(
+                        "schema encoding '{schema_encoding}' (a ROS 2 channel needs ros2msg)"
+                    )));
+                }
+                let text = String::from_utf8_lossy(&schema_data);
+                cdr::check_schema(&schema_name, &text).map_err(|m| {
+                    topic_error(format!(
+                        "schema {schema_name} is not the expected layout: {m}"
+                    ))
+                })?;
+            }
+            if let Some(other) = self.chosen.get(&role) {
+                return Err(topic_error(format!(
+                    "a second {} channel besides {other}: choose one with --{}-topic",
+                    role.name(),
+                    match role {
+                        Role::Accel => "accel",
+                        Role::Mag => "mag",
+                        Role::Depth => "depth",
+                        Role::Temp => "temp",
+                    }
+                )));
+            }
+            self.chosen.insert(role, topic.clone());
+            self.wanted.insert(
+                id,
+                Wanted {
+                    role,
+                    codec,
+                    topic: topic.clone(),
+                },
+            );
+        }
+        self.infos.push(ChannelInfo {
+            id,
+            topic,
+            message_encoding,
+            schema_name,
+            schema_encoding,
+            role,
+        });
+        Ok(())
+    }
+}
+
+/// A message's reading, in the tool's units.
+fn decode(w: &Wanted, t_ns: i64, data: &[u8], opts: &ReadOptions) -> Result<Reading, String> {
+    let v3 = |a: [f64; 3], k: f64| Vector3::new(a[0] * k, a[1] * k, a[2] * k);
+    let reading = match (w.codec, w.role) {
+        (Codec::Json, Role::Accel) => Reading::Accel {
+            t_ns,
+            g: v3(json::xyz(data)?, opts.accel_to_g),
+        },
+        (Codec::Json, Role::Mag) => Reading::Mag {
+            t_ns,
+            nt: v3(json::xyz(data)?, 1.0),
+        },
+        (Codec::Json, Role::Depth) => Reading::Depth {
+            t_ns,
+            md: json::depth(data)?,
+        },
+        (Codec::Json, Role::Temp) => Reading::Temp {
+            t_ns,
+            celsius: json::temperature(data)?,
+        },
+        // REP-145: specific force, +9.81 m/s² up at rest; the tool's g points down.
+        (Codec::CdrImu, _) => Reading::Accel {
+            t_ns,
+            g: v3(
+                cdr::imu_linear_acceleration(data).map_err(|e| e.0)?,
+                -1.0 / STANDARD_GRAVITY,
+            ),
+        },
+        (Codec::CdrMagneticField, _) => Reading::Mag {
+            t_ns,
+            nt: v3(cdr::magnetic_field(data).map_err(|e| e.0)?, 1e9),
+        },
+        (Codec::CdrFloat64, _) => Reading::Depth {
+            t_ns,
+            md: cdr::float64(data).map_err(|e| e.0)?,
+        },
+        (Codec::CdrTemperature, _) => Reading::Temp {
+            t_ns,
+            celsius: cdr::temperature(data).map_err(|e| e.0)?,
+        },
+    };
+    let finite = match reading {
+        Reading::Accel { g, .. } => g.iter().all(|v| v.is_finite()),
+        Reading::Mag { nt, .. } => nt.iter().all(|v| v.is_finite()),
+        Reading::Depth { md, .. } => md.is_finite(),
+        Reading::Temp { celsius, .. } => celsius.is_finite(),
+    };
+    if finite {
+        Ok(reading)
+    } else {
+        Err("a value is NaN or infinite".into())
+    }
+}
+
+fn u16_at(b: &[u8], at: usize) -> Option<u16> {
+    b.get(at..at + 2).map(|s| u16::from_le_bytes([s[0], s[1]]))
+}
+
+fn u32_at(b: &[u8], at: usize) -> Option<u32> {
+    b.get(at..at + 4)
+        .map(|s| u32::from_le_bytes([s[0], s[1], s[2], s[3]]))
+}
+
+fn u64_at(b: &[u8], at: usize) -> Option<u64> {
+    b.get(at..at + 8)
+        .map(|s| u64::from_le_bytes([s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7]]))
+}
+
+/// A record: opcode, body, and the offset of the opcode in the file (or in the chunk).
+struct RecordRef<'a> {
+    op: u8,
+    body: &'a [u8],
+    offset: usize,
+}
+
+/// Walks records from `pos`; `Err(offset)` where a record runs past the end of `bytes`.
+fn next_record(bytes: &[u8], pos: usize) -> Option<Result<RecordRef<'_>, usize>> {
+    if pos >= bytes.len() {
+        return None;
+    }
+    let Some(len) = u64_at(bytes, pos + 1) else {
+        return Some(Err(pos));
+    };
+    let start = pos + 9;
+    match usize::try_from(len).ok().and_then(|l| start.checked_add(l)) {
+        Some(end) if end <= bytes.len() => Some(Ok(RecordRef {
+            op: bytes[pos],
+            body: &bytes[start..end],
+            offset: pos,
+        })),
+        _ => Some(Err(pos)),
+    }
+}
+
+/// A chunk record's header fields and the byte range of its (compressed) records.
+struct ChunkHead<'a> {
+    uncompressed_size: u64,
+    uncompressed_crc: u32,
+    compression: &'a str,
+    records: &'a [u8],
+    /// False when the chunk is cut short: `records` is then only its start.
+    complete: bool,
+}
+
+fn chunk_head(body: &[u8]) -> Option<ChunkHead<'_>> {
+    let uncompressed_size = u64_at(body, 16)?;
+    let uncompressed_crc = u32_at(body, 24)?;
+    let clen = u32_at(body, 28)? as usize;
+    let compression = std::str::from_utf8(body.get(32..32 + clen)?).ok()?;
+    let rlen = u64_at(body, 32 + clen)?;
+    let start = 40 + clen;
+    let available = body.len().saturating_sub(start);
+    let (records, complete) = match usize::try_from(rlen) {
+        Ok(n) if n <= available => (&body[start..start + n], true),
+        _ => (body.get(start..)?, false),
+    };
+    Some(ChunkHead {
+        uncompressed_size,
+        uncompressed_crc,
+        compression,
+        records,
+        complete,
+    })
+}
+
+/// What one pass over a file or chunk found.
+#[derive(Debug, Default)]
+pub(crate) struct Pass {
+    pub readings: Vec<Reading>,
+    pub warnings: Vec<String>,
+    /// (offset of the record cut short, file length): the file ends inside a record.
+    pub cut: Option<(usize, usize)>,
+    pub stats: HashMap<u16, ChannelStats>,
+}
+
+/// Reads an MCAP log into readings (time order is restored by the caller).
+pub(crate) struct McapLog<'a> {
+    pub path: &'a Path,
+    pub bytes: &'a [u8],
+    pub opts: &'a ReadOptions,
+}
+
+impl McapLog<'_> {
+    fn mcap_error(&self, offset: usize, message: impl Into<String>) -> ReadError {
+        ReadError::Mcap {
+            path: self.path.to_path_buf(),
+            offset: offset as u64,
+            message: message.into(),
+        }
+    }
+
+    /// Reads the whole log: indexed and in parallel when the summary allows, else linear.
+    /// `sink` receives each chunk's (or, linear, each message's) readings in file order.
+    pub fn read(
+        &self,
+        sink: &mut dyn FnMut(&[Reading]),
+    ) -> Result<(Vec<ChannelInfo>, Pass), ReadError> {
+        if self.bytes.len() >= MAGIC.len() && &self.bytes[..MAGIC.len()] != MAGIC {
+            return Err(ReadError::UnknownFormat {
+                path: self.path.to_path_buf(),
+            });
+        }
+        if let Ok(Some(summary)) = mcap::Summary::read(self.bytes)
+            && !summary.chunk_indexes.is_empty()
+            && self.chunks_are_sound(&summary)
+        {
+            return self.read_indexed(&summary, sink);
+        }
+        let mut channels = Channels::default();
+        let mut pass = Pass::default();
+        let mut batch = Vec::new();
+        self.walk(
+            &mut channels,
+            &mut |_, r| {
+                batch.push(r);
+                if batch.len() >= 4096 {
+                    sink(&batch);
+                    batch.clear();
+                }
+                Ok(())
+            },
+            &mut pass,
+        )?;
+        sink(&batch);
+        Ok((channels.infos, pass))
+    }
+
+    /// Every chunk index points inside the file (else the summary is not trusted).
+    fn chunks_are_sound(&self, summary: &mcap::Summary) -> bool {
+        summary.chunk_indexes.iter().all(|c| {
+            (c.chunk_start_offset as usize)
+                .checked_add(c.chunk_length as usize)
+                .is_some_and(|end| end <= self.bytes.len())
+        })
+    }
+
+    fn read_indexed(
+        &self,
+        summary: &mcap::Summary,
+        sink: &mut dyn FnMut(&[Reading]),
+    ) -> Result<(Vec<ChannelInfo>, Pass), ReadError> {
+        let mut channels = Channels::default();
+        let mut ids: Vec<&u16> = summary.schemas.keys().collect();
+        ids.sort();
+        for id in ids {
+            let s = &summary.schemas[id];
+            channels.add_schema(*id, s.name.clone(), s.encoding.clone(), s.data.to_vec());
+        }
+        let mut ids: Vec<&u16> = summary.channels.keys().collect();
+        ids.sort();
+        for id in ids {
+            let c = &summary.channels[id];
+            let schema_id = c.schema.as_ref().map_or(0, |s| s.id);
+            channels.add_channel(
+                self.path,
+                *id,
+                schema_id,
+                c.topic.clone(),
+                c.message_encoding.clone(),
+                self.opts,
+            )?;
+        }
+        let mut chunks: Vec<&mcap::records::ChunkIndex> = summary.chunk_indexes.iter().collect();
+        chunks.sort_by_key(|c| (c.message_start_time, c.chunk_start_offset));
+        let mut total = Pass::default();
+        let channels_ref = &channels;
+        // Batches of chunks decoded in parallel, handed on in order: memory stays at a
+        // batch's worth of readings however long the log.
+        for batch in chunks.chunks(rayon::current_num_threads().max(1) * 4) {
+            let passes: Vec<Result<Pass, ReadError>> = batch
+                .par_iter()
+                .map(|c| {
+                    let start = c.chunk_start_offset as usize;
+                    let end = start + c.chunk_length as usize;
+                    let mut pass = Pass::default();
+                    let mut local = ChannelsView(channels_ref);
+                    let mut readings = Vec::new();
+                    match next_record(&self.bytes[..end], start) {
+                        Some(Ok(r)) if r.op == OP_CHUNK => {
+                            self.chunk(
+                                &r,
+                                &mut local,
+                                &mut |_, reading| {
+                                    readings.push(reading);
+                                    Ok(())
+                                },
+                                &mut pass,
+                            )?;
+                        }
+                        _ => {
+                            return Err(
+                                self.mcap_error(start, "the chunk index points at no chunk")
+                            );
+                        }
+                    }
+                    pass.readings = readings;
+                    Ok(pass)
+                })
+                .collect();
+            for p in passes {
+                let p = p?;
+                sink(&p.readings);
+                total.warnings.extend(p.warnings);
+                for (id, s) in p.stats {
+                    total.stats.entry(id).or_default().merge(&s);
+                }
+            }
+        }
+        Ok((channels.infos, total))
+    }
+
+    /// Walks the top-level records in file order.
+    fn walk(
+        &self,
+        channels: &mut Channels,
+        on_reading: &mut dyn FnMut(&Wanted, Reading) -> Result<(), ReadError>,
+        pass: &mut Pass,
+    ) -> Result<(), ReadError> {
+        let bytes = self.bytes;
+        if bytes.len() < MAGIC.len() {
+            pass.cut = Some((0, bytes.len()));
+            return Ok(());
+        }
+        let mut pos = MAGIC.len();
+        let mut view = ChannelsMut(channels);
+        while let Some(record) = next_record(bytes, pos) {
+            let r = match record {
+                Ok(r) => r,
+                Err(at) => {
+                    pass.cut = Some((at, bytes.len()));
+                    // Salvage what is readable of a chunk cut short.
+                    if bytes.get(at) == Some(&OP_CHUNK) {
+                        let partial = RecordRef {
+                            op: OP_CHUNK,
+                            body: &bytes[(at + 9).min(bytes.len())..],
+                            offset: at,
+                        };
+                        self.chunk(&partial, &mut view, on_reading, pass)?;
+                    }
+                    return Ok(());
+                }
+            };
+            pos = r.offset + 9 + r.body.len();
+            match r.op {
+                OP_FOOTER | OP_DATA_END => return Ok(()),
+                OP_CHUNK => self.chunk(&r, &mut view, on_reading, pass)?,
+                _ => self.record(&r, &mut view, on_reading, pass)?,
+            }
+        }
+        // The file stops at a record boundary with no footer: cut short, nothing lost.
+        pass.cut = Some((bytes.len(), bytes.len()));
+        Ok(())
+    }
+
+    /// A schema, channel or message record (top level or inside a chunk).
+    fn record(
+        &self,
+        r: &RecordRef<'_>,
+        channels: &mut dyn ChannelTable,
+        on_reading: &mut dyn FnMut(&Wanted, Reading) -> Result<(), ReadError>,
+        pass: &mut Pass,
+    ) -> Result<(), ReadError> {
+        match r.op {
+            OP_MESSAGE => {
+                let (Some(id), Some(log_time)) = (u16_at(r.body, 0), u64_at(r.body, 6)) else {
+                    return Err(self.mcap_error(r.offset, "message record shorter than its header"));
+                };
+                let t_ns = i64::try_from(log_time).unwrap_or(i64::MAX);
+                let stats = pass.stats.entry(id).or_default();
+                stats.add(t_ns);
+                if let Some(w) = channels.wanted(id) {
+                    let reading = decode(w, t_ns, &r.body[22..], self.opts).map_err(|message| {
+                        ReadError::Message {
+                            path: self.path.to_path_buf(),
+                            topic: w.topic.clone(),
+                            offset: r.offset as u64,
+                            message,
+                        }
+                    })?;
+                    on_reading(w, reading)?;
+                }
+            }
+            OP_SCHEMA | OP_CHANNEL => {
+                let parsed = mcap::parse_record(r.op, r.body)
+                    .map_err(|e| self.mcap_error(r.offset, format!("bad record: {e}")))?;
+                match parsed {
+                    mcap::records::Record::Schema { header, data } => {
+                        channels.add_schema(header.id, header.name, header.encoding, data.to_vec());
+                    }
+                    mcap::records::Record::Channel(c) => {
+                        channels.add_channel(
+                            self.path,
+                            c.id,
+                            c.schema_id,
+                            c.topic,
+                            c.message_encoding,
+                            self.opts,
+                        )?;
+                    }
+                    _ => {}
+                }
+            }
+            OP_HEADER => {}
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// A chunk: decompressed, its CRC checked, its records handled. A chunk cut short
+    /// (`complete == false` or a body that ends early) gives what it can.
+    fn chunk(
+        &self,
+        r: &RecordRef<'_>,
+        channels: &mut dyn ChannelTable,
+        on_reading: &mut dyn FnMut(&Wanted, Reading) -> Result<(), ReadError>,
+        pass: &mut Pass,
+    ) -> Result<(), ReadError> {
+        let Some(head) = chunk_head(r.body) else {
+            if pass.cut.is_some() {
+                return Ok(()); // a cut inside the chunk's header: nothing to salvage
+            }
+            return Err(self.mcap_error(r.offset, "chunk record too short for its header"));
+        };
+        let cut = !head.complete || pass.cut.is_some();
+        let mut owned = Vec::new();
+        let data: &[u8] = match head.compression {
+            "" => head.records,
+            "zstd" => {
+                let mut decoder = zstd::stream::read::Decoder::with_buffer(head.records)
+                    .map_err(|e| self.mcap_error(r.offset, format!("zstd: {e}")))?;
+                owned.reserve(head.uncompressed_size.min(1 << 30) as usize);
+                let result = decoder.read_to_end(&mut owned);
+                if let Err(e) = result
+                    && !cut
+                {
+                    return self.corrupt(r.offset, format!("zstd: {e}"), pass);
+                }
+                &owned
+            }
+            "lz4" => {
+                let result =
+                    lz4::Decoder::new(head.records).and_then(|mut d| d.read_to_end(&mut owned));
+                if let Err(e) = result
+                    && !cut
+                {
+                    return self.corrupt(r.offset, format!("lz4: {e}"), pass);
+                }
+                &owned
+            }
+            other => {
+                return Err(
+                    self.mcap_error(r.offset, format!("unsupported chunk compression '{other}'"))
+                );
+            }
+        };
+        if !cut {
+            if data.len() as u64 != head.uncompressed_size {
+                return self.corrupt(
+                    r.offset,
+                    format!(
+                        "chunk holds {} bytes where its header says {}",
+                        data.len(),
+                        head.uncompressed_size
+                    ),
+                    pass,
+                );
+            }
+            if head.uncompressed_crc != 0 {
+                let computed = crc32fast::hash(data);
+                if computed != head.uncompressed_crc {
+                    if self.opts.skip_corrupt {
+                        pass.warnings
+                            .push(format!("chunk at byte {}: CRC mismatch, skipped", r.offset));
+                        return Ok(());
+                    }
+                    return Err(ReadError::Crc {
+                        path: self.path.to_path_buf(),
+                        offset: r.offset as u64,
+                        stored: head.uncompressed_crc,
+                        computed,
+                    });
+                }
+            }
+        }
+        let mut pos = 0;
+        while let Some(inner) = next_record(data, pos) {
+            match inner {
+                Ok(rec) => {
+                    pos = rec.offset + 9 + rec.body.len();
+                    // Offsets inside a chunk are reported as the chunk's.
+                    let at = RecordRef {
+                        op: rec.op,
+                        body: rec.body,
+                        offset: r.offset,
+                    };
+                    self.record(&at, channels, on_reading, pass)?;
+                }
+                Err(_) if cut => break,
+                Err(at) => {
+                    return self.corrupt(
+                        r.offset,
+                        format!("record at byte {at} of the chunk runs past its end"),
+                        pass,
+                    );
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn corrupt(&self, offset: usize, message: String, pass: &mut Pass) -> Result<(), ReadError> {
+        if self.opts.skip_corrupt {
+            pass.warnings
+                .push(format!("chunk at byte {offset}: {message}, skipped"));
+            Ok(())
+        } else {
+            Err(self.mcap_error(
+                offset,
+                format!("{message} (--skip-corrupt goes on without it)"),
+            ))
+        }
+    }
+}
+
+/// Channel lookups, mutable in a linear walk, read-only when chunks decode in parallel.
+trait ChannelTable {
+    fn wanted(&self, id: u16) -> Option<&Wanted>;
+    fn add_schema(&mut self, id: u16, name: String, encoding: String, data: Vec<u8>);
+    fn add_channel(
+        &mut self,
+        path: &Path,
+        id: u16,
+        schema_id: u16,
+        topic: String,
+        message_encoding: String,
+        opts: &ReadOptions,
+    ) -> Result<(), ReadError>;
+}
+
+struct ChannelsMut<'a>(&'a mut Channels);
+struct ChannelsView<'a>(&'a Channels);
+
+impl ChannelTable for ChannelsMut<'_> {
+    fn wanted(&self, id: u16) -> Option<&Wanted> {
+        self.0.wanted.get(&id)
+    }
+    fn add_schema(&mut self, id: u16, name: String, encoding: String, data: Vec<u8>) {
+        self.0.add_schema(id, name, encoding, data);
+    }
+    fn add_channel(
+        &mut self,
+        path: &Path,
+        id: u16,
+        schema_id: u16,
+        topic: String,
+        message_encoding: String,
+        opts: &ReadOptions,
+    ) -> Result<(), ReadError> {
+        self.0
+            .add_channel(path, id, schema_id, topic, message_encoding, opts)
+    }
+}
+
+impl ChannelTable for ChannelsView<'_> {
+    fn wanted(&self, id: u16) -> Option<&Wanted> {
+        self.0.wanted.get(&id)
+    }
+    // The summary already declared every channel; the copies inside chunks add nothing.
+    fn add_schema(&mut self, _: u16, _: String, _: String, _: Vec<u8>) {}
+    fn add_channel(
+        &mut self,
+        _: &Path,
+        _: u16,
+        _: u16,
+        _: String,
+        _: String,
+        _: &ReadOptions,
+    ) -> Result<(), ReadError> {
+        Ok(())
+    }
+}
