@@ -33,4 +33,17 @@ run clearance fixtures/golden/clearance-reference.csv --tol-pos 0.05 -- \
 # Station readings of a tilted-fluxgate probe made by an independent implementation.
 run solve-tilted fixtures/solve/truth.csv --tol-angle 1e-9 -- \
   solve fixtures/solve/stations.csv --calibration fixtures/solve/probe.toml --declination 3.5
+# The bundled demo logs of a tilted misaligned probe, in every format: against the truth
+# they were simulated from (the acceptance tolerances of process: 0.5 m, 0.03°), and
+# against the tool's own earlier output (regression: 1e-9).
+for log in demo.csv demo_json.mcap demo_ros2.mcap; do
+  name=${log%.*}
+  truth=fixtures/logs/${name}.truth.csv
+  for golden in "$truth" "fixtures/golden/${name}.csv"; do
+    if [ "$golden" = "$truth" ]; then tol=(--tol-pos 0.5 --tol-angle 0.03); else tol=(--tol-pos 1e-9 --tol-angle 1e-9); fi
+    run "process-$name" "$golden" "${tol[@]}" -- \
+      process "fixtures/logs/$log" --calibration fixtures/solve/probe.toml --declination 3.5 \
+      --ref-b-total 50000 --ref-dip 65
+  done
+done
 exit $fail

@@ -255,3 +255,100 @@ mod tests {
         assert!(finite("nan").is_err() && finite("inf").is_err() && finite("-2.5") == Ok(-2.5));
     }
 }
+
+/// How a log is read (channel choice, damaged chunks).
+#[derive(Debug, Clone, clap::Args)]
+pub struct LogArgs {
+    /// Accelerometer topic (default: by schema sensor_msgs/msg/Imu, else /probe/accel).
+    #[arg(long, value_name = "TOPIC")]
+    pub accel_topic: Option<String>,
+    /// Fluxgate topic (default: sensor_msgs/msg/MagneticField, else /probe/mag).
+    #[arg(long, value_name = "TOPIC")]
+    pub mag_topic: Option<String>,
+    /// Depth topic (default: /depth with std_msgs/msg/Float64, else /probe/depth).
+    #[arg(long, value_name = "TOPIC")]
+    pub depth_topic: Option<String>,
+    /// Temperature topic (default: sensor_msgs/msg/Temperature, else /probe/temperature).
+    #[arg(long, value_name = "TOPIC")]
+    pub temp_topic: Option<String>,
+    /// Go on past an MCAP chunk with a bad CRC or compression, with a warning.
+    #[arg(long)]
+    pub skip_corrupt: bool,
+}
+
+impl LogArgs {
+    pub fn options(&self, accel: AccelUnit) -> boresight_reader::ReadOptions {
+        boresight_reader::ReadOptions {
+            accel_topic: self.accel_topic.clone(),
+            mag_topic: self.mag_topic.clone(),
+            depth_topic: self.depth_topic.clone(),
+            temp_topic: self.temp_topic.clone(),
+            accel_to_g: accel.to_g(),
+            skip_corrupt: self.skip_corrupt,
+            ..boresight_reader::ReadOptions::default()
+        }
+    }
+}
+
+/// Where stations come from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StationMode {
+    /// Where the tool stood still.
+    Stops,
+    /// One per this many metres of depth while the tool moves.
+    Every(f64),
+}
+
+fn parse_station_mode(text: &str) -> Result<StationMode, String> {
+    match text.trim() {
+        "stops" => Ok(StationMode::Stops),
+        t => match t.strip_prefix("every:").map(positive) {
+            Some(Ok(m)) => Ok(StationMode::Every(m)),
+            Some(Err(e)) => Err(e),
+            None => Err("expected 'stops' or 'every:M' (M metres of depth)".into()),
+        },
+    }
+}
+
+/// Station detection (domain.md §7).
+#[derive(Debug, Clone, clap::Args)]
+pub struct DetectArgs {
+    /// stops (where the tool stood still) or every:M (one per M m of depth while moving).
+    #[arg(long, value_name = "stops|every:M", value_parser = parse_station_mode, default_value = "stops")]
+    pub stations: StationMode,
+    /// Shortest still kept, seconds (after trimming).
+    #[arg(long, value_name = "S", value_parser = positive, default_value = "3")]
+    pub min_still: f64,
+    /// Seconds trimmed at each end of a still.
+    #[arg(long, value_name = "S", value_parser = finite, default_value = "0.5")]
+    pub trim: f64,
+    /// Largest depth change within a still, m.
+    #[arg(long, value_name = "M", value_parser = positive, default_value = "0.05")]
+    pub still_depth: f64,
+    /// Largest accelerometer change within a still, g.
+    #[arg(long, value_name = "G", value_parser = positive, default_value = "0.02")]
+    pub still_accel: f64,
+    /// Largest fluxgate change within a still, nT.
+    #[arg(long, value_name = "NT", value_parser = positive, default_value = "300")]
+    pub still_mag: f64,
+    /// Scatter above which a station is flagged NOISY: accelerometer, g (1σ, worst axis).
+    #[arg(long, value_name = "G", value_parser = positive, default_value = "0.003")]
+    pub noisy_g: f64,
+    /// Scatter above which a station is flagged NOISY: fluxgates, nT.
+    #[arg(long, value_name = "NT", value_parser = positive, default_value = "60")]
+    pub noisy_nt: f64,
+}
+
+impl DetectArgs {
+    pub fn config(&self) -> boresight_solver::stations::StationConfig {
+        boresight_solver::stations::StationConfig {
+            min_duration_ns: (self.min_still * 1e9) as i64,
+            trim_ns: (self.trim.max(0.0) * 1e9) as i64,
+            depth_tolerance: self.still_depth,
+            accel_tolerance: self.still_accel,
+            mag_tolerance: self.still_mag,
+            noisy_accel: self.noisy_g,
+            noisy_mag: self.noisy_nt,
+        }
+    }
+}

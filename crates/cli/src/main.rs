@@ -28,6 +28,12 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Raw probe log(s) -> stations -> angles -> QC -> trajectory.
+    Process(Box<cmd::process::Args>),
+    /// What a log holds: channels or columns, rates, time and depth span, stills found.
+    Inspect(cmd::inspect::Args),
+    /// A synthetic probe log from a well plan and a sensor model, with its truth.
+    Simulate(cmd::simulate::Args),
     /// Raw readings averaged per station (md, gx..bz) -> angles and QC.
     Solve(cmd::solve::Args),
     /// A station list (md, inc, azi) -> trajectory.
@@ -65,6 +71,9 @@ fn main() -> ExitCode {
         }
     };
     let result = match &cli.command {
+        Command::Process(a) => cmd::process::run(a),
+        Command::Inspect(a) => cmd::inspect::run(a),
+        Command::Simulate(a) => cmd::simulate::run(a),
         Command::Solve(a) => cmd::solve::run(a),
         Command::Trajectory(a) => cmd::trajectory::run(a),
         Command::Check(a) => cmd::check::run(a),

@@ -43,7 +43,23 @@ pub fn write_table(table: Table, path: &Path, precision: Option<usize>) -> Resul
         }
         Format::Parquet => table.into_parquet(tmp.as_file_mut()).with_context(named)?,
     }
+    persist(tmp, path)
+}
+
+/// Renames a finished temporary file over `path`, with the permissions an ordinary new
+/// file gets (a temporary file is private), or those of the file it replaces.
+pub fn persist(tmp: tempfile::NamedTempFile, path: &Path) -> Result<()> {
+    let existing = std::fs::metadata(path).map(|m| m.permissions()).ok();
     tmp.persist(path)
-        .map_err(|e| anyhow::anyhow!("{}: {}", named(), e.error))?;
+        .map_err(|e| anyhow::anyhow!("{}: {}", path.display(), e.error))?;
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let mode = existing.map_or(0o644, |p| p.mode() & 0o7777);
+        std::fs::set_permissions(path, std::fs::Permissions::from_mode(mode))
+            .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    }
+    #[cfg(not(unix))]
+    let _ = existing;
     Ok(())
 }

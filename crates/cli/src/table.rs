@@ -17,6 +17,7 @@ pub enum Values {
     F64(Vec<f64>),
     /// A number that may be missing (written empty / null).
     OptF64(Vec<Option<f64>>),
+    U32(Vec<u32>),
     Str(Vec<String>),
 }
 
@@ -25,6 +26,7 @@ impl Values {
         match self {
             Values::F64(v) => v.len(),
             Values::OptF64(v) => v.len(),
+            Values::U32(v) => v.len(),
             Values::Str(v) => v.len(),
         }
     }
@@ -34,6 +36,7 @@ impl Values {
         match self {
             Values::F64(v) => Some(v.clone()),
             Values::OptF64(v) => Some(v.iter().map(|x| x.unwrap_or(f64::NAN)).collect()),
+            Values::U32(v) => Some(v.iter().map(|x| f64::from(*x)).collect()),
             Values::Str(_) => None,
         }
     }
@@ -58,6 +61,7 @@ impl Values {
         match self {
             Values::F64(v) => number(v[i]),
             Values::OptF64(v) => v[i].map(number).unwrap_or_default(),
+            Values::U32(v) => v[i].to_string(),
             Values::Str(v) => v[i].clone(),
         }
     }
@@ -160,6 +164,9 @@ impl Table {
                 match values {
                     Values::F64(v) => line.push_str(&number(Some(v[i]))),
                     Values::OptF64(v) => line.push_str(&number(v[i])),
+                    Values::U32(v) => {
+                        let _ = write!(line, "{}", v[i]);
+                    }
                     Values::Str(v) => line.push_str(&json_string(&v[i])),
                 }
             }
@@ -170,7 +177,7 @@ impl Table {
         Ok(())
     }
 
-    /// Parquet: f64 and utf8 columns, the metadata as file key-value metadata. The f64
+    /// Parquet: f64, u32 and utf8 columns, the metadata as file key-value metadata. The f64
     /// vectors become polars' buffers as they are (no copy).
     pub fn into_parquet(self, out: &mut std::fs::File) -> Result<()> {
         let rows = self.rows();
@@ -182,6 +189,7 @@ impl Table {
                 match values {
                     Values::F64(v) => Float64Chunked::from_vec(name, v).into_column(),
                     Values::OptF64(v) => Column::new(name, v),
+                    Values::U32(v) => Column::new(name, v),
                     Values::Str(v) => Column::new(name, v),
                 }
             })

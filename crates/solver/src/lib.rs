@@ -22,7 +22,9 @@ mod qc;
 pub mod rotation;
 pub mod sample;
 mod sensor;
+pub mod simulate;
 mod solve;
+pub mod stations;
 
 pub use calibration_file::CalibrationFileError;
 pub use error::ModelError;

@@ -23,6 +23,10 @@ pub struct Args {
     /// Largest allowed difference of inc, azi, DLS, toolface, azi_mag and dip (degrees).
     #[arg(long, value_name = "DEG", value_parser = positive, default_value = "0.01")]
     pub tol_angle: f64,
+    /// Azimuths and toolfaces are not compared where the golden inclination is below this
+    /// (degrees): they are undefined for a vertical tool (domain.md §2).
+    #[arg(long, value_name = "DEG", default_value = "0.5", value_parser = crate::args::finite)]
+    pub min_inc_azi: f64,
     /// How many of the worst differences to print.
     #[arg(long, value_name = "N", default_value_t = 10)]
     pub show: usize,
@@ -78,7 +82,13 @@ fn numbers(t: &Table, name: &str) -> Option<Vec<f64>> {
 }
 
 /// Compares `out` with `golden`. Pure: no I/O.
-pub fn compare(out: &Table, golden: &Table, tol_pos: f64, tol_angle: f64) -> Result<Comparison> {
+pub fn compare(
+    out: &Table,
+    golden: &Table,
+    tol_pos: f64,
+    tol_angle: f64,
+    min_inc_azi: f64,
+) -> Result<Comparison> {
     let out_md =
         numbers(out, "md").ok_or_else(|| anyhow!("the result has no numeric md column"))?;
     let gold_md =
@@ -111,6 +121,7 @@ pub fn compare(out: &Table, golden: &Table, tol_pos: f64, tol_angle: f64) -> Res
             )
         })
         .collect();
+    let golden_inc = numbers(golden, "inc");
     let qc = match (out.column("qc"), golden.column("qc")) {
         (Some(a), Some(b)) => Some((a.as_strings(), b.as_strings())),
         _ => None,
@@ -136,7 +147,11 @@ pub fn compare(out: &Table, golden: &Table, tol_pos: f64, tol_angle: f64) -> Res
             tolerance: tol_pos,
             detail: format!("{} vs {}", out_md[o], md),
         });
+        let near_vertical = golden_inc.as_ref().is_some_and(|inc| inc[g] < min_inc_azi);
         for ((name, tol, wrap), (a, b)) in columns.iter().zip(&values) {
+            if *wrap && near_vertical {
+                continue;
+            }
             let (x, y) = (a[o], b[g]);
             let mut delta = (x - y).abs();
             if *wrap {
@@ -243,8 +258,14 @@ pub fn run(args: &Args) -> Result<Outcome> {
         args.output.display().to_string(),
         args.golden.display().to_string(),
     );
-    let cmp = compare(&out, &golden, args.tol_pos, args.tol_angle)
-        .map_err(|e| anyhow!("{o} / {g}: {e}"))?;
+    let cmp = compare(
+        &out,
+        &golden,
+        args.tol_pos,
+        args.tol_angle,
+        args.min_inc_azi,
+    )
+    .map_err(|e| anyhow!("{o} / {g}: {e}"))?;
     print!("{}", report(&cmp, &o, &g, args.show));
     Ok(if cmp.differences.iter().any(Difference::is_failure) {
         Outcome::Differences

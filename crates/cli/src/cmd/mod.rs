@@ -2,5 +2,8 @@
 //! that build the output table, so that tests can call them without files.
 
 pub mod check;
+pub mod inspect;
+pub mod process;
+pub mod simulate;
 pub mod solve;
 pub mod trajectory;

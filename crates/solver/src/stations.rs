@@ -1,0 +1,351 @@
+//! Stations from a continuous log (domain.md §7): windows in which the tool stood still,
+//! trimmed at both ends and averaged robustly; or, for logs recorded while the tool
+//! moves, one station per depth bin.
+
+use nalgebra::Vector3;
+
+use crate::Sample;
+
+/// How stills are found. Units: ns, m, g, nT.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StationConfig {
+    /// Shortest still kept, after trimming.
+    pub min_duration_ns: i64,
+    /// Time dropped at the start (the tool settles) and the end (the winch starts).
+    pub trim_ns: i64,
+    /// Largest depth change within a still, from its first sample.
+    pub depth_tolerance: f64,
+    /// Largest departure of an accelerometer component from the still's first samples.
+    pub accel_tolerance: f64,
+    /// Largest departure of a fluxgate component.
+    pub mag_tolerance: f64,
+    /// Scatter (per-axis standard deviation, the largest axis) above which a station is NOISY.
+    pub noisy_accel: f64,
+    pub noisy_mag: f64,
+}
+
+impl Default for StationConfig {
+    fn default() -> Self {
+        Self {
+            min_duration_ns: 3_000_000_000,
+            trim_ns: 500_000_000,
+            depth_tolerance: 0.05,
+            accel_tolerance: 0.02,
+            mag_tolerance: 300.0,
+            noisy_accel: 0.003,
+            noisy_mag: 60.0,
+        }
+    }
+}
+
+/// A station's averaged raw readings (the sensor model is not applied yet).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RawStation {
+    pub md: Option<f64>,
+    pub t_start_ns: i64,
+    pub t_end_ns: i64,
+    /// Samples averaged (after trimming).
+    pub samples: u32,
+    pub accel: Vector3<f64>,
+    pub mag: Vector3<f64>,
+    /// Per-axis standard deviations of the samples averaged.
+    pub accel_std: Vector3<f64>,
+    pub mag_std: Vector3<f64>,
+    pub md_std: Option<f64>,
+    pub temp: Option<f64>,
+    /// The scatter was above the configured limits.
+    pub noisy: bool,
+    /// The log was cut inside this station.
+    pub truncated: bool,
+}
+
+/// Mean of the values within 3 scaled MADs of the median, and their standard deviation:
+/// a robust mean that shrugs off a few jolts. Summed as deviations from the median, so
+/// that a constant reading averages to itself exactly. When more than half the values
+/// equal the median (MAD = 0) the scale falls back to the mean absolute deviation.
+fn robust_mean(values: &mut [f64]) -> (f64, f64) {
+    let n = values.len();
+    if n == 0 {
+        return (f64::NAN, f64::NAN);
+    }
+    values.sort_by(f64::total_cmp);
+    let median = if n % 2 == 1 {
+        values[n / 2]
+    } else {
+        0.5 * (values[n / 2 - 1] + values[n / 2])
+    };
+    let mut dev: Vec<f64> = values.iter().map(|v| (v - median).abs()).collect();
+    let mean_abs = dev.iter().sum::<f64>() / n as f64;
+    dev.sort_by(f64::total_cmp);
+    let mut scale = 1.4826 * dev[n / 2];
+    if scale == 0.0 {
+        scale = 1.2533 * mean_abs;
+    }
+    let keep = |v: &f64| scale == 0.0 || (v - median).abs() <= 3.0 * scale;
+    let (mut sum, mut count) = (0.0, 0usize);
+    for v in values.iter().filter(|v| keep(v)) {
+        sum += v - median;
+        count += 1;
+    }
+    let mean = median + sum / count as f64;
+    let var = values
+        .iter()
+        .filter(|v| keep(v))
+        .map(|v| (v - mean) * (v - mean))
+        .sum::<f64>()
+        / (count.max(2) - 1) as f64;
+    (mean, var.sqrt())
+}
+
+/// Averages a window of samples into a station.
+pub fn average(samples: &[Sample], config: &StationConfig, truncated: bool) -> Option<RawStation> {
+    let first = samples.first()?;
+    let last = samples.last()?;
+    let column = |f: &dyn Fn(&Sample) -> f64| {
+        let mut v: Vec<f64> = samples.iter().map(f).collect();
+        robust_mean(&mut v)
+    };
+    let (ax, sx) = column(&|s| s.accel.x);
+    let (ay, sy) = column(&|s| s.accel.y);
+    let (az, sz) = column(&|s| s.accel.z);
+    let (mx, tx) = column(&|s| s.mag.x);
+    let (my, ty) = column(&|s| s.mag.y);
+    let (mz, tz) = column(&|s| s.mag.z);
+    let optional = |f: &dyn Fn(&Sample) -> Option<f64>| {
+        let mut v: Vec<f64> = samples.iter().filter_map(f).collect();
+        (!v.is_empty()).then(|| robust_mean(&mut v))
+    };
+    let md = optional(&|s| s.md);
+    let temp = optional(&|s| s.temp);
+    let accel_std = Vector3::new(sx, sy, sz);
+    let mag_std = Vector3::new(tx, ty, tz);
+    Some(RawStation {
+        md: md.map(|m| m.0),
+        t_start_ns: first.t_ns,
+        t_end_ns: last.t_ns,
+        samples: u32::try_from(samples.len()).unwrap_or(u32::MAX),
+        accel: Vector3::new(ax, ay, az),
+        mag: Vector3::new(mx, my, mz),
+        accel_std,
+        mag_std,
+        md_std: md.map(|m| m.1),
+        temp: temp.map(|t| t.0),
+        noisy: accel_std.max() > config.noisy_accel || mag_std.max() > config.noisy_mag,
+        truncated,
+    })
+}
+
+/// Finds stills in a stream of samples.
+#[derive(Debug)]
+pub struct StillDetector {
+    config: StationConfig,
+    run: Vec<Sample>,
+    /// The reference the run is compared with: the mean of its first samples.
+    reference: Option<(Vector3<f64>, Vector3<f64>, Option<f64>)>,
+}
+
+impl StillDetector {
+    pub fn new(config: StationConfig) -> Self {
+        Self {
+            config,
+            run: Vec::new(),
+            reference: None,
+        }
+    }
+
+    fn fits(&self, s: &Sample) -> bool {
+        let Some((a, m, md)) = self.reference else {
+            return true;
+        };
+        let c = &self.config;
+        let depth_ok = match (md, s.md) {
+            (Some(r), Some(d)) => (d - r).abs() <= c.depth_tolerance,
+            (None, None) => true,
+            _ => false,
+        };
+        depth_ok
+            && (s.accel - a).amax() <= c.accel_tolerance
+            && (s.mag - m).amax() <= c.mag_tolerance
+    }
+
+    /// Feeds a sample; emits a station when a still long enough ends.
+    pub fn push(&mut self, s: Sample, emit: &mut dyn FnMut(RawStation)) {
+        if !self.fits(&s) {
+            self.close(false, emit);
+        }
+        self.run.push(s);
+        // The reference settles on the mean of the run's first 10 samples.
+        if self.run.len() <= 10 {
+            let n = self.run.len() as f64;
+            let a = self.run.iter().map(|x| x.accel).sum::<Vector3<f64>>() / n;
+            let m = self.run.iter().map(|x| x.mag).sum::<Vector3<f64>>() / n;
+            let md = self.run[0].md;
+            self.reference = Some((a, m, md));
+        }
+    }
+
+    /// The end of the log: a still still open is a station (flagged TRUNCATED when the
+    /// log was cut short inside it).
+    pub fn finish(&mut self, truncated: bool, emit: &mut dyn FnMut(RawStation)) {
+        self.close(truncated, emit);
+    }
+
+    fn close(&mut self, truncated: bool, emit: &mut dyn FnMut(RawStation)) {
+        let run = std::mem::take(&mut self.run);
+        self.reference = None;
+        let (Some(first), Some(last)) = (run.first(), run.last()) else {
+            return;
+        };
+        let c = &self.config;
+        let from = first.t_ns.saturating_add(c.trim_ns);
+        // A still cut by the end of the log has no winch start to trim.
+        let to = if truncated {
+            last.t_ns
+        } else {
+            last.t_ns.saturating_sub(c.trim_ns)
+        };
+        if to.saturating_sub(from) < c.min_duration_ns {
+            return;
+        }
+        let lo = run.partition_point(|s| s.t_ns < from);
+        let hi = run.partition_point(|s| s.t_ns <= to);
+        if let Some(station) = average(&run[lo..hi], c, truncated) {
+            emit(station);
+        }
+    }
+}
+
+/// Continuous logging: one station per `bin` of depth, samples averaged robustly.
+#[derive(Debug)]
+pub struct DepthBinner {
+    bin: f64,
+    config: StationConfig,
+    current: Option<i64>,
+    samples: Vec<Sample>,
+}
+
+impl DepthBinner {
+    pub fn new(bin: f64, config: StationConfig) -> Self {
+        Self {
+            bin,
+            config,
+            current: None,
+            samples: Vec::new(),
+        }
+    }
+
+    pub fn push(&mut self, s: Sample, emit: &mut dyn FnMut(RawStation)) {
+        let Some(md) = s.md else {
+            return; // no depth, no bin
+        };
+        let k = (md / self.bin).floor() as i64;
+        if self.current.is_some_and(|c| c != k) {
+            self.close(false, emit);
+        }
+        self.current = Some(k);
+        self.samples.push(s);
+    }
+
+    pub fn finish(&mut self, truncated: bool, emit: &mut dyn FnMut(RawStation)) {
+        self.close(truncated, emit);
+    }
+
+    fn close(&mut self, truncated: bool, emit: &mut dyn FnMut(RawStation)) {
+        let samples = std::mem::take(&mut self.samples);
+        self.current = None;
+        if samples.len() >= 3
+            && let Some(station) = average(&samples, &self.config, truncated)
+        {
+            emit(station);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(t_s: f64, md: f64, jitter: f64) -> Sample {
+        Sample {
+            t_ns: (t_s * 1e9) as i64,
+            accel: Vector3::new(0.1 + jitter, 0.2, 0.97),
+            mag: Vector3::new(20_000.0 + 1000.0 * jitter, 0.0, 44_000.0),
+            md: Some(md),
+            temp: Some(50.0),
+        }
+    }
+
+    /// Moves at 1 m/s between stops of 10 s at 100, 130 and 160 m; 100 Hz.
+    fn run() -> Vec<Sample> {
+        let mut out = Vec::new();
+        let mut t = 0.0;
+        let mut md = 70.0;
+        for stop in [100.0, 130.0, 160.0] {
+            while md < stop {
+                out.push(sample(t, md, 0.05 * (t * 7.0_f64).sin()));
+                md += 0.01;
+                t += 0.01;
+            }
+            md = stop;
+            for _ in 0..1000 {
+                out.push(sample(t, md, 0.0));
+                t += 0.01;
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn finds_each_stop_and_trims_it() {
+        let mut d = StillDetector::new(StationConfig::default());
+        let mut found = Vec::new();
+        for s in run() {
+            d.push(s, &mut |st| found.push(st));
+        }
+        d.finish(false, &mut |st| found.push(st));
+        assert_eq!(found.len(), 3, "{found:?}");
+        for (st, md) in found.iter().zip([100.0, 130.0, 160.0]) {
+            assert!((st.md.expect("md") - md).abs() < 1e-9);
+            // 10 s still, 0.5 s trimmed at each end: 9 s of samples at 100 Hz.
+            assert!((899..=902).contains(&st.samples), "{}", st.samples);
+            assert!(!st.noisy && !st.truncated);
+            assert_eq!(st.accel, Vector3::new(0.1, 0.2, 0.97));
+        }
+    }
+
+    #[test]
+    fn a_log_cut_inside_a_still_flags_it() {
+        let samples = run();
+        let cut = &samples[..samples.len() - 500];
+        let mut d = StillDetector::new(StationConfig::default());
+        let mut found = Vec::new();
+        for s in cut {
+            d.push(*s, &mut |st| found.push(st));
+        }
+        d.finish(true, &mut |st| found.push(st));
+        assert_eq!(found.len(), 3);
+        assert!(found[2].truncated && !found[1].truncated);
+    }
+
+    #[test]
+    fn robust_mean_ignores_a_jolt() {
+        let mut v = vec![1.0; 99];
+        v.push(50.0);
+        let (m, s) = robust_mean(&mut v);
+        assert_eq!(m, 1.0);
+        assert_eq!(s, 0.0);
+    }
+
+    #[test]
+    fn depth_bins() {
+        let mut b = DepthBinner::new(10.0, StationConfig::default());
+        let mut found = Vec::new();
+        for i in 0..3000 {
+            let md = 100.0 + i as f64 * 0.01;
+            b.push(sample(i as f64 * 0.01, md, 0.0), &mut |st| found.push(st));
+        }
+        b.finish(false, &mut |st| found.push(st));
+        assert_eq!(found.len(), 3);
+        assert!((found[0].md.expect("md") - 104.995).abs() < 1e-6);
+    }
+}
