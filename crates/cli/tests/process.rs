@@ -281,3 +281,33 @@ fn parquet_output_of_process_has_the_columns_and_settings() {
         .assert()
         .success();
 }
+
+/// Logs written by the official Python MCAP writers: three stations, exact readings.
+#[test]
+fn logs_from_the_official_python_writers() {
+    let truth = Csv::read(&fixtures().join("interop/truth.csv"));
+    for log in ["interop/python_json.mcap", "interop/python_ros2.mcap"] {
+        let out = boresight()
+            .args(["process", &fixture(log), "--min-still", "4", "-o", "-"])
+            .assert()
+            .success();
+        let got = Csv::parse(&String::from_utf8_lossy(&out.get_output().stdout));
+        // The tie-in row, then the three stations.
+        assert_eq!(got.rows.len(), 4, "{log}");
+        for (name, wrap) in [
+            ("md", false),
+            ("inc", false),
+            ("azi_mag", true),
+            ("toolface", true),
+        ] {
+            let g: Vec<f64> = got.text(name)[1..]
+                .iter()
+                .map(|v| v.parse().expect("number"))
+                .collect();
+            for (a, b) in g.iter().zip(truth.col(name)) {
+                let d = if wrap { circular(*a, b) } else { (a - b).abs() };
+                assert!(d < 1e-9, "{log} {name}: {a} vs {b}");
+            }
+        }
+    }
+}

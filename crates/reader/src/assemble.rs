@@ -28,11 +28,11 @@ impl Reading {
     }
 }
 
-/// A channel's last two readings: enough to interpolate at any time between them.
-#[derive(Debug, Clone, Copy, Default)]
+/// A channel's recent readings: enough to interpolate at the time of every accelerometer
+/// reading still waiting (older ones are let go as the waiting ones are emitted).
+#[derive(Debug, Clone, Default)]
 struct Track<T: Copy> {
-    previous: Option<(i64, T)>,
-    latest: Option<(i64, T)>,
+    readings: VecDeque<(i64, T)>,
 }
 
 trait Lerp: Copy {
@@ -53,25 +53,38 @@ impl Lerp for Vector3<f64> {
 
 impl<T: Lerp> Track<T> {
     fn push(&mut self, t: i64, v: T) {
-        self.previous = self.latest;
-        self.latest = Some((t, v));
+        self.readings.push_back((t, v));
+    }
+
+    fn is_empty(&self) -> bool {
+        self.readings.is_empty()
     }
 
     /// Whether a value at `t` is known without waiting: the channel has passed `t`.
     fn covers(&self, t: i64) -> bool {
-        matches!(self.latest, Some((lt, _)) if lt >= t)
+        self.readings.back().is_some_and(|(lt, _)| *lt >= t)
     }
 
     /// The value at `t`: interpolated between the two readings around it, else the
-    /// nearest reading held.
+    /// nearest reading held (before the first, after the last).
     fn at(&self, t: i64) -> Option<T> {
-        match (self.previous, self.latest) {
-            (Some((t0, v0)), Some((t1, v1))) if t0 <= t && t <= t1 && t1 > t0 => {
+        let r = &self.readings;
+        let i = r.partition_point(|(rt, _)| *rt <= t);
+        match (i.checked_sub(1).and_then(|k| r.get(k)), r.get(i)) {
+            (Some(&(t0, v0)), Some(&(t1, v1))) if t1 > t0 => {
                 Some(T::lerp(v0, v1, (t - t0) as f64 / (t1 - t0) as f64))
             }
-            (Some((t0, v0)), Some(_)) if t < t0 => Some(v0),
-            (_, Some((_, v))) => Some(v),
-            _ => None,
+            (Some(&(_, v0)), _) => Some(v0),
+            (None, Some(&(_, v1))) => Some(v1),
+            (None, None) => None,
+        }
+    }
+
+    /// Lets go of readings no sample at or after `t` needs: keeps the last one at or
+    /// before `t`.
+    fn forget_before(&mut self, t: i64) {
+        while self.readings.len() > 1 && self.readings[1].0 <= t {
+            self.readings.pop_front();
         }
     }
 }
@@ -86,6 +99,8 @@ pub struct Assembler {
     /// How long an accelerometer reading waits for the other channels to pass its time
     /// before the last values are held (a log whose depth stops, or a stand run).
     max_wait_ns: i64,
+    /// The first reading's time: channels silent for max_wait after it are taken as absent.
+    first_ns: Option<i64>,
     /// Accelerometer readings before the first fluxgate reading have no field: dropped.
     pub dropped_without_mag: u64,
 }
@@ -98,12 +113,14 @@ impl Assembler {
             depth: Track::default(),
             temp: Track::default(),
             max_wait_ns,
+            first_ns: None,
             dropped_without_mag: 0,
         }
     }
 
     /// Feeds one reading; emits every sample that is now complete.
     pub fn push(&mut self, r: Reading, emit: &mut dyn FnMut(Sample)) {
+        self.first_ns.get_or_insert(r.t_ns());
         match r {
             Reading::Accel { t_ns, g } => self.pending.push_back((t_ns, g)),
             Reading::Mag { t_ns, nt } => self.mag.push(t_ns, nt),
@@ -123,7 +140,10 @@ impl Assembler {
             // A channel that has not passed t yet may still be coming: wait for it, but
             // not longer than max_wait (a log without depth, or whose depth stopped).
             let waited_enough = end || now.saturating_sub(t) > self.max_wait_ns;
-            let ready = self.mag.covers(t) && self.depth.covers(t) && self.temp.covers(t);
+            // A channel never heard from is waited for only max_wait from the start.
+            let ready = self.mag.covers(t)
+                && (self.depth.covers(t) || (self.depth.is_empty() && self.quiet(t, now)))
+                && (self.temp.covers(t) || (self.temp.is_empty() && self.quiet(t, now)));
             if !(ready || waited_enough) {
                 break;
             }
@@ -138,7 +158,16 @@ impl Assembler {
                 }),
                 None => self.dropped_without_mag += 1,
             }
+            self.mag.forget_before(t);
+            self.depth.forget_before(t);
+            self.temp.forget_before(t);
         }
+    }
+
+    /// Whether the log has run for max_wait without a word from a channel: then it has none.
+    fn quiet(&mut self, t: i64, now: i64) -> bool {
+        let first = *self.first_ns.get_or_insert(t);
+        now.saturating_sub(first) > self.max_wait_ns
     }
 }
 
@@ -192,6 +221,46 @@ mod tests {
         assert_eq!(out[1].md, Some(100.5));
         assert_eq!(out[2].md, Some(101.0)); // held after the last reading
         assert_eq!(out[0].temp, None);
+    }
+
+    /// A slow channel keeps its history while faster ones wait: interpolation stays right
+    /// for samples that waited (here for a depth channel at a tenth of the rate).
+    #[test]
+    fn waiting_samples_keep_their_own_values() {
+        let mut a = Assembler::new(1_000_000);
+        let mut out = Vec::new();
+        for k in 0..100i64 {
+            let t = k * 10;
+            a.push(
+                Reading::Accel {
+                    t_ns: t,
+                    g: v(k as f64),
+                },
+                &mut |s| out.push(s),
+            );
+            a.push(
+                Reading::Mag {
+                    t_ns: t,
+                    nt: v(k as f64),
+                },
+                &mut |s| out.push(s),
+            );
+            if k % 10 == 0 {
+                a.push(
+                    Reading::Depth {
+                        t_ns: t,
+                        md: k as f64,
+                    },
+                    &mut |s| out.push(s),
+                );
+            }
+        }
+        a.finish(&mut |s| out.push(s));
+        assert_eq!(out.len(), 100);
+        for s in &out[..91] {
+            assert_eq!(s.mag.x, s.accel.x);
+            assert_eq!(s.md, Some(s.accel.x), "{s:?}");
+        }
     }
 
     #[test]
