@@ -108,8 +108,10 @@ pub fn read(
     bytes: &[u8],
     layout: &CsvLayout,
     accel_to_g: f64,
+    release: &dyn Fn(usize, usize),
     sink: &mut dyn FnMut(Sample, usize),
 ) -> Result<u64, ReadError> {
+    let mut released = 0;
     let width = layout.names.len();
     let mut fields: Vec<&[u8]> = Vec::with_capacity(width);
     let mut pos = layout.body;
@@ -117,6 +119,10 @@ pub fn read(
     let mut rows = 0;
     while pos < bytes.len() {
         let (line, next) = line_at(bytes, pos);
+        if pos - released > 16 << 20 {
+            release(released, pos);
+            released = pos;
+        }
         pos = next;
         line_no += 1;
         if line.is_empty() || line[0] == b'#' {
@@ -194,7 +200,9 @@ mod tests {
         let p = Path::new("log.csv");
         let l = layout(p, text.as_bytes())?;
         let mut out = Vec::new();
-        read(p, text.as_bytes(), &l, 1.0, &mut |s, _| out.push(s))?;
+        read(p, text.as_bytes(), &l, 1.0, &|_, _| {}, &mut |s, _| {
+            out.push(s)
+        })?;
         Ok(out)
     }
 

@@ -234,6 +234,26 @@ impl Log {
         self.map.as_deref().unwrap_or(&[])
     }
 
+    /// Gives the pages of bytes `from..to` back to the kernel once they have been read,
+    /// so that the resident set stays flat however long the log (they stay in the page
+    /// cache, and come back from the file if touched again).
+    fn release(&self, from: usize, to: usize) {
+        const PAGE: usize = 4096;
+        let (a, b) = (from.div_ceil(PAGE) * PAGE, to / PAGE * PAGE);
+        #[cfg(unix)]
+        if let Some(map) = &self.map
+            && b > a
+            && b <= map.len()
+        {
+            // SAFETY: a read-only shared mapping of a file: MADV_DONTNEED drops the pages
+            // from this process, and a later access reads them again from the file, with
+            // the same contents. No reference into the range is invalidated.
+            #[allow(unsafe_code)]
+            let _ =
+                unsafe { map.unchecked_advise_range(memmap2::UncheckedAdvice::DontNeed, a, b - a) };
+        }
+    }
+
     /// Reads every sample in time order into `sink`.
     pub fn read(
         &self,
@@ -256,11 +276,13 @@ impl Log {
                 report.columns = layout.names.clone();
                 report.has_depth = layout.has_depth();
                 report.has_temperature = layout.has_temperature();
+                let release = |a, b| self.release(a, b);
                 csv_log::read(
                     &self.path,
                     self.bytes(),
                     &layout,
                     opts.accel_to_g,
+                    &release,
                     &mut |s, _| emit(s),
                 )?;
             }
@@ -285,10 +307,12 @@ impl Log {
         emit: &mut dyn FnMut(Sample),
         report: &mut ReadReport,
     ) -> Result<(), ReadError> {
+        let release = |a, b| self.release(a, b);
         let log = mcap_log::McapLog {
             path: &self.path,
             bytes: self.bytes(),
             opts,
+            release: &release,
         };
         let mut assembler = Assembler::new(2_000_000_000);
         let mut reorder = Reorder::new(opts.reorder_window_ns);
