@@ -32,12 +32,16 @@ enum Command {
     Process(Box<cmd::process::Args>),
     /// What a log holds: channels or columns, rates, time and depth span, stills found.
     Inspect(cmd::inspect::Args),
+    /// A calibration run (stand, many still orientations) -> the probe's sensor model.
+    Calibrate(cmd::calibrate::Args),
     /// A synthetic probe log from a well plan and a sensor model, with its truth.
     Simulate(cmd::simulate::Args),
     /// Raw readings averaged per station (md, gx..bz) -> angles and QC.
     Solve(cmd::solve::Args),
     /// A station list (md, inc, azi) -> trajectory.
     Trajectory(cmd::trajectory::Args),
+    /// Plan view and vertical section (and QC against MD) of trajectories, as SVG.
+    Plot(cmd::plot::Args),
     /// Regression check of a trajectory against a golden one.
     Check(cmd::check::Args),
 }
@@ -74,9 +78,11 @@ fn main() -> ExitCode {
         Command::Process(a) => cmd::process::run(a),
         Command::Inspect(a) => cmd::inspect::run(a),
         Command::Simulate(a) => cmd::simulate::run(a),
+        Command::Calibrate(a) => cmd::calibrate::run(a),
         Command::Solve(a) => cmd::solve::run(a),
         Command::Trajectory(a) => cmd::trajectory::run(a),
         Command::Check(a) => cmd::check::run(a),
+        Command::Plot(a) => cmd::plot::run(a),
     };
     match result {
         Ok(Outcome::Success) => ExitCode::SUCCESS,

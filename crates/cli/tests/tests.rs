@@ -1,6 +1,8 @@
 //! The CLI, end to end, through the built binary (assert_cmd).
 
+mod calibrate;
 mod errors;
+mod plot;
 mod process;
 mod solve;
 mod trajectory;

@@ -136,11 +136,23 @@ impl ProbeModel {
             ("accelerometer", "g", &self.accelerometer),
         ] {
             let _ = writeln!(out, "\n[{name}]");
-            if let Some(m) = triad.mounting() {
-                let _ = writeln!(out, "# from the paper's mounting angles (degrees):");
-                for (key, value) in m.named() {
-                    let _ = writeln!(out, "# {key} = {:?}", value.to_degrees());
+            match triad.mounting() {
+                Some(m) => {
+                    let _ = writeln!(out, "# from the paper's mounting angles (degrees):");
+                    for (key, value) in m.named() {
+                        let _ = writeln!(out, "# {key} = {:?}", value.to_degrees());
+                    }
                 }
+                None if name == "magnetometer" && triad.axes() != &Matrix3::identity() => {
+                    // Every unit row has the paper's form: the same axes as its angles
+                    // (β holds the design tilt and its error together).
+                    let m = MountingAngles::from_axes(triad.axes());
+                    let _ = writeln!(out, "# the same axes as the paper's angles (degrees):");
+                    for (key, value) in m.named() {
+                        let _ = writeln!(out, "# {key} = {:.6}", value.to_degrees());
+                    }
+                }
+                None => {}
             }
             let a = triad.axes();
             let _ = writeln!(out, "axes = [");

@@ -14,6 +14,7 @@
 //! Angles are radians everywhere in this crate; degrees live at the edges (files, CLI).
 
 pub mod angle;
+pub mod calibrate;
 mod calibration_file;
 mod error;
 pub mod forward;

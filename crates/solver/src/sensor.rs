@@ -42,6 +42,24 @@ impl MountingAngles {
         ])
     }
 
+    /// The paper's angles of an axes matrix whose rows are unit vectors (every unit row
+    /// has that form): the design tilt and its error are not separable, so β carries
+    /// both and Δβ is 0. Inverse of [`MountingAngles::axes`] up to that split.
+    pub fn from_axes(axes: &Matrix3<f64>) -> Self {
+        let row = |r: usize| axes.row(r).transpose().normalize();
+        let (fx, fy, fz) = (row(0), row(1), row(2));
+        Self {
+            beta1: (-fx.z).clamp(-1.0, 1.0).asin(),
+            delta_beta1: 0.0,
+            delta_x: fx.y.atan2(fx.x),
+            beta2: fy.z.clamp(-1.0, 1.0).asin(),
+            delta_beta2: 0.0,
+            delta_y: (-fy.x).atan2(fy.y),
+            lambda: (-fz.y).clamp(-1.0, 1.0).asin(),
+            epsilon: fz.x.atan2(fz.z),
+        }
+    }
+
     /// The values with the names the calibration file gives them, for error messages.
     pub(crate) fn named(&self) -> [(&'static str, f64); 8] {
         [
@@ -262,6 +280,23 @@ mod tests {
         // The rows are unit vectors: each is the sensitivity direction of one fluxgate.
         for r in 0..3 {
             assert!((m.axes().row(r).norm() - 1.0).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn angles_come_back_from_the_axes() {
+        let m = MountingAngles {
+            beta1: deg(25.35),
+            delta_x: deg(-0.2),
+            beta2: deg(24.75),
+            delta_y: deg(0.15),
+            lambda: deg(0.3),
+            epsilon: deg(-0.2),
+            ..Default::default()
+        };
+        let back = MountingAngles::from_axes(&m.axes());
+        for ((_, a), (_, b)) in m.named().iter().zip(back.named()) {
+            assert!((a - b).abs() < 1e-14, "{a} {b}");
         }
     }
 

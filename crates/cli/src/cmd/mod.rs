@@ -1,8 +1,10 @@
 //! One module per subcommand: `Args` (clap), `run` (I/O and wiring) and pure functions
 //! that build the output table, so that tests can call them without files.
 
+pub mod calibrate;
 pub mod check;
 pub mod inspect;
+pub mod plot;
 pub mod process;
 pub mod simulate;
 pub mod solve;

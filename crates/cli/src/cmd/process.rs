@@ -74,6 +74,10 @@ pub struct Args {
     /// Also write the averaged raw stations (md, gx..bz, temp_c: `solve` reads them back).
     #[arg(long, value_name = "FILE")]
     pub stations_out: Option<PathBuf>,
+    /// Also draw the run as an SVG (plan view, vertical section, QC against MD); with
+    /// several logs, all of them on one plot.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
     /// Decimals in CSV and JSON (default: the shortest form that reads back exactly).
     #[arg(long, value_name = "N")]
     pub precision: Option<usize>,
@@ -401,6 +405,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     drop(ticker);
     let mut failed = 0;
     let mut flagged = false;
+    let mut traces = Vec::new();
     for (path, result) in results {
         let p = match result {
             Ok(p) => p,
@@ -432,6 +437,12 @@ pub fn run(args: &Args) -> Result<Outcome> {
         eprintln!("process: {}: {}", path.display(), summary(&p, args.units));
         let mut table = p.table;
         table.metadata = metadata(args, &settings, &path, &p.trajectory);
+        if args.plot.is_some() {
+            let name = path
+                .file_stem()
+                .map_or_else(|| "log".into(), |s| s.to_string_lossy().to_string());
+            traces.push(crate::cmd::plot::Trace::from_table(&name, &table)?);
+        }
         if let Some(stations_out) = &args.stations_out {
             let target = if several {
                 let stem = path
@@ -453,6 +464,21 @@ pub fn run(args: &Args) -> Result<Outcome> {
             failed += 1;
             eprintln!("boresight: error: {}", format!("{e:#}").replace('\n', " "));
         }
+    }
+    if let Some(plot) = &args.plot
+        && !traces.is_empty()
+    {
+        let l = &settings.limits;
+        let bands = crate::cmd::plot::Bands {
+            ref_gravity: l.gravity,
+            ref_b_total: l.b_total,
+            ref_dip: l.dip.map(f64::to_degrees),
+            tol_g: l.tol_gravity,
+            tol_b: l.tol_b_total,
+            tol_dip: l.tol_dip.to_degrees(),
+        };
+        let svg = crate::cmd::plot::render(&traces, settings.units.name(), &bands)?;
+        crate::cmd::plot::write_svg(&svg, plot)?;
     }
     if failed > 0 {
         bail!("{failed} of {} logs failed", args.logs.len());
