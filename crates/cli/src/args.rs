@@ -83,6 +83,28 @@ pub struct SensorArgs {
 }
 
 impl SensorArgs {
+    /// The settings of a solve, for an output file's metadata.
+    pub fn metadata(&self, solver: &boresight_solver::Solver) -> Vec<(String, String)> {
+        let north = solver.north();
+        vec![
+            ("model".into(), solver.model().name().into()),
+            (
+                "declination_deg".into(),
+                north.declination.to_degrees().to_string(),
+            ),
+            (
+                "grid_convergence_deg".into(),
+                north.grid_convergence.to_degrees().to_string(),
+            ),
+            (
+                "calibration".into(),
+                self.calibration
+                    .as_ref()
+                    .map_or_else(|| "ideal".into(), |p| p.display().to_string()),
+            ),
+        ]
+    }
+
     pub fn probe(&self) -> Result<ProbeModel> {
         match &self.calibration {
             Some(path) => Ok(ProbeModel::load(path)?),

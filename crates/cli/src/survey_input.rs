@@ -389,7 +389,7 @@ mod tests {
                 long.push_str("# a comment in the middle\n");
             }
         }
-        let ok = parse_csv(Path::new("long.csv"), long.as_bytes()).expect("ok");
+        let ok = parse_csv(Path::new("long.csv"), long.as_bytes()).expect("ok"); // ok: test
         assert_eq!(ok.md.len(), 200_000);
         assert!(ok.md.iter().enumerate().all(|(i, m)| *m == i as f64));
         long.push_str("200000,x,2\n");
@@ -404,7 +404,7 @@ mod tests {
             p,
             b"# comment\nMD,Incl,Az,other\n0,0,0,x\n# note\n\n100,1.5,359.5,y\r\n",
         )
-        .expect("ok");
+        .expect("ok"); // ok: test
         assert_eq!(ok.md, vec![0.0, 100.0]);
         assert_eq!(ok.azi, vec![0.0, 359.5]);
         let e = parse_csv(p, b"md,inc,azi\n0,0,0\n10,abc,0\n").expect_err("bad cell");

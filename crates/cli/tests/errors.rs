@@ -132,3 +132,86 @@ fn unknown_output_extension_is_refused() {
         .code(2)
         .stderr(predicates::str::contains("out.xlsx"));
 }
+
+/// Bad logs through `process`: exit 2, one line naming the file and the place at fault.
+#[test]
+fn bad_logs_name_the_fault() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let d = dir.path();
+    let good = std::fs::read(crate::util::fixtures().join("logs/demo_json.mcap")).expect("log");
+    let empty = write(d, "empty.mcap", "");
+    fails(&["process", &empty], &["empty.mcap", "empty"]);
+    let not_mcap = write(d, "zip.mcap", "PK\u{3}\u{4} not an mcap");
+    fails(&["process", &not_mcap], &["zip.mcap", "not a probe log"]);
+    // Cut inside the header records, before any channel: no accelerometer channel.
+    let cut = d.join("cut.mcap");
+    std::fs::write(&cut, &good[..40]).expect("write");
+    fails(
+        &["process", &cut.display().to_string()],
+        &["cut.mcap", "accelerometer"],
+    );
+    // A damaged chunk in the middle of the log (broken JSON on one topic is in the
+    // reader's tests, on an uncompressed log).
+    let mut broken = good.clone();
+    let at = broken.len() / 2;
+    broken[at] ^= 0x5a;
+    let broken_path = d.join("broken.mcap");
+    std::fs::write(&broken_path, &broken).expect("write");
+    // The chunk is compressed: the flip shows up as a decompression or CRC error.
+    let assert = boresight()
+        .arg("process")
+        .arg(&broken_path)
+        .args(["-o", "-"])
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8_lossy(&assert.get_output().stderr).to_string();
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+    assert!(
+        stderr.contains("broken.mcap") && stderr.contains("byte"),
+        "{stderr}"
+    );
+    // A garbage field and a short row in a CSV log.
+    let garbage = write(
+        d,
+        "g.csv",
+        "time_s,gx,gy,gz,bx,by,bz,md_m\n0,0,0,1,1,2,3,100\n0.1,0,zz,1,1,2,3,100\n",
+    );
+    fails(&["process", &garbage], &["g.csv", "line 3", "gy", "zz"]);
+    let short = write(d, "s.csv", "time_s,gx,gy,gz,bx,by,bz,md_m\n0,0,0,1,1,2,3\n");
+    fails(&["process", &short], &["s.csv", "line 2"]);
+    let columns = write(d, "c.csv", "time_s,gx,gy,gz,bx,by\n0,0,0,1,1,2\n");
+    fails(&["process", &columns], &["c.csv", "bz"]);
+    // A stand run has no depth: process says so.
+    let stand = d.join("stand.csv");
+    boresight()
+        .args([
+            "simulate",
+            "--stand",
+            "3",
+            "--stop-seconds",
+            "5",
+            "--rate",
+            "10",
+            "-o",
+        ])
+        .arg(&stand)
+        .assert()
+        .success();
+    fails(
+        &["process", &stand.display().to_string()],
+        &["stand.csv", "no depth"],
+    );
+    fails(
+        &[
+            "process",
+            &fixture("logs/demo.csv"),
+            "--stations",
+            "every:x",
+        ],
+        &["--stations"],
+    );
+    fails(
+        &["process", &fixture("logs/demo.csv"), "--accel-topic"],
+        &["--accel-topic"],
+    );
+}

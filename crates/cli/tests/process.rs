@@ -311,3 +311,12 @@ fn logs_from_the_official_python_writers() {
         }
     }
 }
+
+#[test]
+fn continuous_mode_gives_one_station_per_depth_bin() {
+    let (got, _) = process(&fixture("logs/demo.csv"), &["--stations", "every:100"]);
+    // 0-1200 m in 100 m bins: 12 bins (the last holds only TD), the tie-in row first.
+    let md = got.col("md");
+    assert!((12..=14).contains(&md.len()), "{md:?}");
+    assert!(md.windows(2).all(|w| w[1] - w[0] > 50.0), "{md:?}");
+}

@@ -209,14 +209,14 @@ mod tests {
     #[test]
     fn reads_rows_and_optional_columns() {
         let s = read_all("# probe 7\ntime_s,gx,gy,gz,bx,by,bz,md_m,temp_c\n0.5,0,0,1,20000,0,40000,100.25,\n1.0,0,0.1,1,20000,1,40000,100.5,40\n")
-            .expect("valid");
+            .expect("valid"); // ok: test
         assert_eq!(s.len(), 2);
         assert_eq!(s[0].t_ns, 500_000_000);
         assert_eq!(s[0].md, Some(100.25));
         assert_eq!(s[0].temp, None);
         assert_eq!(s[1].temp, Some(40.0));
         let s = read_all("timestamp_ns,gx,gy,gz,bx,by,bz\n1700000000123456789,0,0,1,1,2,3\n")
-            .expect("ns");
+            .expect("ns"); // ok: test
         assert_eq!(s[0].t_ns, 1_700_000_000_123_456_789);
         assert_eq!(s[0].md, None);
     }

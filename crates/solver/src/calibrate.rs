@@ -466,14 +466,14 @@ mod tests {
                 Vector3::new(120.0, -80.0, 40.0),
                 Vector3::new(1.002, 0.998, 1.001),
             )
-            .expect("valid"),
+            .expect("valid"), // ok: test
             accelerometer: TriadModel::new(
                 "accelerometer",
                 Matrix3::identity(),
                 Vector3::new(0.0015, -0.001, 0.0005),
                 Vector3::new(1.001, 0.999, 1.0005),
             )
-            .expect("valid"),
+            .expect("valid"), // ok: test
         }
     }
 
@@ -530,7 +530,7 @@ mod tests {
     /// The worst azimuth error of a model on the true probe's readings over many attitudes.
     fn worst_azimuth_error(truth: &ProbeModel, fitted: &ProbeModel) -> f64 {
         let solver = Solver::new(fitted.clone(), SolveModel::Exact, NorthReference::default())
-            .expect("valid");
+            .expect("valid"); // ok: test
         let mut worst: f64 = 0.0;
         for k in 0..500 {
             let x = k as f64;
@@ -552,7 +552,7 @@ mod tests {
         let truth = tilted_probe();
         let stills = stills_of(&truth, 72, (0.0, 0.0), 5);
         assert_eq!(stills.len(), 72);
-        let cal = calibrate(&stills, &reference()).expect("fit");
+        let cal = calibrate(&stills, &reference()).expect("fit"); // ok: test
         assert!(
             cal.after.field.1 < 1e-6 && cal.after.gravity.1 < 1e-10,
             "{:?}",
@@ -577,7 +577,7 @@ mod tests {
     fn under_noise_the_model_surveys_within_the_process_tolerance() {
         let truth = tilted_probe();
         let stills = stills_of(&truth, 72, (2e-4, 5.0), 9);
-        let cal = calibrate(&stills, &reference()).expect("fit");
+        let cal = calibrate(&stills, &reference()).expect("fit"); // ok: test
         let (t, f) = (truth.magnetometer.bias(), cal.model.magnetometer.bias());
         assert!((t - f).amax() < 5.0, "bias {t:?} vs {f:?}");
         for r in 0..3 {

@@ -218,7 +218,7 @@ scale = [1.001, 0.999, 1.0005]
 
     #[test]
     fn reads_the_interface_example() {
-        let p = ProbeModel::from_toml(INTERFACE_EXAMPLE, origin()).expect("valid");
+        let p = ProbeModel::from_toml(INTERFACE_EXAMPLE, origin()).expect("valid"); // ok: test
         // The axes rows printed in shared/vectors/tilted_fluxgates.csv for these angles.
         let expected = Matrix3::new(
             0.903703759663,
@@ -239,9 +239,9 @@ scale = [1.001, 0.999, 1.0005]
 
     #[test]
     fn round_trips_through_the_axes_form() {
-        let p = ProbeModel::from_toml(INTERFACE_EXAMPLE, origin()).expect("valid");
+        let p = ProbeModel::from_toml(INTERFACE_EXAMPLE, origin()).expect("valid"); // ok: test
         let text = p.to_toml();
-        let q = ProbeModel::from_toml(&text, origin()).expect("own output reads back");
+        let q = ProbeModel::from_toml(&text, origin()).expect("own output reads back"); // ok: test
         assert_eq!(p.magnetometer.axes(), q.magnetometer.axes());
         assert_eq!(p.magnetometer.bias(), q.magnetometer.bias());
         assert_eq!(p.magnetometer.scale(), q.magnetometer.scale());
@@ -251,7 +251,7 @@ scale = [1.001, 0.999, 1.0005]
     #[test]
     fn empty_file_is_the_ideal_probe() {
         assert_eq!(
-            ProbeModel::from_toml("", origin()).expect("valid"),
+            ProbeModel::from_toml("", origin()).expect("valid"), // ok: test
             ProbeModel::ideal()
         );
     }

@@ -114,7 +114,7 @@ mod tests {
             (80.0, 0.0, 55_178.5, 83.21, 1.28),
             (-80.0, -120.0, 54_698.2, -72.00, 68.78),
         ] {
-            let s = wmm_field(lat, lon, 0.0, (2025, 1, 1)).expect("valid site");
+            let s = wmm_field(lat, lon, 0.0, (2025, 1, 1)).expect("valid site"); // ok: test
             // f32 model and printed rounding: 0.1 nT + f32 noise, 0.005° + f32 noise.
             assert!((s.b_total - f).abs() < 0.1, "{s:?}");
             assert!((s.dip.to_degrees() - i).abs() < 0.006, "{s:?}");

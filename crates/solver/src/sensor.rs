@@ -315,7 +315,7 @@ mod tests {
             Vector3::new(120.0, -80.0, 40.0),
             Vector3::new(1.002, 0.998, 1.001),
         )
-        .expect("valid model");
+        .expect("valid model"); // ok: test
         let v = Vector3::new(12_345.6, -23_456.7, 41_000.25);
         let back = triad.true_from_raw(&triad.raw_from_true(&v));
         assert!((back - v).abs().max() < 1e-9);

@@ -231,7 +231,7 @@ mod tests {
     #[test]
     fn solver_applies_declination() {
         let north = NorthReference::new(10f64.to_radians(), 0.0);
-        let solver = Solver::new(ProbeModel::ideal(), SolveModel::Exact, north).expect("ideal");
+        let solver = Solver::new(ProbeModel::ideal(), SolveModel::Exact, north).expect("ideal"); // ok: test
         let field = EarthField {
             gravity: 1.0,
             b_total: 50_000.0,

@@ -305,7 +305,7 @@ mod tests {
         d.finish(false, &mut |st| found.push(st));
         assert_eq!(found.len(), 3, "{found:?}");
         for (st, md) in found.iter().zip([100.0, 130.0, 160.0]) {
-            assert!((st.md.expect("md") - md).abs() < 1e-9);
+            assert!((st.md.expect("md") - md).abs() < 1e-9); // ok: test
             // 10 s still, 0.5 s trimmed at each end: 9 s of samples at 100 Hz.
             assert!((899..=902).contains(&st.samples), "{}", st.samples);
             assert!(!st.noisy && !st.truncated);
@@ -346,6 +346,6 @@ mod tests {
         }
         b.finish(false, &mut |st| found.push(st));
         assert_eq!(found.len(), 3);
-        assert!((found[0].md.expect("md") - 104.995).abs() < 1e-6);
+        assert!((found[0].md.expect("md") - 104.995).abs() < 1e-6); // ok: test
     }
 }

@@ -256,14 +256,14 @@ mod tests {
             &TieIn::default(),
             Method::MinimumCurvature,
         )
-        .expect("valid")
+        .expect("valid") // ok: test
     }
 
     #[test]
     fn interpolation_at_a_station_returns_the_station() {
         let t = build_and_turn();
         for p in t.points() {
-            assert_eq!(t.at_md(p.md).expect("inside"), *p);
+            assert_eq!(t.at_md(p.md).expect("inside"), *p); // ok: test
         }
         assert!(t.at_md(-1.0).is_err() && t.at_md(2000.5).is_err() && t.at_md(f64::NAN).is_err());
     }
@@ -273,7 +273,7 @@ mod tests {
         let t = build_and_turn();
         let max_tvd = t
             .with_step(1.0)
-            .expect("step")
+            .expect("step") // ok: test
             .iter()
             .map(|p| p.tvd)
             .fold(f64::MIN, f64::max);
@@ -282,7 +282,7 @@ mod tests {
         let mds = t.mds_at_tvd(target);
         assert_eq!(mds.len(), 2, "{mds:?}");
         for md in &mds {
-            assert!((t.at_md(*md).expect("inside").tvd - target).abs() < 1e-9);
+            assert!((t.at_md(*md).expect("inside").tvd - target).abs() < 1e-9); // ok: test
         }
         assert_eq!(t.mds_at_tvd(250.0), vec![250.0]);
         assert!(t.mds_at_tvd(max_tvd + 1.0).is_empty());
@@ -301,7 +301,7 @@ mod tests {
             })
             .collect();
         let t =
-            Trajectory::compute(&pts, &TieIn::default(), Method::RadiusOfCurvature).expect("valid");
+            Trajectory::compute(&pts, &TieIn::default(), Method::RadiusOfCurvature).expect("valid"); // ok: test
         // Down through 700 in the build, and up through it again in the last leg.
         let target = 700.0;
         let mds = t.mds_at_tvd(target);
@@ -311,14 +311,14 @@ mod tests {
             "{mds:?}"
         );
         for md in mds {
-            assert!((t.at_md(md).expect("inside").tvd - target).abs() < 1e-8);
+            assert!((t.at_md(md).expect("inside").tvd - target).abs() < 1e-8); // ok: test
         }
     }
 
     #[test]
     fn step_keeps_the_stations_and_adds_regular_points() {
         let t = build_and_turn();
-        let pts = t.with_step(300.0).expect("step");
+        let pts = t.with_step(300.0).expect("step"); // ok: test
         let mds: Vec<f64> = pts.iter().map(|p| p.md).collect();
         assert_eq!(
             mds,

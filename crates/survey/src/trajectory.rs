@@ -320,7 +320,7 @@ mod tests {
             &TieIn::default(),
             Method::MinimumCurvature,
         )
-        .expect("valid");
+        .expect("valid"); // ok: test
         let p = t.points()[1];
         assert!((p.tvd - r).abs() < 1e-9 && (p.east - r).abs() < 1e-9 && p.north.abs() < 1e-9);
         assert!((p.dls - 1.0 / r).abs() < 1e-15);
@@ -338,11 +338,11 @@ mod tests {
             ..TieIn::default()
         };
         let t = Trajectory::compute(&[st(150.0, 0.0, 0.0)], &tie, Method::MinimumCurvature)
-            .expect("valid");
+            .expect("valid"); // ok: test
         assert_eq!(t.points().len(), 2);
         assert_eq!(t.points()[1].tvd, 149.0);
         let t = Trajectory::compute(&[st(100.0, 3.0, 0.0)], &tie, Method::MinimumCurvature)
-            .expect("valid");
+            .expect("valid"); // ok: test
         assert_eq!(t.points().len(), 1);
         assert_eq!(t.points()[0].inc, 3f64.to_radians());
         let e = Trajectory::compute(&[st(50.0, 0.0, 0.0)], &tie, Method::MinimumCurvature);
@@ -388,7 +388,7 @@ mod tests {
             &TieIn::default(),
             Method::MinimumCurvature,
         )
-        .expect("valid");
+        .expect("valid"); // ok: test
         assert_eq!(t.points()[1].azi, 0.0);
         assert!(t.points()[1].east.abs() < 1e-12);
     }

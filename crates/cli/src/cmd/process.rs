@@ -14,8 +14,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
 use crate::Outcome;
-use crate::args::{DetectArgs, LogArgs, NorthArgs, QcArgs, SensorArgs, StationMode, Units, finite};
-use crate::cmd::trajectory::{MethodArg, parse_tie_in};
+use crate::args::{DetectArgs, LogArgs, NorthArgs, QcArgs, SensorArgs, StationMode, Units};
+use crate::cmd::trajectory::SurveyArgs;
 use crate::output::write_table;
 use crate::table::{Format, Table, Values};
 
@@ -60,17 +60,8 @@ pub struct Args {
     pub log: LogArgs,
     #[command(flatten)]
     pub detect: DetectArgs,
-    /// The known point the survey starts from (MD in --units, angles in degrees).
-    #[arg(long, value_name = "MD,INC,AZI,TVD,NORTH,EAST", value_parser = parse_tie_in, allow_hyphen_values = true)]
-    pub tie_in: Option<TieIn>,
-    /// Vertical-section azimuth in degrees (default: the closure azimuth at TD).
-    #[arg(long, value_name = "DEG", value_parser = finite, allow_hyphen_values = true)]
-    pub vs_azimuth: Option<f64>,
-    /// Depth and position unit of the output; DLS per 30 m or per 100 ft.
-    #[arg(long, value_enum, default_value_t = Units::M)]
-    pub units: Units,
-    #[arg(long, value_enum, default_value_t = MethodArg::MinimumCurvature)]
-    pub method: MethodArg,
+    #[command(flatten)]
+    pub survey: SurveyArgs,
     /// Also write the averaged raw stations (md, gx..bz, temp_c: `solve` reads them back).
     #[arg(long, value_name = "FILE")]
     pub stations_out: Option<PathBuf>,
@@ -296,38 +287,20 @@ fn metadata(
     input: &Path,
     t: &Trajectory,
 ) -> Vec<(String, String)> {
-    let north = settings.solver.north();
     let mut m = crate::cmd::trajectory::metadata(
         t,
         settings.units,
         &settings.tie_in,
         &input.display().to_string(),
     );
-    m.extend([
-        ("model".into(), settings.solver.model().name().into()),
-        (
-            "declination_deg".into(),
-            north.declination.to_degrees().to_string(),
-        ),
-        (
-            "grid_convergence_deg".into(),
-            north.grid_convergence.to_degrees().to_string(),
-        ),
-        (
-            "calibration".into(),
-            args.sensor
-                .calibration
-                .as_ref()
-                .map_or_else(|| "ideal".into(), |p| p.display().to_string()),
-        ),
-        (
-            "stations".into(),
-            match settings.mode {
-                StationMode::Stops => "stops".into(),
-                StationMode::Every(m) => format!("every:{m}"),
-            },
-        ),
-    ]);
+    m.extend(args.sensor.metadata(&settings.solver));
+    m.extend([(
+        "stations".into(),
+        match settings.mode {
+            StationMode::Stops => "stops".into(),
+            StationMode::Every(m) => format!("every:{m}"),
+        },
+    )]);
     m
 }
 
@@ -372,10 +345,10 @@ pub fn run(args: &Args) -> Result<Outcome> {
         read: args.log.options(args.sensor.accel_unit),
         detect: args.detect.config(),
         mode: args.detect.stations,
-        tie_in: args.tie_in.unwrap_or_default(),
-        vs_azimuth: args.vs_azimuth,
-        units: args.units,
-        method: args.method.into(),
+        tie_in: args.survey.tie_in.unwrap_or_default(),
+        vs_azimuth: args.survey.vs_azimuth,
+        units: args.survey.units,
+        method: args.survey.method.into(),
     };
     let several = args.logs.len() > 1;
     if several {
@@ -434,7 +407,11 @@ pub fn run(args: &Args) -> Result<Outcome> {
         } else {
             args.output.clone()
         };
-        eprintln!("process: {}: {}", path.display(), summary(&p, args.units));
+        eprintln!(
+            "process: {}: {}",
+            path.display(),
+            summary(&p, settings.units)
+        );
         let mut table = p.table;
         table.metadata = metadata(args, &settings, &path, &p.trajectory);
         if args.plot.is_some() {

@@ -232,24 +232,8 @@ pub fn run(args: &Args) -> Result<Outcome> {
             format!("boresight {}", env!("CARGO_PKG_VERSION")),
         ),
         ("input".into(), args.raw.display().to_string()),
-        ("model".into(), solver.model().name().into()),
-        (
-            "declination_deg".into(),
-            north.declination.to_degrees().to_string(),
-        ),
-        (
-            "grid_convergence_deg".into(),
-            north.grid_convergence.to_degrees().to_string(),
-        ),
-        (
-            "calibration".into(),
-            args.sensor
-                .calibration
-                .as_ref()
-                .map(|p| p.display().to_string())
-                .unwrap_or_else(|| "ideal".into()),
-        ),
     ];
+    table.metadata.extend(args.sensor.metadata(&solver));
     write_table(table, &args.output, args.precision)?;
     eprintln!("solve: {}", summary.line());
     Ok(if args.qc.strict && summary.flagged > 0 {

@@ -61,16 +61,11 @@ fn parse_mds(text: &str) -> Result<MdList, String> {
         .map(MdList)
 }
 
-#[derive(Debug, clap::Args)]
-pub struct Args {
-    /// Station list: CSV, Parquet or JSON with md, inc, azi (aliases accepted).
-    #[arg(value_name = "SURVEY")]
-    pub survey: PathBuf,
-    /// Output: .csv, .json or .parquet; - for CSV on standard output.
-    #[arg(short, long, value_name = "OUT")]
-    pub output: PathBuf,
-    /// The known point the survey starts from; inserted as the first row when its MD is
-    /// above the first station.
+/// The options of the trajectory that `trajectory` and `process` share.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SurveyArgs {
+    /// The known point the survey starts from (MD in --units, angles in degrees); inserted
+    /// as the first row when its MD is above the first station.
     #[arg(long, value_name = "MD,INC,AZI,TVD,NORTH,EAST", value_parser = parse_tie_in, allow_hyphen_values = true)]
     pub tie_in: Option<TieIn>,
     /// Vertical-section azimuth in degrees (default: the closure azimuth at TD).
@@ -82,6 +77,18 @@ pub struct Args {
     /// How the path between stations is modelled.
     #[arg(long, value_enum, default_value_t = MethodArg::MinimumCurvature)]
     pub method: MethodArg,
+}
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Station list: CSV, Parquet or JSON with md, inc, azi (aliases accepted).
+    #[arg(value_name = "SURVEY")]
+    pub survey: PathBuf,
+    /// Output: .csv, .json or .parquet; - for CSV on standard output.
+    #[arg(short, long, value_name = "OUT")]
+    pub output: PathBuf,
+    #[command(flatten)]
+    pub survey_args: SurveyArgs,
     /// Output rows at exactly these MDs (interpolated on the arc) instead of the stations.
     #[arg(long, value_name = "MD[,MD...]", value_parser = parse_mds, conflicts_with = "step")]
     pub at: Option<MdList>,
@@ -222,22 +229,22 @@ pub fn run(args: &Args) -> Result<Outcome> {
     if survey.md.is_empty() {
         bail!("{source}: no stations");
     }
-    let tie_in = args.tie_in.unwrap_or_default();
-    let t = compute(
-        &survey,
-        &source,
-        &tie_in,
-        args.method.into(),
-        args.vs_azimuth,
-    )?;
+    let SurveyArgs {
+        tie_in,
+        vs_azimuth,
+        units,
+        method,
+    } = args.survey_args.clone();
+    let tie_in = tie_in.unwrap_or_default();
+    let t = compute(&survey, &source, &tie_in, method.into(), vs_azimuth)?;
     let rows = match (&args.at, args.step) {
         (Some(mds), _) => Rows::At(mds.0.clone()),
         (None, Some(step)) => Rows::Step(step),
         (None, None) => Rows::Stations,
     };
-    let mut table = render(&select(&t, &rows)?, args.units);
-    table.metadata = metadata(&t, args.units, &tie_in, &source);
+    let mut table = render(&select(&t, &rows)?, units);
+    table.metadata = metadata(&t, units, &tie_in, &source);
     write_table(table, &args.output, args.precision)?;
-    eprintln!("trajectory: {}", summary(&t, args.units));
+    eprintln!("trajectory: {}", summary(&t, units));
     Ok(Outcome::Success)
 }
