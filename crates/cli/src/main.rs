@@ -8,6 +8,12 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+/// mimalloc keeps freed memory for the next allocation instead of handing it back to the
+/// kernel: a run that builds large columns one after another then touches fresh pages
+/// once, not at every step (measured on `trajectory` over a million stations).
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 mod args;
 mod cmd;
 mod output;
