@@ -123,18 +123,53 @@ pub fn stations(survey: &SurveyColumns) -> Vec<Station> {
 /// The trajectory table: `md, inc, azi, tvd, north, east, dls, vsec`, degrees and DLS per
 /// the unit's course length. Pure: no I/O.
 pub fn render(points: &[Point], units: Units) -> Table {
-    let course = units.dls_course();
     let col = |f: &dyn Fn(&Point) -> f64| Values::F64(points.iter().map(f).collect());
     let mut t = Table::default();
     t.push("md", col(&|p| p.md));
     t.push("inc", col(&|p| p.inc.to_degrees()));
     t.push("azi", col(&|p| p.azi.to_degrees()));
+    push_positions(&mut t, points, units);
+    t
+}
+
+/// tvd, north, east, dls, vsec.
+fn push_positions(t: &mut Table, points: &[Point], units: Units) {
+    let course = units.dls_course();
+    let col = |f: &dyn Fn(&Point) -> f64| Values::F64(points.iter().map(f).collect());
     t.push("tvd", col(&|p| p.tvd));
     t.push("north", col(&|p| p.north));
     t.push("east", col(&|p| p.east));
     t.push("dls", col(&|p| (p.dls * course).to_degrees()));
     t.push("vsec", col(&|p| p.vsec));
-    t
+}
+
+/// The station rows, with md, inc and azi exactly as the survey gave them (not through
+/// radians and back; an azimuth of 360 reads 0), the tie-in row first when it was
+/// inserted. Pure.
+pub fn render_stations(
+    t: &Trajectory,
+    survey: SurveyColumns,
+    tie_in: &TieIn,
+    units: Units,
+) -> Table {
+    let points = t.points();
+    let inserted = points.len() > survey.md.len();
+    let echo = |mut v: Vec<f64>, first: f64| {
+        if inserted {
+            v.insert(0, first);
+        }
+        Values::F64(v)
+    };
+    let mut azi = survey.azi;
+    for a in azi.iter_mut().filter(|a| **a == 360.0) {
+        *a = 0.0;
+    }
+    let mut table = Table::default();
+    table.push("md", echo(survey.md, tie_in.md));
+    table.push("inc", echo(survey.inc, tie_in.inc.to_degrees()));
+    table.push("azi", echo(azi, tie_in.azi.to_degrees()));
+    push_positions(&mut table, points, units);
+    table
 }
 
 /// Computes the trajectory, naming the file's line when a station is at fault.
@@ -242,7 +277,10 @@ pub fn run(args: &Args) -> Result<Outcome> {
         (None, Some(step)) => Rows::Step(step),
         (None, None) => Rows::Stations,
     };
-    let mut table = render(&select(&t, &rows)?, units);
+    let mut table = match rows {
+        Rows::Stations => render_stations(&t, survey, &tie_in, units),
+        _ => render(&select(&t, &rows)?, units),
+    };
     table.metadata = metadata(&t, units, &tie_in, &source);
     write_table(table, &args.output, args.precision)?;
     eprintln!("trajectory: {}", summary(&t, units));
