@@ -273,13 +273,7 @@ fn parquet_output_of_process_has_the_columns_and_settings() {
         .arg(&csv)
         .assert()
         .success();
-    boresight()
-        .arg("check")
-        .arg(&out)
-        .arg(&csv)
-        .args(["--tol-pos", "1e-15", "--tol-angle", "1e-15"])
-        .assert()
-        .success();
+    crate::util::assert_same_numbers(&out, &csv);
 }
 
 /// Logs written by the official Python MCAP writers: three stations, exact readings.

@@ -171,12 +171,9 @@ fn writes_json_and_parquet() {
     assert!(records[0]["inc"].is_f64() && records[0]["qc"].is_string());
     // The three files carry the same numbers: check reads each against the CSV.
     for ext in ["json", "parquet"] {
-        boresight()
-            .arg("check")
-            .arg(dir.path().join(format!("out.{ext}")))
-            .arg(dir.path().join("out.csv"))
-            .args(["--tol-pos", "1e-12", "--tol-angle", "1e-12"])
-            .assert()
-            .success();
+        crate::util::assert_same_numbers(
+            &dir.path().join(format!("out.{ext}")),
+            &dir.path().join("out.csv"),
+        );
     }
 }

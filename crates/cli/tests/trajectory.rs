@@ -154,13 +154,7 @@ fn parquet_carries_the_columns_and_the_settings() {
         .arg(&csv)
         .assert()
         .success();
-    boresight()
-        .arg("check")
-        .arg(&out)
-        .arg(&csv)
-        .args(["--tol-pos", "1e-15", "--tol-angle", "1e-15"])
-        .assert()
-        .success();
+    crate::util::assert_same_numbers(&out, &csv);
 }
 
 #[test]

@@ -70,3 +70,15 @@ pub fn circular(a: f64, b: f64) -> f64 {
     let d = (a - b).rem_euclid(360.0);
     d.min(360.0 - d)
 }
+
+/// `boresight check A B` with tolerances at the last bits: the two files (any formats)
+/// hold the same numbers.
+pub fn assert_same_numbers(a: &Path, b: &Path) {
+    boresight()
+        .arg("check")
+        .arg(a)
+        .arg(b)
+        .args(["--tol-pos", "1e-15", "--tol-angle", "1e-15"])
+        .assert()
+        .success();
+}

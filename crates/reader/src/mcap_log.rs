@@ -438,7 +438,7 @@ impl McapLog<'_> {
                     let start = c.chunk_start_offset as usize;
                     let end = start + c.chunk_length as usize;
                     let mut pass = Pass::default();
-                    let mut local = ChannelsView(channels_ref);
+                    let mut local = ChannelTable::Summary(channels_ref);
                     let mut readings = Vec::new();
                     match next_record(&self.bytes[..end], start) {
                         Some(Ok(r)) if r.op == OP_CHUNK => {
@@ -500,7 +500,7 @@ impl McapLog<'_> {
         }
         let mut pos = MAGIC.len();
         let mut released = 0;
-        let mut view = ChannelsMut(channels);
+        let mut view = ChannelTable::Walk(channels);
         while let Some(record) = next_record(bytes, pos) {
             let r = match record {
                 Ok(r) => r,
@@ -538,7 +538,7 @@ impl McapLog<'_> {
     fn record(
         &self,
         r: &RecordRef<'_>,
-        channels: &mut dyn ChannelTable,
+        channels: &mut ChannelTable<'_>,
         on_reading: &mut dyn FnMut(&Wanted, Reading) -> Result<(), ReadError>,
         pass: &mut Pass,
     ) -> Result<(), ReadError> {
@@ -563,6 +563,9 @@ impl McapLog<'_> {
                 }
             }
             OP_SCHEMA | OP_CHANNEL => {
+                let Some(channels) = channels.channels() else {
+                    return Ok(());
+                };
                 let parsed = mcap::parse_record(r.op, r.body)
                     .map_err(|e| self.mcap_error(r.offset, format!("bad record: {e}")))?;
                 match parsed {
@@ -593,7 +596,7 @@ impl McapLog<'_> {
     fn chunk(
         &self,
         r: &RecordRef<'_>,
-        channels: &mut dyn ChannelTable,
+        channels: &mut ChannelTable<'_>,
         on_reading: &mut dyn FnMut(&Wanted, Reading) -> Result<(), ReadError>,
         pass: &mut Pass,
     ) -> Result<(), ReadError> {
@@ -704,60 +707,26 @@ impl McapLog<'_> {
     }
 }
 
-/// Channel lookups, mutable in a linear walk, read-only when chunks decode in parallel.
-trait ChannelTable {
-    fn wanted(&self, id: u16) -> Option<&Wanted>;
-    fn add_schema(&mut self, id: u16, name: String, encoding: String, data: Vec<u8>);
-    fn add_channel(
-        &mut self,
-        path: &Path,
-        id: u16,
-        schema_id: u16,
-        topic: String,
-        message_encoding: String,
-        opts: &ReadOptions,
-    ) -> Result<(), ReadError>;
+/// Channel lookups: mutable in a linear walk (channels are declared as the file goes),
+/// read-only when chunks decode in parallel (the summary declared them all already, so the
+/// copies inside chunks add nothing).
+enum ChannelTable<'a> {
+    Walk(&'a mut Channels),
+    Summary(&'a Channels),
 }
 
-struct ChannelsMut<'a>(&'a mut Channels);
-struct ChannelsView<'a>(&'a Channels);
-
-impl ChannelTable for ChannelsMut<'_> {
+impl ChannelTable<'_> {
     fn wanted(&self, id: u16) -> Option<&Wanted> {
-        self.0.wanted.get(&id)
+        match self {
+            ChannelTable::Walk(c) => c.wanted.get(&id),
+            ChannelTable::Summary(c) => c.wanted.get(&id),
+        }
     }
-    fn add_schema(&mut self, id: u16, name: String, encoding: String, data: Vec<u8>) {
-        self.0.add_schema(id, name, encoding, data);
-    }
-    fn add_channel(
-        &mut self,
-        path: &Path,
-        id: u16,
-        schema_id: u16,
-        topic: String,
-        message_encoding: String,
-        opts: &ReadOptions,
-    ) -> Result<(), ReadError> {
-        self.0
-            .add_channel(path, id, schema_id, topic, message_encoding, opts)
-    }
-}
 
-impl ChannelTable for ChannelsView<'_> {
-    fn wanted(&self, id: u16) -> Option<&Wanted> {
-        self.0.wanted.get(&id)
-    }
-    // The summary already declared every channel; the copies inside chunks add nothing.
-    fn add_schema(&mut self, _: u16, _: String, _: String, _: Vec<u8>) {}
-    fn add_channel(
-        &mut self,
-        _: &Path,
-        _: u16,
-        _: u16,
-        _: String,
-        _: String,
-        _: &ReadOptions,
-    ) -> Result<(), ReadError> {
-        Ok(())
+    fn channels(&mut self) -> Option<&mut Channels> {
+        match self {
+            ChannelTable::Walk(c) => Some(c),
+            ChannelTable::Summary(_) => None,
+        }
     }
 }

@@ -9,6 +9,37 @@ use proptest::prelude::*;
 
 use crate::common::{Dir, read, samples, write_log};
 
+/// An MCAP of JSON messages, one channel per topic, in the order given (log times 1, 2, ...).
+fn json_log(messages: &[(&str, &[u8])]) -> Vec<u8> {
+    let mut w = mcap::WriteOptions::new()
+        .create(Cursor::new(Vec::new()))
+        .expect("writer");
+    let schema = w.add_schema("a", "jsonschema", b"{}").expect("schema");
+    let mut ids = BTreeMap::new();
+    for (k, (topic, data)) in messages.iter().enumerate() {
+        let id = match ids.get(topic) {
+            Some(id) => *id,
+            None => {
+                let id = w
+                    .add_channel(schema, topic, "json", &BTreeMap::new())
+                    .expect("channel");
+                ids.insert(*topic, id);
+                id
+            }
+        };
+        let t = k as u64 + 1;
+        let header = mcap::records::MessageHeader {
+            channel_id: id,
+            sequence: 0,
+            log_time: t,
+            publish_time: t,
+        };
+        w.write_to_known_channel(&header, data).expect("message");
+    }
+    w.finish().expect("finish");
+    w.into_inner().into_inner()
+}
+
 fn err(bytes: &[u8], name: &str) -> String {
     let dir = Dir::new();
     let p = dir.file(name, bytes);
@@ -28,28 +59,10 @@ fn empty_and_foreign_files() {
 /// A JSON log with one broken message on the mag topic.
 #[test]
 fn broken_json_names_the_topic_and_offset() {
-    let mut w = mcap::WriteOptions::new()
-        .create(Cursor::new(Vec::new()))
-        .expect("writer");
-    let s = w.add_schema("a", "jsonschema", b"{}").expect("schema");
-    let accel = w
-        .add_channel(s, "/probe/accel", "json", &BTreeMap::new())
-        .expect("ch");
-    let mag = w
-        .add_channel(s, "/probe/mag", "json", &BTreeMap::new())
-        .expect("ch");
-    let header = |channel_id, t| mcap::records::MessageHeader {
-        channel_id,
-        sequence: 0,
-        log_time: t,
-        publish_time: t,
-    };
-    w.write_to_known_channel(&header(accel, 1), br#"{"x":0,"y":0,"z":1}"#)
-        .expect("msg");
-    w.write_to_known_channel(&header(mag, 1), br#"{"x":1,"y":2,"z""#)
-        .expect("msg");
-    w.finish().expect("finish");
-    let bytes = w.into_inner().into_inner();
+    let bytes = json_log(&[
+        ("/probe/accel", br#"{"x":0,"y":0,"z":1}"#),
+        ("/probe/mag", br#"{"x":1,"y":2,"z""#),
+    ]);
     let e = err(&bytes, "broken.mcap");
     assert!(
         e.contains("broken.mcap")
@@ -62,25 +75,8 @@ fn broken_json_names_the_topic_and_offset() {
 
 #[test]
 fn missing_channels_and_wrong_schemas() {
-    let mut w = mcap::WriteOptions::new()
-        .create(Cursor::new(Vec::new()))
-        .expect("writer");
-    let s = w.add_schema("a", "jsonschema", b"{}").expect("schema");
-    let accel = w
-        .add_channel(s, "/probe/accel", "json", &BTreeMap::new())
-        .expect("ch");
-    w.write_to_known_channel(
-        &mcap::records::MessageHeader {
-            channel_id: accel,
-            sequence: 0,
-            log_time: 1,
-            publish_time: 1,
-        },
-        br#"{"x":0,"y":0,"z":1}"#,
-    )
-    .expect("msg");
-    w.finish().expect("finish");
-    let e = err(&w.into_inner().into_inner(), "nomag.mcap");
+    let bytes = json_log(&[("/probe/accel", br#"{"x":0,"y":0,"z":1}"#)]);
+    let e = err(&bytes, "nomag.mcap");
     assert!(
         e.contains("no magnetometer channel") && e.contains("/probe/accel"),
         "{e}"
@@ -106,25 +102,8 @@ fn nan_values_are_refused() {
         "nan.csv",
     );
     assert!(e.contains("nan.csv: line 3, column 'gz'"), "{e}");
-    let mut w = mcap::WriteOptions::new()
-        .create(Cursor::new(Vec::new()))
-        .expect("writer");
-    let s = w.add_schema("a", "jsonschema", b"{}").expect("schema");
-    let accel = w
-        .add_channel(s, "/probe/accel", "json", &BTreeMap::new())
-        .expect("ch");
-    w.write_to_known_channel(
-        &mcap::records::MessageHeader {
-            channel_id: accel,
-            sequence: 0,
-            log_time: 1,
-            publish_time: 1,
-        },
-        br#"{"x":0,"y":0,"z":1e999}"#,
-    )
-    .expect("msg");
-    w.finish().expect("finish");
-    let e = err(&w.into_inner().into_inner(), "inf.mcap");
+    let bytes = json_log(&[("/probe/accel", br#"{"x":0,"y":0,"z":1e999}"#)]);
+    let e = err(&bytes, "inf.mcap");
     assert!(e.contains("/probe/accel"), "{e}");
 }
 
