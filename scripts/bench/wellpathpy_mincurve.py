@@ -6,8 +6,10 @@
             pyarrow reads the CSV, wellpathpy computes positions, DLS and vertical section,
             pyarrow writes Parquet.
 
-    python3 scripts/bench/wellpathpy_mincurve.py mincurve|e2e SURVEY.csv [OUT.parquet]
-Prints the best of 5 warm runs in seconds.
+    python3 scripts/bench/wellpathpy_mincurve.py mincurve|e2e|once SURVEY.csv [OUT.parquet]
+mincurve and e2e print the best of 5 warm runs inside one interpreter; once does the e2e
+work a single time, to be timed as a whole command beside `boresight trajectory`
+(interpreter start and imports included, as a user running the script pays them).
 """
 import sys
 import time
@@ -45,6 +47,9 @@ def main():
             t0 = time.perf_counter()
             wp.mincurve.minimum_curvature(md, inc, azi, course_length=30)
             best = min(best, time.perf_counter() - t0)
+    elif mode == "once":
+        e2e(src, sys.argv[3])
+        return
     else:
         dst = sys.argv[3]
         for _ in range(5):
