@@ -142,7 +142,13 @@ pub struct StillDetector {
     run: Vec<Sample>,
     /// The reference the run is compared with: the mean of its first samples.
     reference: Option<(Vector3<f64>, Vector3<f64>, Option<f64>)>,
+    /// Samples that did not fit, while fewer than [`MISFITS_TO_END`] in a row: a noise
+    /// spike stays in the still (the robust mean sets it aside), a move ends it.
+    misfits: Vec<Sample>,
 }
+
+/// Consecutive samples that must leave the still's tolerances before it ends.
+pub const MISFITS_TO_END: usize = 3;
 
 impl StillDetector {
     pub fn new(config: StationConfig) -> Self {
@@ -150,6 +156,7 @@ impl StillDetector {
             config,
             run: Vec::new(),
             reference: None,
+            misfits: Vec::new(),
         }
     }
 
@@ -170,16 +177,30 @@ impl StillDetector {
 
     /// Feeds a sample; emits a station when a still long enough ends.
     pub fn push(&mut self, s: Sample, emit: &mut dyn FnMut(RawStation)) {
-        if !self.fits(&s) {
+        if self.fits(&s) {
+            self.run.append(&mut self.misfits);
+            self.run.push(s);
+        } else {
+            self.misfits.push(s);
+            if self.misfits.len() < MISFITS_TO_END {
+                return;
+            }
+            // The tool moved: the still ends before the misfits, a new run starts at
+            // the last of them.
+            let last = self.misfits.pop();
+            self.misfits.clear();
             self.close(false, emit);
+            self.run.extend(last);
         }
-        self.run.push(s);
         // The reference settles on the mean of the run's first 10 samples.
         if self.run.len() <= 10 {
             let n = self.run.len() as f64;
             let a = self.run.iter().map(|x| x.accel).sum::<Vector3<f64>>() / n;
             let m = self.run.iter().map(|x| x.mag).sum::<Vector3<f64>>() / n;
-            let md = self.run[0].md;
+            let md = match self.run.iter().map(|x| x.md).collect::<Option<Vec<f64>>>() {
+                Some(v) => Some(v.iter().sum::<f64>() / n),
+                None => self.run[0].md,
+            };
             self.reference = Some((a, m, md));
         }
     }
@@ -192,6 +213,7 @@ impl StillDetector {
 
     fn close(&mut self, truncated: bool, emit: &mut dyn FnMut(RawStation)) {
         let run = std::mem::take(&mut self.run);
+        self.misfits.clear();
         self.reference = None;
         let (Some(first), Some(last)) = (run.first(), run.last()) else {
             return;
@@ -325,6 +347,31 @@ mod tests {
         d.finish(true, &mut |st| found.push(st));
         assert_eq!(found.len(), 3);
         assert!(found[2].truncated && !found[1].truncated);
+    }
+
+    /// Gaussian noise that now and then strays past the tolerance does not split a still.
+    #[test]
+    fn single_outliers_do_not_split_a_still() {
+        let mut samples = run();
+        for (k, s) in samples.iter_mut().enumerate() {
+            if k % 97 == 0 {
+                s.accel.x += 0.05; // beyond the 0.02 g tolerance, one sample at a time
+            }
+        }
+        let mut d = StillDetector::new(StationConfig::default());
+        let mut found = Vec::new();
+        for s in samples {
+            d.push(s, &mut |st| found.push(st));
+        }
+        d.finish(false, &mut |st| found.push(st));
+        assert_eq!(found.len(), 3, "{found:?}");
+        for st in &found {
+            assert!(
+                (st.accel.x - 0.1).abs() < 1e-12,
+                "the spikes are set aside: {}",
+                st.accel.x
+            );
+        }
     }
 
     #[test]
