@@ -135,12 +135,12 @@ pub fn read_survey(path: &Path) -> Result<SurveyColumns> {
         )
     })? {
         Format::Csv => {
-            let file = std::fs::File::open(path).map_err(|e| anyhow!("{}: {e}", path.display()))?;
-            let bytes = map_file(&file).map_err(|e| anyhow!("{}: {e}", path.display()))?;
-            if memchr::memchr(b'"', &bytes).is_some() {
+            let map = boresight_reader::map_file(path)?;
+            let bytes: &[u8] = map.as_deref().unwrap_or(&[]);
+            if memchr::memchr(b'"', bytes).is_some() {
                 read_via_table(path)
             } else {
-                parse_csv(path, &bytes)
+                parse_csv(path, bytes)
             }
         }
         _ => read_via_table(path),
@@ -173,18 +173,6 @@ fn read_via_table(path: &Path) -> Result<SurveyColumns> {
         azi: column(2)?,
         rows: RowSource::Records,
     })
-}
-
-/// The file's bytes, memory-mapped: a large survey is parsed in place, without a copy
-/// and without the page faults of a fresh buffer.
-pub fn map_file(file: &std::fs::File) -> std::io::Result<memmap2::Mmap> {
-    // SAFETY: the map is read-only and lives only while the survey is parsed; a file
-    // changed underneath by another process could give wrong numbers (never undefined
-    // behaviour in this code, which only reads bytes), as any reader would.
-    #[allow(unsafe_code)]
-    unsafe {
-        memmap2::Mmap::map(file)
-    }
 }
 
 /// The next line of `bytes` from `pos`: (line without `\r\n`, position after it).
