@@ -21,16 +21,8 @@ pub fn write_table(table: Table, path: &Path, precision: Option<usize>) -> Resul
         return Ok(());
     }
     let format = Format::from_path(path)?;
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
     let named = || path.display().to_string();
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".boresight-")
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .with_context(|| format!("{}: cannot create a file in {}", named(), dir.display()))?;
+    let mut tmp = temp_beside(path)?;
     match format {
         Format::Csv | Format::Json => {
             let mut out = BufWriter::with_capacity(1 << 20, tmp.as_file_mut());
@@ -43,6 +35,34 @@ pub fn write_table(table: Table, path: &Path, precision: Option<usize>) -> Resul
         }
         Format::Parquet => table.into_parquet(tmp.as_file_mut()).with_context(named)?,
     }
+    persist(tmp, path)
+}
+
+/// A temporary file in the target's folder (so that the final rename stays on one file
+/// system); it disappears if the run fails before [`persist`].
+pub fn temp_beside(path: &Path) -> Result<tempfile::NamedTempFile> {
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    tempfile::Builder::new()
+        .prefix(".boresight-")
+        .suffix(".tmp")
+        .tempfile_in(dir)
+        .with_context(|| {
+            format!(
+                "{}: cannot create a file in {}",
+                path.display(),
+                dir.display()
+            )
+        })
+}
+
+/// Writes `bytes` to `path` whole, or not at all.
+pub fn write_bytes(path: &Path, bytes: &[u8]) -> Result<()> {
+    let mut tmp = temp_beside(path)?;
+    tmp.write_all(bytes)
+        .with_context(|| path.display().to_string())?;
     persist(tmp, path)
 }
 

@@ -4,10 +4,9 @@
 //! determined.
 
 use std::fmt::Write as _;
-use std::io::Write as _;
 use std::path::PathBuf;
 
-use anyhow::{Context, Result, anyhow};
+use anyhow::{Result, anyhow};
 use boresight_reader::Log;
 use boresight_solver::calibrate::{Calibration, Reference, Residuals, Still, calibrate};
 use boresight_solver::stations::StillDetector;
@@ -136,17 +135,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         reference.dip.to_degrees(),
         cal.model.to_toml()
     );
-    let dir = match args.output.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".boresight-")
-        .tempfile_in(&dir)
-        .with_context(|| args.output.display().to_string())?;
-    tmp.write_all(text.as_bytes())
-        .with_context(|| args.output.display().to_string())?;
-    crate::output::persist(tmp, &args.output)?;
+    crate::output::write_bytes(&args.output, text.as_bytes())?;
     print!("{}", render(points.len(), &cal));
     Ok(Outcome::Success)
 }

@@ -3,7 +3,7 @@
 //! QC against MD (G_total, B_total, dip with their tolerance bands, flagged stations
 //! marked). Several trajectories overlay with a legend. Drawn with plotters' SVG backend.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::{Result, anyhow, bail};
 use plotters::coord::Shift;
@@ -314,22 +314,6 @@ pub fn render(traces: &[Trace], units: &str, bands: &Bands) -> Result<String> {
     Ok(svg)
 }
 
-/// Writes the SVG whole (a temporary file renamed over the target).
-pub fn write_svg(svg: &str, path: &Path) -> Result<()> {
-    use std::io::Write;
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".boresight-")
-        .tempfile_in(dir)
-        .map_err(|e| anyhow!("{}: {e}", path.display()))?;
-    tmp.write_all(svg.as_bytes())
-        .map_err(|e| anyhow!("{}: {e}", path.display()))?;
-    crate::output::persist(tmp, path)
-}
-
 pub fn run(args: &Args) -> Result<Outcome> {
     let mut traces = Vec::new();
     let mut units = args.units.map(|u| u.name().to_string());
@@ -351,7 +335,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         );
     }
     let svg = render(&traces, units.as_deref().unwrap_or("m"), &args.bands)?;
-    write_svg(&svg, &args.output)?;
+    crate::output::write_bytes(&args.output, svg.as_bytes())?;
     eprintln!(
         "plot: {} ({} trajectories)",
         args.output.display(),

@@ -455,7 +455,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
             tol_dip: l.tol_dip.to_degrees(),
         };
         let svg = crate::cmd::plot::render(&traces, settings.units.name(), &bands)?;
-        crate::cmd::plot::write_svg(&svg, plot)?;
+        crate::output::write_bytes(plot, svg.as_bytes())?;
     }
     if failed > 0 {
         bail!("{failed} of {} logs failed", args.logs.len());

@@ -169,14 +169,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     };
     let format = log_format(args)?;
     let declination = args.declination.to_radians();
-    let dir = match args.output.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let tmp = tempfile::Builder::new()
-        .prefix(".boresight-")
-        .tempfile_in(&dir)
-        .with_context(|| args.output.display().to_string())?;
+    let tmp = crate::output::temp_beside(&args.output)?;
     let options = McapOptions {
         summary: !args.no_summary,
         ..McapOptions::default()
