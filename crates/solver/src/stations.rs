@@ -283,6 +283,29 @@ impl DepthBinner {
     }
 }
 
+/// Either way of finding stations, behind one push/finish.
+#[derive(Debug)]
+pub enum StationFinder {
+    Stills(StillDetector),
+    DepthBins(DepthBinner),
+}
+
+impl StationFinder {
+    pub fn push(&mut self, s: Sample, emit: &mut dyn FnMut(RawStation)) {
+        match self {
+            StationFinder::Stills(d) => d.push(s, emit),
+            StationFinder::DepthBins(d) => d.push(s, emit),
+        }
+    }
+
+    pub fn finish(&mut self, truncated: bool, emit: &mut dyn FnMut(RawStation)) {
+        match self {
+            StationFinder::Stills(d) => d.finish(truncated, emit),
+            StationFinder::DepthBins(d) => d.finish(truncated, emit),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

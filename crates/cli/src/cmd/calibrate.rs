@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use anyhow::{Result, anyhow};
 use boresight_reader::Log;
 use boresight_solver::calibrate::{Calibration, Reference, Residuals, Still, calibrate};
-use boresight_solver::stations::StillDetector;
+use boresight_solver::stations::{StationFinder, StillDetector};
 
 use crate::Outcome;
 use crate::args::{AccelUnit, DetectArgs, LogArgs, NorthArgs, finite, positive};
@@ -100,12 +100,13 @@ pub fn run(args: &Args) -> Result<Outcome> {
         dip,
     };
     let log = Log::open(&args.log)?;
-    let mut detector = StillDetector::new(args.detect.config());
-    let mut stills = Vec::new();
-    let report = log.read(&args.read.options(args.accel_unit), &mut |s| {
-        detector.push(s, &mut |st| stills.push(st));
-    })?;
-    detector.finish(report.truncation.is_some(), &mut |st| stills.push(st));
+    let finder = StationFinder::Stills(StillDetector::new(args.detect.config()));
+    let (stills, report) = crate::cmd::process::find_stations(
+        &log,
+        &args.read.options(args.accel_unit),
+        finder,
+        &mut |_| {},
+    )?;
     for w in report.truncation_warning().iter().chain(&report.warnings) {
         eprintln!("boresight: warning: {}: {w}", args.log.display());
     }

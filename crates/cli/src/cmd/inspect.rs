@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use anyhow::Result;
 use boresight_reader::{Format, Log, ReadReport};
-use boresight_solver::stations::{RawStation, StillDetector};
+use boresight_solver::stations::{RawStation, StationFinder, StillDetector};
 use serde_json::json;
 
 use crate::Outcome;
@@ -145,10 +145,9 @@ pub fn render_json(path: &str, report: &ReadReport, span: &SampleSpan) -> serde_
 pub fn run(args: &Args) -> Result<Outcome> {
     let log = Log::open(&args.log)?;
     let mut span = SampleSpan::default();
-    let mut detector = StillDetector::new(args.detect.config());
+    let finder = StationFinder::Stills(StillDetector::new(args.detect.config()));
     let mut previous: Option<i64> = None;
-    let mut stills = Vec::new();
-    let report = log.read(&args.read.options(args.accel_unit), &mut |s| {
+    let each = &mut |s: &boresight_solver::Sample| {
         if let Some(md) = s.md {
             span.md_min = Some(span.md_min.map_or(md, |m| m.min(md)));
             span.md_max = Some(span.md_max.map_or(md, |m| m.max(md)));
@@ -160,9 +159,13 @@ pub fn run(args: &Args) -> Result<Outcome> {
             }
         }
         previous = Some(s.t_ns);
-        detector.push(s, &mut |st| stills.push(st));
-    })?;
-    detector.finish(report.truncation.is_some(), &mut |st| stills.push(st));
+    };
+    let (stills, report) = crate::cmd::process::find_stations(
+        &log,
+        &args.read.options(args.accel_unit),
+        finder,
+        each,
+    )?;
     span.stills = stills;
     let path = args.log.display().to_string();
     if args.json {

@@ -7,8 +7,10 @@ use std::time::Duration;
 
 use anyhow::{Result, anyhow, bail};
 use boresight_reader::{Log, ReadOptions, ReadReport};
-use boresight_solver::stations::{DepthBinner, RawStation, StationConfig, StillDetector};
-use boresight_solver::{QcFlag, QcFlags, QcLimits, Solver, StationSolution};
+use boresight_solver::stations::{
+    DepthBinner, RawStation, StationConfig, StationFinder, StillDetector,
+};
+use boresight_solver::{QcFlag, QcFlags, QcLimits, Sample, Solver, StationSolution};
 use boresight_survey::{Method, Station, TieIn, Trajectory};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
@@ -105,38 +107,40 @@ pub struct Processed {
     pub report: ReadReport,
 }
 
-/// Finds the stations of a log, streaming its samples through the detector.
+/// Streams a log through a station finder; `each` sees every sample on the way (for
+/// progress, spans and gaps). Shared by process, calibrate and inspect.
+pub fn find_stations(
+    log: &Log,
+    read: &ReadOptions,
+    mut finder: StationFinder,
+    each: &mut dyn FnMut(&Sample),
+) -> Result<(Vec<RawStation>, ReadReport)> {
+    let mut found = Vec::new();
+    let report = log.read(read, &mut |s| {
+        each(&s);
+        finder.push(s, &mut |st| found.push(st));
+    })?;
+    finder.finish(report.truncation.is_some(), &mut |st| found.push(st));
+    Ok((found, report))
+}
+
+/// Finds the stations of a log the way the settings say.
 pub fn detect_stations(
     log: &Log,
     settings: &Settings,
     progress: &ProgressBar,
 ) -> Result<(Vec<RawStation>, ReadReport)> {
-    let mut found = Vec::new();
-    let mut count = 0u64;
-    let report = match settings.mode {
-        StationMode::Stops => {
-            let mut d = StillDetector::new(settings.detect);
-            let report = log.read(&settings.read, &mut |s| {
-                count += 1;
-                if count.is_multiple_of(65_536) {
-                    progress.inc(65_536);
-                }
-                d.push(s, &mut |st| found.push(st));
-            })?;
-            d.finish(report.truncation.is_some(), &mut |st| found.push(st));
-            report
-        }
-        StationMode::Every(bin) => {
-            let mut d = DepthBinner::new(bin, settings.detect);
-            let report = log.read(&settings.read, &mut |s| {
-                count += 1;
-                d.push(s, &mut |st| found.push(st));
-            })?;
-            d.finish(report.truncation.is_some(), &mut |st| found.push(st));
-            report
-        }
+    let finder = match settings.mode {
+        StationMode::Stops => StationFinder::Stills(StillDetector::new(settings.detect)),
+        StationMode::Every(bin) => StationFinder::DepthBins(DepthBinner::new(bin, settings.detect)),
     };
-    Ok((found, report))
+    let mut count = 0u64;
+    find_stations(log, &settings.read, finder, &mut |_| {
+        count += 1;
+        if count.is_multiple_of(65_536) {
+            progress.inc(65_536);
+        }
+    })
 }
 
 /// Solves the stations and computes the trajectory: the output table of interface.md
