@@ -310,29 +310,10 @@ fn metadata(
 
 /// The summary line of a processed log.
 pub fn summary(p: &Processed, units: Units) -> String {
-    let flagged: Vec<&QcFlags> = p
-        .stations
-        .iter()
-        .map(|s| &s.flags)
-        .filter(|f| !f.is_empty())
-        .collect();
-    let flags = crate::cmd::solve::summarize(
-        &p.stations.iter().map(|s| s.flags).collect::<Vec<_>>(),
-        None,
-    );
-    let qc = if flagged.is_empty() {
-        "all pass QC".to_string()
-    } else {
-        let detail: Vec<String> = flags
-            .per_flag
-            .iter()
-            .map(|(f, n)| format!("{f} {n}"))
-            .collect();
-        format!("{} flagged ({})", flagged.len(), detail.join(", "))
-    };
+    let flags: Vec<QcFlags> = p.stations.iter().map(|s| s.flags).collect();
     format!(
-        "{} stations, {qc}; {}",
-        p.stations.len(),
+        "{}; {}",
+        crate::cmd::solve::summarize(&flags, None).line(),
         crate::cmd::trajectory::summary(&p.trajectory, units)
     )
 }
