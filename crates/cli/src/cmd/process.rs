@@ -342,17 +342,21 @@ pub fn run(args: &Args) -> Result<Outcome> {
     } else if args.output != Path::new("-") {
         Format::from_path(&args.output)?;
     }
-    let progress = ProgressBar::with_draw_target(None, indicatif::ProgressDrawTarget::stderr());
+    let progress = ProgressBar::with_draw_target(None, indicatif::ProgressDrawTarget::hidden());
     progress.set_style(
         ProgressStyle::with_template("{spinner} {msg} {human_pos} samples, {elapsed}")
             .unwrap_or_else(|_| ProgressStyle::default_spinner()),
     );
     progress.set_message("reading");
-    // Shown only for work longer than a second (and only on a terminal).
+    // Hidden for the first second, then drawn on stderr (which indicatif leaves alone
+    // when it is not a terminal). A run that ends sooner never shows it.
     let progress_handle = progress.clone();
-    let ticker = std::thread::spawn(move || {
+    std::thread::spawn(move || {
         std::thread::sleep(Duration::from_secs(1));
-        progress_handle.enable_steady_tick(Duration::from_millis(120));
+        if !progress_handle.is_finished() {
+            progress_handle.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+            progress_handle.enable_steady_tick(Duration::from_millis(120));
+        }
     });
     let results: Vec<(PathBuf, Result<Processed>)> = args
         .logs
@@ -360,7 +364,6 @@ pub fn run(args: &Args) -> Result<Outcome> {
         .map(|path| (path.clone(), process_log(path, &settings, &progress)))
         .collect();
     progress.finish_and_clear();
-    drop(ticker);
     let mut failed = 0;
     let mut flagged = false;
     let mut traces = Vec::new();
