@@ -135,12 +135,11 @@ pub fn read_survey(path: &Path) -> Result<SurveyColumns> {
         )
     })? {
         Format::Csv => {
-            let map = boresight_reader::map_file(path)?;
+            let map = boresight_reader::map_file_populated(path)?;
             let bytes: &[u8] = map.as_deref().unwrap_or(&[]);
-            if memchr::memchr(b'"', bytes).is_some() {
-                read_via_table(path)
-            } else {
-                parse_csv(path, bytes)
+            match parse_csv(path, bytes)? {
+                Some(columns) => Ok(columns),
+                None => read_via_table(path),
             }
         }
         _ => read_via_table(path),
@@ -264,8 +263,9 @@ fn parse_chunk(
 }
 
 /// The fast CSV path: `#` comment lines, a header, then one row per line, parsed in
-/// parallel in pieces of about a megabyte cut at line ends.
-fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
+/// parallel in pieces of about a megabyte cut at line ends. None when the file has a
+/// quoted field (the `csv` crate reads those).
+fn parse_csv(path: &Path, bytes: &[u8]) -> Result<Option<SurveyColumns>> {
     let mut pos = 0;
     let mut header_line = 0;
     let header = loop {
@@ -279,6 +279,9 @@ fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
             break line;
         }
     };
+    if memchr::memchr(b'"', &bytes[..pos]).is_some() {
+        return Ok(None);
+    }
     let header = std::str::from_utf8(header).map_err(|_| {
         anyhow!(
             "{}: line {header_line}: the header is not UTF-8",
@@ -305,10 +308,21 @@ fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
     }
     cuts.push(body.len());
     cuts.dedup();
-    let capacity: Vec<usize> = cuts
-        .windows(2)
-        .map(|w| memchr::memchr_iter(b'\n', &body[w[0]..w[1]]).count() + 1)
+    // Each piece's row capacity, and whether it has a quote, in one parallel pass.
+    let scans: Vec<(usize, bool)> = cuts
+        .par_windows(2)
+        .map(|w| {
+            let piece = &body[w[0]..w[1]];
+            (
+                memchr::memchr_iter(b'\n', piece).count() + 1,
+                memchr::memchr(b'"', piece).is_some(),
+            )
+        })
         .collect();
+    if scans.iter().any(|(_, quoted)| *quoted) {
+        return Ok(None);
+    }
+    let capacity: Vec<usize> = scans.iter().map(|(rows, _)| *rows).collect();
     let total: usize = capacity.iter().sum();
     let (mut md, mut inc, mut azi) = (vec![0.0; total], vec![0.0; total], vec![0.0; total]);
     let mut jobs = Vec::with_capacity(capacity.len());
@@ -345,12 +359,12 @@ fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
     for v in [&mut md, &mut inc, &mut azi] {
         v.truncate(filled);
     }
-    Ok(SurveyColumns {
+    Ok(Some(SurveyColumns {
         md,
         inc,
         azi,
         rows: RowSource::Csv(path.to_path_buf()),
-    })
+    }))
 }
 
 #[cfg(test)]
@@ -377,7 +391,9 @@ mod tests {
                 long.push_str("# a comment in the middle\n");
             }
         }
-        let ok = parse_csv(Path::new("long.csv"), long.as_bytes()).expect("ok"); // ok: test
+        let ok = parse_csv(Path::new("long.csv"), long.as_bytes())
+            .expect("ok") // ok: test
+            .expect("no quotes"); // ok: test
         assert_eq!(ok.md.len(), 200_000);
         assert!(ok.md.iter().enumerate().all(|(i, m)| *m == i as f64));
         long.push_str("200000,x,2\n");
@@ -392,9 +408,15 @@ mod tests {
             p,
             b"# comment\nMD,Incl,Az,other\n0,0,0,x\n# note\n\n100,1.5,359.5,y\r\n",
         )
-        .expect("ok"); // ok: test
+        .expect("ok") // ok: test
+        .expect("no quotes"); // ok: test
         assert_eq!(ok.md, vec![0.0, 100.0]);
         assert_eq!(ok.azi, vec![0.0, 359.5]);
+        // A quoted field anywhere sends the file to the csv crate.
+        let quoted = parse_csv(p, b"md,inc,azi\n0,0,0\n\"10\",1,0\n").expect("ok"); // ok: test
+        assert!(quoted.is_none());
+        let quoted = parse_csv(p, b"\"md\",inc,azi\n0,0,0\n").expect("ok"); // ok: test
+        assert!(quoted.is_none());
         let e = parse_csv(p, b"md,inc,azi\n0,0,0\n10,abc,0\n").expect_err("bad cell");
         assert_eq!(
             e.to_string(),

@@ -180,6 +180,25 @@ impl Table {
     /// Parquet: f64, u32 and utf8 columns, the metadata as file key-value metadata. The f64
     /// vectors become polars' buffers as they are (no copy).
     pub fn into_parquet(self, out: &mut std::fs::File) -> Result<()> {
+        // Page headers and the footer go out in small pieces: buffer them.
+        let mut buffered = std::io::BufWriter::with_capacity(1 << 20, out);
+        if self
+            .columns
+            .iter()
+            .all(|(_, v)| matches!(v, Values::F64(_)))
+        {
+            let columns: Vec<(String, Vec<f64>)> = self
+                .columns
+                .into_iter()
+                .filter_map(|(name, values)| match values {
+                    Values::F64(v) => Some((name, v)),
+                    _ => None,
+                })
+                .collect();
+            crate::parquet::write_f64_columns(&columns, &self.metadata, &mut buffered)?;
+            buffered.flush().context("writing parquet")?;
+            return Ok(());
+        }
         let rows = self.rows();
         let columns: Vec<Column> = self
             .columns
@@ -196,11 +215,12 @@ impl Table {
             .collect();
         let mut df = DataFrame::new(rows, columns).context("building the table")?;
         let metadata = KeyValueMetadata::from_static(self.metadata);
-        ParquetWriter::new(out)
+        ParquetWriter::new(&mut buffered)
             .with_compression(ParquetCompression::Snappy)
             .with_key_value_metadata(Some(metadata))
             .finish(&mut df)
             .context("writing parquet")?;
+        buffered.flush().context("writing parquet")?;
         Ok(())
     }
 }

@@ -163,8 +163,22 @@ pub struct Log {
     format: Format,
 }
 
-/// Maps a file read-only.
+/// Maps a file read-only. Its pages come in as they are touched (a log is read once, front
+/// to back, and given back behind the reader).
 pub fn map_file(path: &Path) -> Result<Option<memmap2::Mmap>, ReadError> {
+    map_with(path, &memmap2::MmapOptions::new())
+}
+
+/// Maps a file read-only with every page mapped up front (`MAP_POPULATE`): one call instead
+/// of a page fault per 64 KiB, for a file that will be read whole, in parallel.
+pub fn map_file_populated(path: &Path) -> Result<Option<memmap2::Mmap>, ReadError> {
+    map_with(path, memmap2::MmapOptions::new().populate())
+}
+
+fn map_with(
+    path: &Path,
+    options: &memmap2::MmapOptions,
+) -> Result<Option<memmap2::Mmap>, ReadError> {
     let io = |source| ReadError::Io {
         path: path.to_path_buf(),
         source,
@@ -178,7 +192,7 @@ pub fn map_file(path: &Path) -> Result<Option<memmap2::Mmap>, ReadError> {
     // it meanwhile can make the numbers wrong (as with any reader), never this code unsound:
     // every access is bounds-checked on the slice.
     #[allow(unsafe_code)]
-    let map = unsafe { memmap2::Mmap::map(&file) }.map_err(io)?;
+    let map = unsafe { options.map(&file) }.map_err(io)?;
     Ok(Some(map))
 }
 

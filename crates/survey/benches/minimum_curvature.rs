@@ -1,12 +1,19 @@
-//! Minimum curvature over a million stations in memory (one core), and the other methods.
+//! Minimum curvature over a million stations in memory, and the other methods.
+//!
+//! Each iteration gets its own copy of the stations (made outside the timing), because
+//! `Trajectory::compute` takes them over instead of copying them; the output columns are
+//! allocated inside the timing. `minimum-curvature` hands the trajectory back, so that
+//! freeing it falls outside the timing; `minimum-curvature+free` drops it inside, as the
+//! peer's loop does with numpy's arrays (`scripts/bench/wellpathpy_mincurve.py mincurve`):
+//! giving 56 MB back to the system is a cost of its own.
 
 use std::hint::black_box;
 
-use boresight_survey::{Method, Station, TieIn, Trajectory};
-use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use boresight_survey::{Method, Station, Stations, TieIn, Trajectory};
+use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 
 /// A long, wandering well: 1 m course lengths, inclination and azimuth drifting smoothly.
-pub fn well(n: usize) -> Vec<Station> {
+pub fn well(n: usize) -> Stations {
     (0..n)
         .map(|i| {
             let x = i as f64;
@@ -22,18 +29,28 @@ pub fn well(n: usize) -> Vec<Station> {
 fn bench(c: &mut Criterion) {
     let stations = well(1_000_000);
     let mut group = c.benchmark_group("trajectory_1M");
-    group.sample_size(20);
+    group.sample_size(30);
     group.throughput(Throughput::Elements(stations.len() as u64));
     for method in [Method::MinimumCurvature, Method::RadiusOfCurvature] {
         group.bench_function(method.name(), |b| {
-            b.iter(|| {
-                Trajectory::compute(black_box(&stations), &TieIn::default(), method)
-                    .expect("valid")
-                    .points()
-                    .len()
-            })
+            b.iter_batched(
+                || stations.clone(),
+                |s| Trajectory::compute(black_box(s), &TieIn::default(), method).expect("valid"),
+                BatchSize::PerIteration,
+            )
         });
     }
+    group.bench_function("minimum-curvature+free", |b| {
+        b.iter_batched(
+            || stations.clone(),
+            |s| {
+                Trajectory::compute(black_box(s), &TieIn::default(), Method::MinimumCurvature)
+                    .expect("valid")
+                    .len()
+            },
+            BatchSize::PerIteration,
+        )
+    });
     group.finish();
 }
 

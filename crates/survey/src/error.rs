@@ -25,6 +25,8 @@ pub enum SurveyError {
     TieInBelowFirstStation { tie_in: f64, first: f64 },
     #[error("MD {md} is outside the trajectory ({first} to {last})")]
     OutsideTrajectory { md: f64, first: f64, last: f64 },
+    #[error("the station columns differ in length (md {md}, inc {inc}, azi {azi})")]
+    ColumnLengths { md: usize, inc: usize, azi: usize },
     #[error("no stations")]
     Empty,
     #[error("the step must be a positive length, not {0}")]

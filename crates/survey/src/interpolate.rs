@@ -22,25 +22,26 @@ impl Trajectory {
     /// direction turned by the same fraction of the dogleg), the other methods use their
     /// own model of the interval with inclination and azimuth interpolated linearly.
     pub fn at_md(&self, md: f64) -> Result<Point, SurveyError> {
-        let points = &self.points;
-        let (first, last) = match (points.first(), points.last()) {
-            (Some(f), Some(l)) => (f, l),
+        let mds = self.stations.md();
+        let (first, last) = match (mds.first(), mds.last()) {
+            (Some(f), Some(l)) => (*f, *l),
             _ => return Err(SurveyError::Empty),
         };
-        if md.is_nan() || md < first.md || md > last.md {
-            return Err(SurveyError::OutsideTrajectory {
-                md,
-                first: first.md,
-                last: last.md,
-            });
+        let outside = SurveyError::OutsideTrajectory { md, first, last };
+        if md.is_nan() || md < first || md > last {
+            return Err(outside);
         }
         // First point with p.md >= md.
-        let i = points.partition_point(|p| p.md < md);
-        let upper = &points[i];
+        let i = mds.partition_point(|m| *m < md);
+        let upper = self.point(i).ok_or(outside.clone())?;
         if upper.md == md {
-            return Ok(*upper);
+            return Ok(upper);
         }
-        Ok(self.between(&points[i - 1], upper, md))
+        let lower = i
+            .checked_sub(1)
+            .and_then(|k| self.point(k))
+            .ok_or(outside)?;
+        Ok(self.between(&lower, &upper, md))
     }
 
     /// Point at `md` strictly inside the interval (a, b).
@@ -50,7 +51,7 @@ impl Trajectory {
         let x = (md - a.md) / (b.md - a.md);
         let (inc, azi) = match self.method {
             Method::MinimumCurvature => {
-                let (_, beta) = dogleg(&da, &db);
+                let beta = dogleg(&da, &db).beta;
                 let (wa, wb) = (slerp_weight(1.0 - x, beta), slerp_weight(x, beta));
                 let (ta, tb) = (da.tangent(), db.tangent());
                 let t: [f64; 3] = std::array::from_fn(|k| wa * ta[k] + wb * tb[k]);
@@ -95,15 +96,16 @@ impl Trajectory {
         if !step.is_finite() || step <= 0.0 {
             return Err(SurveyError::Step(step));
         }
-        let (first, last) = match (self.points.first(), self.points.last()) {
+        let points = self.points();
+        let (first, last) = match (points.first(), points.last()) {
             (Some(f), Some(l)) => (f.md, l.md),
             _ => return Err(SurveyError::Empty),
         };
-        let mut out = Vec::with_capacity(self.points.len() + ((last - first) / step) as usize);
+        let mut out = Vec::with_capacity(points.len() + ((last - first) / step) as usize);
         let mut k = 1.0;
-        for (i, p) in self.points.iter().enumerate() {
+        for (i, p) in points.iter().enumerate() {
             if i > 0 {
-                let a = &self.points[i - 1];
+                let a = &points[i - 1];
                 loop {
                     let md = first + k * step;
                     if md >= p.md {
@@ -129,14 +131,14 @@ impl Trajectory {
     /// solved in closed form; the other methods are solved by bisection.
     pub fn mds_at_tvd(&self, tvd: f64) -> Vec<f64> {
         let mut out = Vec::new();
-        let n = self.points.len();
-        if let Some(p) = self.points.first()
+        let points = self.points();
+        if let Some(p) = points.first()
             && p.tvd == tvd
         {
             out.push(p.md);
         }
-        for i in 1..n {
-            let (a, b) = (&self.points[i - 1], &self.points[i]);
+        for w in points.windows(2) {
+            let (a, b) = (&w[0], &w[1]);
             let mut found = match self.method {
                 Method::MinimumCurvature => arc_crossings(a, b, tvd),
                 _ => self.bisect_crossings(a, b, tvd),
@@ -195,7 +197,7 @@ impl Trajectory {
 /// Closed-form crossings of a TVD on the minimum-curvature arc from a to b.
 fn arc_crossings(a: &Point, b: &Point, tvd: f64) -> Vec<f64> {
     let (da, db) = (Direction::new(a.inc, a.azi), Direction::new(b.inc, b.azi));
-    let (_, beta) = dogleg(&da, &db);
+    let beta = dogleg(&da, &db).beta;
     let dmd = b.md - a.md;
     let c = tvd - a.tvd;
     let (ta, tb) = (da.tangent(), db.tangent());
@@ -263,7 +265,7 @@ mod tests {
     fn interpolation_at_a_station_returns_the_station() {
         let t = build_and_turn();
         for p in t.points() {
-            assert_eq!(t.at_md(p.md).expect("inside"), *p); // ok: test
+            assert_eq!(t.at_md(p.md).expect("inside"), p); // ok: test
         }
         assert!(t.at_md(-1.0).is_err() && t.at_md(2000.5).is_err() && t.at_md(f64::NAN).is_err());
     }

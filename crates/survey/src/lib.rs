@@ -9,10 +9,11 @@
 //! never converts. DLS is kept as radians per unit length, scaled at the edges.
 
 mod error;
+mod fast;
 mod interpolate;
 mod method;
 mod trajectory;
 
 pub use error::SurveyError;
 pub use method::Method;
-pub use trajectory::{Closure, Point, Station, TieIn, Trajectory};
+pub use trajectory::{Closure, Columns, Point, Station, Stations, TieIn, Trajectory};

@@ -2,6 +2,8 @@
 
 use std::f64::consts::PI;
 
+use crate::fast::{atan_first_quadrant, sin_cos};
+
 /// How the path between two stations is modelled.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Method {
@@ -46,7 +48,7 @@ impl Method {
 }
 
 /// A station's direction with its sines and cosines, computed once per station.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub(crate) struct Direction {
     pub inc: f64,
     pub azi: f64,
@@ -59,8 +61,8 @@ pub(crate) struct Direction {
 impl Direction {
     #[inline(always)]
     pub fn new(inc: f64, azi: f64) -> Self {
-        let (sin_inc, cos_inc) = inc.sin_cos();
-        let (sin_azi, cos_azi) = azi.sin_cos();
+        let (sin_inc, cos_inc) = sin_cos(inc);
+        let (sin_azi, cos_azi) = sin_cos(azi);
         Self {
             inc,
             azi,
@@ -82,31 +84,48 @@ impl Direction {
     }
 }
 
-/// The dogleg β between two directions, from the half-angle form of domain.md §8:
-/// `sin(β/2) = sqrt(sin²(ΔI/2) + sin I1 sin I2 sin²(ΔA/2))`, which keeps every digit of a
-/// small dogleg where the acos form loses half of them. Returns sin(β/2) and β.
-#[inline(always)]
-pub(crate) fn dogleg(d1: &Direction, d2: &Direction) -> (f64, f64) {
-    let s_di = (0.5 * (d2.inc - d1.inc)).sin();
-    let s_da = (0.5 * (d2.azi - d1.azi)).sin();
-    let h = s_di * s_di + d1.sin_inc * d2.sin_inc * s_da * s_da;
-    let s = h.sqrt().min(1.0);
-    (s, 2.0 * s.asin())
+/// The dogleg β between two directions, with sin(β/2) and cos(β/2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Dogleg {
+    pub sin_half: f64,
+    pub cos_half: f64,
+    pub beta: f64,
 }
 
-/// The ratio factor `RF = (2/β) tan(β/2)`, written with s = sin(β/2) as
-/// `s / (cos(β/2) · β/2)`, and its series `1 + β²/12 + β⁴/120` for small β.
+/// The half-angle form of domain.md §8:
+/// `sin²(β/2) = sin²(ΔI/2) + sin I1 sin I2 sin²(ΔA/2)`, which keeps every digit of a
+/// small dogleg where the acos form loses half of them, and its complement written as a
+/// sum of two squares, `cos²(β/2) = cos²(ΔI/2) cos²(ΔA/2) + cos²(ΣI/2) sin²(ΔA/2)` with
+/// `cos²(ΣI/2) = cos²(ΔI/2) − sin I1 sin I2`, which keeps the digits of a large one
+/// (`1 − sin²` would lose them near a reversal); β/2 is the atan of the two.
 #[inline(always)]
-pub(crate) fn ratio_factor(s: f64, beta: f64) -> f64 {
-    if beta < 1e-4 {
-        let b2 = beta * beta;
-        1.0 + b2 / 12.0 + b2 * b2 / 120.0
-    } else {
-        s / ((1.0 - s * s).sqrt() * 0.5 * beta)
+pub(crate) fn dogleg(d1: &Direction, d2: &Direction) -> Dogleg {
+    let (s_di, c_di) = sin_cos(0.5 * (d2.inc - d1.inc));
+    let (s_da, c_da) = sin_cos(0.5 * (d2.azi - d1.azi));
+    let sines = d1.sin_inc * d2.sin_inc;
+    let (v, cdi2) = (s_da * s_da, c_di * c_di);
+    let sin_half = (s_di * s_di + sines * v).sqrt();
+    let cos_sum2 = (cdi2 - sines).max(0.0);
+    let cos_half = (cdi2 * (c_da * c_da) + cos_sum2 * v).sqrt();
+    Dogleg {
+        sin_half,
+        cos_half,
+        beta: 2.0 * atan_first_quadrant(sin_half, cos_half),
     }
 }
 
+/// The ratio factor `RF = (2/β) tan(β/2) = sin(β/2) / (cos(β/2) · β/2)`, and its series
+/// `1 + β²/12 + β⁴/120` for small β (never 0/0 on a straight leg).
+#[inline(always)]
+pub(crate) fn ratio_factor(d: &Dogleg) -> f64 {
+    let b2 = d.beta * d.beta;
+    let series = 1.0 + b2 / 12.0 + b2 * b2 / 120.0;
+    let exact = d.sin_half / (d.cos_half * 0.5 * d.beta);
+    if d.beta < 1e-4 { series } else { exact }
+}
+
 /// A reversal (β = π) has no arc: the tangents are opposite.
+#[inline(always)]
 pub(crate) fn is_reversal(beta: f64) -> bool {
     PI - beta < 1e-9
 }
@@ -117,7 +136,7 @@ fn sinc(x: f64) -> f64 {
     if x.abs() < 1e-4 {
         1.0 - x * x / 6.0
     } else {
-        x.sin() / x
+        sin_cos(x).0 / x
     }
 }
 
@@ -136,11 +155,11 @@ pub(crate) fn increment(
     d1: &Direction,
     d2: &Direction,
 ) -> ([f64; 3], f64) {
-    let (s, beta) = dogleg(d1, d2);
+    let dl = dogleg(d1, d2);
     let delta = match method {
         Method::MinimumCurvature | Method::BalancedTangential => {
             let rf = if method == Method::MinimumCurvature {
-                ratio_factor(s, beta)
+                ratio_factor(&dl)
             } else {
                 1.0
             };
@@ -158,8 +177,8 @@ pub(crate) fn increment(
         Method::AverageAngle => {
             let inc = 0.5 * (d1.inc + d2.inc);
             let azi = d1.azi + 0.5 * angle_step(d1.azi, d2.azi);
-            let (si, ci) = inc.sin_cos();
-            let (sa, ca) = azi.sin_cos();
+            let (si, ci) = sin_cos(inc);
+            let (sa, ca) = sin_cos(azi);
             [dmd * si * ca, dmd * si * sa, dmd * ci]
         }
         Method::RadiusOfCurvature => {
@@ -171,8 +190,8 @@ pub(crate) fn increment(
             let da = angle_step(d1.azi, d2.azi);
             let (mi, hi) = (d1.inc + 0.5 * di, 0.5 * di);
             let (ma, ha) = (d1.azi + 0.5 * da, 0.5 * da);
-            let (smi, cmi) = mi.sin_cos();
-            let (sma, cma) = ma.sin_cos();
+            let (smi, cmi) = sin_cos(mi);
+            let (sma, cma) = sin_cos(ma);
             let horizontal = dmd * smi * sinc(hi);
             [
                 horizontal * cma * sinc(ha),
@@ -181,7 +200,7 @@ pub(crate) fn increment(
             ]
         }
     };
-    (delta, beta)
+    (delta, dl.beta)
 }
 
 #[cfg(test)]
@@ -197,7 +216,7 @@ mod tests {
         let (a, b) = (dir(30.0, 40.0), dir(47.0, 12.0));
         let cos_beta =
             (b.inc - a.inc).cos() - a.inc.sin() * b.inc.sin() * (1.0 - (b.azi - a.azi).cos());
-        let (_, beta) = dogleg(&a, &b);
+        let beta = dogleg(&a, &b).beta;
         assert!((beta - cos_beta.acos()).abs() < 1e-14);
     }
 
@@ -205,14 +224,30 @@ mod tests {
     fn tiny_doglegs_keep_their_digits() {
         let a = dir(30.0, 40.0);
         let b = Direction::new(a.inc + 1e-9, a.azi);
-        let (_, beta) = dogleg(&a, &b);
+        let beta = dogleg(&a, &b).beta;
         let exact = (a.inc + 1e-9) - a.inc; // the representable step
         assert!((beta / exact - 1.0).abs() < 1e-15, "{beta:e} {exact:e}");
     }
 
     #[test]
+    fn large_doglegs_keep_their_digits() {
+        // In the horizontal plane the dogleg is the change of azimuth.
+        for da in [90.0, 170.0, 179.9, 179.999] {
+            let beta = dogleg(&dir(90.0, 10.0), &dir(90.0, 10.0 + da)).beta;
+            let exact = (10.0f64 + da).to_radians() - 10f64.to_radians();
+            assert!((beta - exact).abs() < 2e-15, "{da}: {:e}", beta - exact);
+        }
+    }
+
+    #[test]
     fn ratio_factor_is_continuous_at_the_series_switch() {
-        let f = |beta: f64| ratio_factor((0.5 * beta).sin(), beta);
+        let f = |beta: f64| {
+            ratio_factor(&Dogleg {
+                sin_half: (0.5 * beta).sin(),
+                cos_half: (0.5 * beta).cos(),
+                beta,
+            })
+        };
         for b in [1e-4 * (1.0 - 1e-12), 1e-4, 1e-4 * (1.0 + 1e-12)] {
             assert!((f(b) - (2.0 / b) * (b / 2.0).tan()).abs() < 1e-15);
         }

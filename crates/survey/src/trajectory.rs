@@ -1,58 +1,22 @@
 //! Stations to positions (domain.md §8).
+//!
+//! The trajectory is kept as columns (one vector per quantity), the way it is read from a
+//! CSV or Parquet file and written back: a million-station survey moves through the tool
+//! without being copied into rows and out again.
 
-use std::f64::consts::TAU;
+use std::f64::consts::{PI, TAU};
 
 use rayon::prelude::*;
 
 use crate::SurveyError;
 use crate::method::{Direction, Method, increment, is_reversal};
 
-/// Stations per unit of parallel work. Fixed, so results are the same on any machine.
+/// Rows per unit of parallel work. Fixed, so results are the same on any machine.
 const CHUNK: usize = 1 << 16;
 
-/// Fills `out` with the stations of `slice` (rows from `first_row`), their DLS and their
-/// positions relative to the station before the slice (`prev_md`, `prev_dir`); returns the
-/// slice's total displacement (north, east, TVD).
-fn chunk_increments(
-    method: Method,
-    mut prev_md: f64,
-    mut prev_dir: Direction,
-    slice: &[Station],
-    first_row: usize,
-    out: &mut [Point],
-) -> Result<[f64; 3], SurveyError> {
-    let (mut north, mut east, mut tvd) = (0.0, 0.0, 0.0);
-    for (k, (station, p)) in slice.iter().zip(out.iter_mut()).enumerate() {
-        let row = first_row + k;
-        let s = checked(row, station, Some(prev_md))?;
-        let next = Direction::new(s.inc, s.azi);
-        let dmd = s.md - prev_md;
-        let (d, beta) = increment(method, dmd, &prev_dir, &next);
-        if is_reversal(beta) {
-            return Err(SurveyError::Reversal {
-                row,
-                md_from: prev_md,
-                md_to: s.md,
-            });
-        }
-        north += d[0];
-        east += d[1];
-        tvd += d[2];
-        *p = Point {
-            md: s.md,
-            inc: s.inc,
-            azi: s.azi,
-            tvd,
-            north,
-            east,
-            dls: beta / dmd,
-            vsec: 0.0,
-        };
-        prev_md = s.md;
-        prev_dir = next;
-    }
-    Ok([north, east, tvd])
-}
+/// Rows per block of the kernel: the block's directions and increments stay in L1, and
+/// its loops carry no dependency from row to row (the running sum comes after).
+const BLOCK: usize = 64;
 
 /// One survey station: measured depth and direction (radians).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -62,6 +26,111 @@ pub struct Station {
     pub inc: f64,
     /// Azimuth, [0, 2π] (2π is read as 0).
     pub azi: f64,
+}
+
+/// Stations as three columns of equal length (radians).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Stations {
+    md: Vec<f64>,
+    inc: Vec<f64>,
+    azi: Vec<f64>,
+}
+
+impl Stations {
+    /// The columns as given; fails when their lengths differ.
+    pub fn new(md: Vec<f64>, inc: Vec<f64>, azi: Vec<f64>) -> Result<Self, SurveyError> {
+        if md.len() != inc.len() || md.len() != azi.len() {
+            return Err(SurveyError::ColumnLengths {
+                md: md.len(),
+                inc: inc.len(),
+                azi: azi.len(),
+            });
+        }
+        Ok(Self { md, inc, azi })
+    }
+
+    pub fn with_capacity(n: usize) -> Self {
+        Self {
+            md: Vec::with_capacity(n),
+            inc: Vec::with_capacity(n),
+            azi: Vec::with_capacity(n),
+        }
+    }
+
+    pub fn push(&mut self, s: Station) {
+        self.md.push(s.md);
+        self.inc.push(s.inc);
+        self.azi.push(s.azi);
+    }
+
+    pub fn len(&self) -> usize {
+        self.md.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.md.is_empty()
+    }
+
+    pub fn get(&self, i: usize) -> Option<Station> {
+        Some(Station {
+            md: *self.md.get(i)?,
+            inc: *self.inc.get(i)?,
+            azi: *self.azi.get(i)?,
+        })
+    }
+
+    pub fn md(&self) -> &[f64] {
+        &self.md
+    }
+
+    pub fn inc(&self) -> &[f64] {
+        &self.inc
+    }
+
+    pub fn azi(&self) -> &[f64] {
+        &self.azi
+    }
+
+    fn insert_first(&mut self, s: Station) {
+        self.md.insert(0, s.md);
+        self.inc.insert(0, s.inc);
+        self.azi.insert(0, s.azi);
+    }
+}
+
+impl FromIterator<Station> for Stations {
+    fn from_iter<I: IntoIterator<Item = Station>>(iter: I) -> Self {
+        let iter = iter.into_iter();
+        let mut out = Stations::with_capacity(iter.size_hint().0);
+        for s in iter {
+            out.push(s);
+        }
+        out
+    }
+}
+
+impl From<&[Station]> for Stations {
+    fn from(rows: &[Station]) -> Self {
+        rows.iter().copied().collect()
+    }
+}
+
+impl From<&Vec<Station>> for Stations {
+    fn from(rows: &Vec<Station>) -> Self {
+        rows.iter().copied().collect()
+    }
+}
+
+impl From<Vec<Station>> for Stations {
+    fn from(rows: Vec<Station>) -> Self {
+        rows.into_iter().collect()
+    }
+}
+
+impl<const N: usize> From<&[Station; N]> for Stations {
+    fn from(rows: &[Station; N]) -> Self {
+        rows.iter().copied().collect()
+    }
 }
 
 /// The known point the survey starts from.
@@ -100,12 +169,36 @@ pub struct Closure {
 }
 
 /// A computed trajectory: the tie-in (when it lies above the first station) and every
-/// station, with positions, DLS and vertical section.
+/// station, with positions and DLS; the vertical section is worked out when asked for.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trajectory {
-    pub(crate) points: Vec<Point>,
+    pub(crate) stations: Stations,
+    pub(crate) tvd: Vec<f64>,
+    pub(crate) north: Vec<f64>,
+    pub(crate) east: Vec<f64>,
+    pub(crate) dls: Vec<f64>,
     pub(crate) method: Method,
     pub(crate) vs_azimuth: f64,
+}
+
+/// A trajectory taken apart into its columns (radians, DLS in radians per unit length).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Columns {
+    pub md: Vec<f64>,
+    pub inc: Vec<f64>,
+    pub azi: Vec<f64>,
+    pub tvd: Vec<f64>,
+    pub north: Vec<f64>,
+    pub east: Vec<f64>,
+    pub dls: Vec<f64>,
+}
+
+/// One chunk's output columns.
+struct ChunkOut<'a> {
+    tvd: &'a mut [f64],
+    north: &'a mut [f64],
+    east: &'a mut [f64],
+    dls: &'a mut [f64],
 }
 
 impl Trajectory {
@@ -113,12 +206,23 @@ impl Trajectory {
     /// number, an inclination outside [0, π], an azimuth outside [0, 2π], an MD that does
     /// not increase, or a 180° reversal within one interval. The vertical section is on
     /// the closure azimuth at TD until [`Trajectory::set_vs_azimuth`] says otherwise.
+    /// The stations are taken, not copied: pass a [`Stations`] to keep its columns.
     pub fn compute(
-        stations: &[Station],
+        stations: impl Into<Stations>,
         tie_in: &TieIn,
         method: Method,
     ) -> Result<Self, SurveyError> {
-        let first = stations.first().ok_or(SurveyError::Empty)?;
+        Self::compute_on(stations.into(), tie_in, method, Kernel::fastest())
+    }
+
+    /// [`Trajectory::compute`] with the kernel chosen (tests compare the two).
+    pub(crate) fn compute_on(
+        mut stations: Stations,
+        tie_in: &TieIn,
+        method: Method,
+        kernel: Kernel,
+    ) -> Result<Self, SurveyError> {
+        let first = stations.get(0).ok_or(SurveyError::Empty)?;
         check_tie_in(tie_in)?;
         if tie_in.md > first.md {
             return Err(SurveyError::TieInBelowFirstStation {
@@ -126,65 +230,74 @@ impl Trajectory {
                 first: first.md,
             });
         }
-        let tie_point = Point {
-            md: tie_in.md,
-            inc: tie_in.inc,
-            azi: tie_in.azi,
-            tvd: tie_in.tvd,
-            north: tie_in.north,
-            east: tie_in.east,
-            dls: 0.0,
-            vsec: 0.0,
-        };
-        let head = if tie_in.md < first.md {
-            tie_point
+        // Row r of the columns is station r − 1 of the input when the tie-in is inserted.
+        let inserted = tie_in.md < first.md;
+        if inserted {
+            stations.insert_first(Station {
+                md: tie_in.md,
+                inc: tie_in.inc,
+                azi: tie_in.azi,
+            });
         } else {
             // The tie-in is the first station: its position, the station's direction.
-            let s = checked(0, first, None)?;
-            Point {
-                inc: s.inc,
-                azi: s.azi,
-                ..tie_point
-            }
-        };
-        let skip = usize::from(tie_in.md == first.md);
-        let rest = &stations[skip..];
-        let mut points = vec![head; rest.len() + 1];
+            checked(0, &first, None)?;
+        }
+        let n = stations.len();
+        let (mut tvd, mut north, mut east, mut dls) =
+            (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        (tvd[0], north[0], east[0]) = (tie_in.tvd, tie_in.north, tie_in.east);
         // Chunks of a fixed size, so that the result does not depend on the thread count:
         // each chunk sums its own increments from zero, then the chunks are shifted by
         // the running total of those before them.
-        let outcome: Vec<Result<[f64; 3], SurveyError>> = points[1..]
+        let outcome: Vec<Result<ChunkTotal, SurveyError>> = tvd[1..]
             .par_chunks_mut(CHUNK)
+            .zip(north[1..].par_chunks_mut(CHUNK))
+            .zip(east[1..].par_chunks_mut(CHUNK))
+            .zip(dls[1..].par_chunks_mut(CHUNK))
             .enumerate()
-            .map(|(k, out)| {
-                let start = k * CHUNK;
-                let (prev_md, prev_dir) = match start.checked_sub(1).map(|i| &rest[i]) {
-                    Some(p) => (p.md, Direction::new(p.inc, p.azi)),
-                    None => (head.md, Direction::new(head.inc, head.azi)),
+            .map(|(k, (((tvd, north), east), dls))| {
+                let out = ChunkOut {
+                    tvd,
+                    north,
+                    east,
+                    dls,
                 };
-                let slice = &rest[start..start + out.len()];
-                chunk_increments(method, prev_md, prev_dir, slice, skip + start, out)
+                kernel.run(method, &stations, 1 + k * CHUNK, inserted, out)
             })
             .collect();
-        let mut offset = [head.north, head.east, head.tvd];
+        let mut offset = [north[0], east[0], tvd[0]];
         let mut offsets = Vec::with_capacity(outcome.len());
+        let mut full_turn = false;
         for total in outcome {
             let total = total?;
             offsets.push(offset);
-            offset = std::array::from_fn(|k| offset[k] + total[k]);
+            offset = std::array::from_fn(|k| offset[k] + total.displacement[k]);
+            full_turn |= total.full_turn;
         }
-        points[1..]
+        tvd[1..]
             .par_chunks_mut(CHUNK)
+            .zip(north[1..].par_chunks_mut(CHUNK))
+            .zip(east[1..].par_chunks_mut(CHUNK))
             .zip(offsets)
-            .for_each(|(out, o)| {
-                for p in out {
-                    p.north += o[0];
-                    p.east += o[1];
-                    p.tvd += o[2];
-                }
+            .for_each(|(((tvd, north), east), o)| {
+                north.iter_mut().for_each(|v| *v += o[0]);
+                east.iter_mut().for_each(|v| *v += o[1]);
+                tvd.iter_mut().for_each(|v| *v += o[2]);
             });
+        // An azimuth of 2π is north: kept as 0 (the kernel read it so).
+        if full_turn || stations.azi[0] == TAU {
+            stations
+                .azi
+                .par_iter_mut()
+                .filter(|a| **a == TAU)
+                .for_each(|a| *a = 0.0);
+        }
         let mut trajectory = Self {
-            points,
+            stations,
+            tvd,
+            north,
+            east,
+            dls,
             method,
             vs_azimuth: 0.0,
         };
@@ -192,9 +305,87 @@ impl Trajectory {
         Ok(trajectory)
     }
 
-    /// The computed points, tie-in first.
-    pub fn points(&self) -> &[Point] {
-        &self.points
+    /// Number of points (the stations, and the tie-in when it was inserted).
+    pub fn len(&self) -> usize {
+        self.stations.len()
+    }
+
+    /// Never true for a computed trajectory; here for completeness.
+    pub fn is_empty(&self) -> bool {
+        self.stations.is_empty()
+    }
+
+    /// Point `i`, tie-in first, or None past the end.
+    pub fn point(&self, i: usize) -> Option<Point> {
+        let s = self.stations.get(i)?;
+        let (sin, cos) = self.vs_azimuth.sin_cos();
+        let (north, east) = (self.north[i], self.east[i]);
+        Some(Point {
+            md: s.md,
+            inc: s.inc,
+            azi: s.azi,
+            tvd: self.tvd[i],
+            north,
+            east,
+            dls: self.dls[i],
+            vsec: north * cos + east * sin,
+        })
+    }
+
+    /// The last point (TD).
+    pub fn last(&self) -> Option<Point> {
+        self.len().checked_sub(1).and_then(|i| self.point(i))
+    }
+
+    /// Every point as a row, tie-in first (a copy: for a large survey use the columns).
+    pub fn points(&self) -> Vec<Point> {
+        (0..self.len()).filter_map(|i| self.point(i)).collect()
+    }
+
+    /// The stations (with the tie-in row when it was inserted), azimuth 2π read as 0.
+    pub fn stations(&self) -> &Stations {
+        &self.stations
+    }
+
+    pub fn tvd(&self) -> &[f64] {
+        &self.tvd
+    }
+
+    pub fn north(&self) -> &[f64] {
+        &self.north
+    }
+
+    pub fn east(&self) -> &[f64] {
+        &self.east
+    }
+
+    /// DLS of the interval ending at each point, radians per unit length.
+    pub fn dls(&self) -> &[f64] {
+        &self.dls
+    }
+
+    /// The horizontal displacement of every point projected on the vertical-section
+    /// azimuth.
+    pub fn vertical_section(&self) -> Vec<f64> {
+        let (sin, cos) = self.vs_azimuth.sin_cos();
+        self.north
+            .par_iter()
+            .zip(&self.east)
+            .map(|(n, e)| n * cos + e * sin)
+            .collect()
+    }
+
+    /// The columns, moved out.
+    pub fn into_columns(self) -> Columns {
+        Columns {
+            md: self.stations.md,
+            inc: self.stations.inc,
+            azi: self.stations.azi,
+            tvd: self.tvd,
+            north: self.north,
+            east: self.east,
+            dls: self.dls,
+        }
     }
 
     pub fn method(&self) -> Method {
@@ -206,31 +397,232 @@ impl Trajectory {
         self.vs_azimuth
     }
 
-    /// Projects every point on `azimuth` (radians), or on the closure azimuth at TD.
+    /// Projects on `azimuth` (radians), or on the closure azimuth at TD.
     pub fn set_vs_azimuth(&mut self, azimuth: Option<f64>) {
-        let azimuth = azimuth.unwrap_or_else(|| self.closure().azimuth);
-        self.vs_azimuth = azimuth;
-        let (s, c) = azimuth.sin_cos();
-        for p in &mut self.points {
-            p.vsec = p.north * c + p.east * s;
-        }
+        self.vs_azimuth = azimuth.unwrap_or_else(|| self.closure().azimuth);
     }
 
     /// Distance and azimuth from the origin to the last point (TD).
     pub fn closure(&self) -> Closure {
-        self.points.last().map(closure_of).unwrap_or(Closure {
-            distance: 0.0,
-            azimuth: 0.0,
-        })
+        match (self.north.last(), self.east.last()) {
+            (Some(n), Some(e)) => closure_of(*n, *e),
+            _ => Closure {
+                distance: 0.0,
+                azimuth: 0.0,
+            },
+        }
     }
 }
 
-/// Distance and azimuth from the origin to `p`.
-pub(crate) fn closure_of(p: &Point) -> Closure {
-    let azimuth = p.east.atan2(p.north).rem_euclid(TAU);
+/// Distance and azimuth from the origin to (north, east).
+pub(crate) fn closure_of(north: f64, east: f64) -> Closure {
+    let azimuth = east.atan2(north).rem_euclid(TAU);
     Closure {
-        distance: p.north.hypot(p.east),
+        distance: north.hypot(east),
         azimuth: if azimuth >= TAU { 0.0 } else { azimuth },
+    }
+}
+
+/// An azimuth of 2π is north.
+#[inline(always)]
+fn north_is_zero(azi: f64) -> f64 {
+    if azi == TAU { 0.0 } else { azi }
+}
+
+/// What a chunk hands back besides its columns.
+struct ChunkTotal {
+    /// North, east, TVD from the row before the chunk to its last row.
+    displacement: [f64; 3],
+    /// Some azimuth of the chunk reads 2π (stored as 0 afterwards).
+    full_turn: bool,
+}
+
+/// The build of the kernel to run: the portable one, or the same code compiled for AVX2
+/// (four lanes instead of two; no FMA, so every result is the same to the bit).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Kernel {
+    Portable,
+    #[cfg(target_arch = "x86_64")]
+    Avx2,
+}
+
+impl Kernel {
+    pub(crate) fn fastest() -> Self {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            return Kernel::Avx2;
+        }
+        Kernel::Portable
+    }
+
+    fn run(
+        self,
+        method: Method,
+        st: &Stations,
+        start: usize,
+        inserted: bool,
+        out: ChunkOut<'_>,
+    ) -> Result<ChunkTotal, SurveyError> {
+        match (self, method) {
+            #[cfg(target_arch = "x86_64")]
+            #[allow(unsafe_code)]
+            // SAFETY: `Kernel::Avx2` is only chosen after the CPU was seen to have AVX2.
+            (Kernel::Avx2, _) => unsafe { chunk_avx2(method, st, start, inserted, out) },
+            // The specialised copy for the default method.
+            (Kernel::Portable, Method::MinimumCurvature) => {
+                chunk(Method::MinimumCurvature, st, start, inserted, out)
+            }
+            (Kernel::Portable, other) => chunk(other, st, start, inserted, out),
+        }
+    }
+}
+
+/// [`chunk`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn chunk_avx2(
+    method: Method,
+    st: &Stations,
+    start: usize,
+    inserted: bool,
+    out: ChunkOut<'_>,
+) -> Result<ChunkTotal, SurveyError> {
+    match method {
+        Method::MinimumCurvature => chunk(Method::MinimumCurvature, st, start, inserted, out),
+        other => chunk(other, st, start, inserted, out),
+    }
+}
+
+/// Fills one chunk (rows `start..start + out.len()`) with DLS and positions relative to
+/// row `start − 1`. Rows are
+/// done in blocks: directions first, then the increments (with a validity flag that costs
+/// no branch), then the running sum; the first two are loops over columns with no
+/// dependency between rows, which the compiler vectorises. A block with a bad row is gone
+/// through again, row by row, to name it.
+#[inline(always)]
+fn chunk(
+    method: Method,
+    st: &Stations,
+    start: usize,
+    inserted: bool,
+    out: ChunkOut<'_>,
+) -> Result<ChunkTotal, SurveyError> {
+    let len = out.tvd.len();
+    let mut full_turn = false;
+    let (mut north, mut east, mut tvd) = (0.0, 0.0, 0.0);
+    // Element 0 of each block column is the last row of the block before.
+    let mut md = [0.0; BLOCK + 1];
+    let mut inc = [0.0; BLOCK + 1];
+    let mut azi = [0.0; BLOCK + 1];
+    let mut sin_inc = [0.0; BLOCK + 1];
+    let mut cos_inc = [0.0; BLOCK + 1];
+    let mut sin_azi = [0.0; BLOCK + 1];
+    let mut cos_azi = [0.0; BLOCK + 1];
+    let (mut d_north, mut d_east, mut d_tvd) = ([0.0; BLOCK], [0.0; BLOCK], [0.0; BLOCK]);
+    let mut faults = [0u8; BLOCK];
+    let last = Direction::new(st.inc[start - 1], north_is_zero(st.azi[start - 1]));
+    let mut carry = (st.md[start - 1], last);
+    for b0 in (0..len).step_by(BLOCK) {
+        let m = (len - b0).min(BLOCK);
+        let rows = start + b0..start + b0 + m;
+        let (p_md, p) = carry;
+        (md[0], inc[0], azi[0]) = (p_md, p.inc, p.azi);
+        (sin_inc[0], cos_inc[0], sin_azi[0], cos_azi[0]) =
+            (p.sin_inc, p.cos_inc, p.sin_azi, p.cos_azi);
+        md[1..=m].copy_from_slice(&st.md[rows.clone()]);
+        inc[1..=m].copy_from_slice(&st.inc[rows.clone()]);
+        let raw_azi = &st.azi[rows];
+        // Every column cut to the block's length, so that the loops below need no bounds
+        // checks (an early exit would keep them from vectorising).
+        let (md, inc, azi) = (&md[..=m], &inc[..=m], &mut azi[..=m]);
+        let (sin_inc, cos_inc) = (&mut sin_inc[..=m], &mut cos_inc[..=m]);
+        let (sin_azi, cos_azi) = (&mut sin_azi[..=m], &mut cos_azi[..=m]);
+        full_turn |= raw_azi.contains(&TAU);
+        for j in 1..m + 1 {
+            azi[j] = north_is_zero(raw_azi[j - 1]);
+            let d = Direction::new(inc[j], azi[j]);
+            (sin_inc[j], cos_inc[j], sin_azi[j], cos_azi[j]) =
+                (d.sin_inc, d.cos_inc, d.sin_azi, d.cos_azi);
+        }
+        let dir = |j: usize| Direction {
+            inc: inc[j],
+            azi: azi[j],
+            sin_inc: sin_inc[j],
+            cos_inc: cos_inc[j],
+            sin_azi: sin_azi[j],
+            cos_azi: cos_azi[j],
+        };
+        let dls = &mut out.dls[b0..b0 + m];
+        let (d_north, d_east, d_tvd) = (&mut d_north[..m], &mut d_east[..m], &mut d_tvd[..m]);
+        let faults = &mut faults[..m];
+        for j in 0..m {
+            let dmd = md[j + 1] - md[j];
+            let (d, beta) = increment(method, dmd, &dir(j), &dir(j + 1));
+            (d_north[j], d_east[j], d_tvd[j]) = (d[0], d[1], d[2]);
+            dls[j] = beta / dmd;
+            // `&`, not `&&`: no branch in the loop.
+            let ok = md[j + 1].is_finite()
+                & (dmd > 0.0)
+                & (inc[j + 1] >= 0.0)
+                & (inc[j + 1] <= PI)
+                & (raw_azi[j] >= 0.0)
+                & (raw_azi[j] <= TAU)
+                & !is_reversal(beta);
+            faults[j] = u8::from(!ok);
+        }
+        if faults.iter().any(|f| *f != 0) {
+            return Err(first_fault(method, st, start + b0, m, inserted));
+        }
+        for j in 0..m {
+            north += d_north[j];
+            east += d_east[j];
+            tvd += d_tvd[j];
+            out.north[b0 + j] = north;
+            out.east[b0 + j] = east;
+            out.tvd[b0 + j] = tvd;
+        }
+        carry = (md[m], dir(m));
+    }
+    Ok(ChunkTotal {
+        displacement: [north, east, tvd],
+        full_turn,
+    })
+}
+
+/// The first bad row of the block `rows_from..rows_from + m`, as an error naming its row
+/// in the input (one less than its row here when the tie-in was inserted).
+#[cold]
+fn first_fault(
+    method: Method,
+    st: &Stations,
+    rows_from: usize,
+    m: usize,
+    inserted: bool,
+) -> SurveyError {
+    let input_row = |r: usize| r - usize::from(inserted);
+    for r in rows_from..rows_from + m {
+        let (Some(prev), Some(s)) = (st.get(r - 1), st.get(r)) else {
+            break;
+        };
+        let s = match checked(input_row(r), &s, Some(prev.md)) {
+            Ok(s) => s,
+            Err(e) => return e,
+        };
+        let a = Direction::new(prev.inc, north_is_zero(prev.azi));
+        let (_, beta) = increment(method, s.md - prev.md, &a, &Direction::new(s.inc, s.azi));
+        if is_reversal(beta) {
+            return SurveyError::Reversal {
+                row: input_row(r),
+                md_from: prev.md,
+                md_to: s.md,
+            };
+        }
+    }
+    // Not reached: the block's flag and the checks above test the same conditions.
+    SurveyError::Reversal {
+        row: input_row(rows_from),
+        md_from: st.md[rows_from - 1],
+        md_to: st.md[rows_from],
     }
 }
 
@@ -271,7 +663,7 @@ fn checked(row: usize, s: &Station, previous_md: Option<f64>) -> Result<Station,
     if !s.azi.is_finite() {
         return Err(SurveyError::NonFinite { row, column: "azi" });
     }
-    if !(0.0..=std::f64::consts::PI).contains(&s.inc) {
+    if !(0.0..=PI).contains(&s.inc) {
         return Err(SurveyError::Inclination {
             row,
             value: s.inc.to_degrees(),
@@ -293,7 +685,7 @@ fn checked(row: usize, s: &Station, previous_md: Option<f64>) -> Result<Station,
         });
     }
     Ok(Station {
-        azi: if s.azi == TAU { 0.0 } else { s.azi },
+        azi: north_is_zero(s.azi),
         ..*s
     })
 }
@@ -379,6 +771,55 @@ mod tests {
             "{e:?}"
         );
         assert_eq!(Trajectory::compute(&[], &tie, mc), Err(SurveyError::Empty));
+    }
+
+    #[test]
+    fn every_build_of_the_kernel_gives_the_same_bits() {
+        // A wandering well long enough for several chunks and a ragged last block, with
+        // a station at 360° and one straight leg.
+        let n = 2 * CHUNK + 77;
+        let mut stations: Stations = (0..n)
+            .map(|i| {
+                let x = i as f64;
+                Station {
+                    md: 0.7 * x,
+                    inc: (0.1 + 1.4 * (x * 3e-4).sin().abs()).min(PI),
+                    azi: (x * 7e-4).rem_euclid(TAU),
+                }
+            })
+            .collect();
+        stations.azi[1000] = TAU;
+        stations.inc[2000] = stations.inc[1999];
+        stations.azi[2000] = stations.azi[1999];
+        let tie = TieIn {
+            md: -10.0,
+            ..TieIn::default()
+        };
+        for method in Method::ALL {
+            let portable = Trajectory::compute_on(stations.clone(), &tie, method, Kernel::Portable);
+            let fastest = Trajectory::compute_on(stations.clone(), &tie, method, Kernel::fastest());
+            let (p, f) = (portable.expect("valid"), fastest.expect("valid")); // ok: test
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            for (a, b) in [
+                (p.tvd(), f.tvd()),
+                (p.north(), f.north()),
+                (p.east(), f.east()),
+            ] {
+                assert_eq!(bits(a), bits(b), "{method:?}");
+            }
+            assert_eq!(bits(p.dls()), bits(f.dls()), "{method:?}");
+            assert_eq!(p.stations().azi()[1001], 0.0);
+        }
+        // A bad row deep in the second chunk is named the same way by both.
+        stations.inc[CHUNK + 100] = 4.0;
+        for kernel in [Kernel::Portable, Kernel::fastest()] {
+            let e =
+                Trajectory::compute_on(stations.clone(), &tie, Method::MinimumCurvature, kernel);
+            assert!(
+                matches!(e, Err(SurveyError::Inclination { row, .. }) if row == CHUNK + 100),
+                "{e:?}"
+            );
+        }
     }
 
     #[test]

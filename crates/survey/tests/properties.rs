@@ -142,7 +142,7 @@ proptest! {
     fn interpolation_at_a_station_returns_the_station(w in well()) {
         let t = mc(&w);
         for p in t.points() {
-            prop_assert_eq!(t.at_md(p.md).expect("inside"), *p);
+            prop_assert_eq!(t.at_md(p.md).expect("inside"), p);
         }
     }
 

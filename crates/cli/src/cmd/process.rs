@@ -204,9 +204,9 @@ pub fn solve_and_survey(
     let mut t = Trajectory::compute(&survey, &settings.tie_in, settings.method)
         .map_err(|e| anyhow!("{}: {e}", path.display()))?;
     t.set_vs_azimuth(settings.vs_azimuth.map(f64::to_radians));
-    let mut table = crate::cmd::trajectory::render(t.points(), settings.units);
+    let mut table = crate::cmd::trajectory::render(&t.points(), settings.units);
     // The tie-in row, when inserted, has no readings.
-    let offset = t.points().len() - solved.len();
+    let offset = t.len() - solved.len();
     let pad = |v: Vec<Option<f64>>| {
         let mut out = vec![None; offset];
         out.extend(v);

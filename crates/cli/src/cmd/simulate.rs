@@ -273,8 +273,8 @@ pub fn run(args: &Args) -> Result<Outcome> {
             .collect();
         let tt = Trajectory::compute(&stations, &TieIn::default(), Method::MinimumCurvature)
             .map_err(|e| anyhow!("truth: {e}"))?;
-        truth = crate::cmd::trajectory::render(tt.points(), crate::args::Units::M);
-        let offset = tt.points().len() - truths.len();
+        truth = crate::cmd::trajectory::render(&tt.points(), crate::args::Units::M);
+        let offset = tt.len() - truths.len();
         let pad = |v: Vec<f64>| {
             let mut out = vec![None; offset];
             out.extend(v.into_iter().map(Some));

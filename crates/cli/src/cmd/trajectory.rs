@@ -3,8 +3,9 @@
 use std::path::PathBuf;
 
 use anyhow::{Result, anyhow, bail};
-use boresight_survey::{Method, Point, Station, SurveyError, TieIn, Trajectory};
+use boresight_survey::{Columns, Method, Point, Stations, SurveyError, TieIn, Trajectory};
 use clap::ValueEnum;
+use rayon::prelude::*;
 
 use crate::Outcome;
 use crate::args::{Units, finite, positive};
@@ -109,15 +110,12 @@ pub enum Rows {
     Step(f64),
 }
 
-/// Survey columns (degrees) to stations (radians).
-pub fn stations(survey: &SurveyColumns) -> Vec<Station> {
-    (0..survey.md.len())
-        .map(|i| Station {
-            md: survey.md[i],
-            inc: survey.inc[i].to_radians(),
-            azi: survey.azi[i].to_radians(),
-        })
-        .collect()
+/// Survey columns (degrees) to stations (radians): the MDs are moved, the angles converted
+/// into new columns (the degrees stay with the survey, to be echoed as given).
+pub fn stations(survey: &mut SurveyColumns) -> Result<Stations> {
+    let radians = |v: &[f64]| v.par_iter().map(|d| d.to_radians()).collect::<Vec<f64>>();
+    let (inc, azi) = rayon::join(|| radians(&survey.inc), || radians(&survey.azi));
+    Ok(Stations::new(std::mem::take(&mut survey.md), inc, azi)?)
 }
 
 /// The trajectory table: `md, inc, azi, tvd, north, east, dls, vsec`, degrees and DLS per
@@ -132,7 +130,7 @@ pub fn render(points: &[Point], units: Units) -> Table {
     t
 }
 
-/// tvd, north, east, dls, vsec.
+/// tvd, north, east, dls, vsec of rows.
 fn push_positions(t: &mut Table, points: &[Point], units: Units) {
     let course = units.dls_course();
     let col = |f: &dyn Fn(&Point) -> f64| Values::F64(points.iter().map(f).collect());
@@ -143,17 +141,25 @@ fn push_positions(t: &mut Table, points: &[Point], units: Units) {
     t.push("vsec", col(&|p| p.vsec));
 }
 
-/// The station rows, with md, inc and azi exactly as the survey gave them (not through
+/// The station rows, with inc and azi exactly as the survey gave them (not through
 /// radians and back; an azimuth of 360 reads 0), the tie-in row first when it was
-/// inserted. Pure.
+/// inserted. The trajectory's columns are moved into the table, not copied. Pure.
 pub fn render_stations(
-    t: &Trajectory,
+    t: Trajectory,
     survey: SurveyColumns,
     tie_in: &TieIn,
     units: Units,
 ) -> Table {
-    let points = t.points();
-    let inserted = points.len() > survey.md.len();
+    let vsec = t.vertical_section();
+    let Columns {
+        md,
+        tvd,
+        north,
+        east,
+        mut dls,
+        ..
+    } = t.into_columns();
+    let inserted = md.len() > survey.inc.len();
     let echo = |mut v: Vec<f64>, first: f64| {
         if inserted {
             v.insert(0, first);
@@ -161,26 +167,33 @@ pub fn render_stations(
         Values::F64(v)
     };
     let mut azi = survey.azi;
-    for a in azi.iter_mut().filter(|a| **a == 360.0) {
-        *a = 0.0;
-    }
+    azi.par_iter_mut()
+        .filter(|a| **a == 360.0)
+        .for_each(|a| *a = 0.0);
+    let course = units.dls_course();
+    dls.par_iter_mut()
+        .for_each(|d| *d = (*d * course).to_degrees());
     let mut table = Table::default();
-    table.push("md", echo(survey.md, tie_in.md));
+    table.push("md", Values::F64(md));
     table.push("inc", echo(survey.inc, tie_in.inc.to_degrees()));
     table.push("azi", echo(azi, tie_in.azi.to_degrees()));
-    push_positions(&mut table, points, units);
+    table.push("tvd", Values::F64(tvd));
+    table.push("north", Values::F64(north));
+    table.push("east", Values::F64(east));
+    table.push("dls", Values::F64(dls));
+    table.push("vsec", Values::F64(vsec));
     table
 }
 
 /// Computes the trajectory, naming the file's line when a station is at fault.
 pub fn compute(
-    survey: &SurveyColumns,
+    survey: &mut SurveyColumns,
     source: &str,
     tie_in: &TieIn,
     method: Method,
     vs_azimuth_deg: Option<f64>,
 ) -> Result<Trajectory> {
-    let mut t = Trajectory::compute(&stations(survey), tie_in, method)
+    let mut t = Trajectory::compute(stations(survey)?, tie_in, method)
         .map_err(|e| survey_error(e, survey, source))?;
     t.set_vs_azimuth(vs_azimuth_deg.map(f64::to_radians));
     Ok(t)
@@ -196,7 +209,7 @@ fn survey_error(e: SurveyError, survey: &SurveyColumns, source: &str) -> anyhow:
 /// The rows asked for.
 pub fn select(t: &Trajectory, rows: &Rows) -> Result<Vec<Point>> {
     Ok(match rows {
-        Rows::Stations => t.points().to_vec(),
+        Rows::Stations => t.points(),
         Rows::At(mds) => t.at_mds(mds).map_err(|e| anyhow!("--at: {e}"))?,
         Rows::Step(step) => t.with_step(*step).map_err(|e| anyhow!("--step: {e}"))?,
     })
@@ -242,12 +255,12 @@ pub fn metadata(
 /// The summary line on stderr: TD, TVD, closure.
 pub fn summary(t: &Trajectory, units: Units) -> String {
     let u = units.name();
-    match t.points().last() {
+    match t.last() {
         Some(p) => {
             let c = t.closure();
             format!(
                 "{} points, TD {:.2} {u} MD, TVD {:.2} {u}, closure {:.2} {u} at {:.2}°",
-                t.points().len(),
+                t.len(),
                 p.md,
                 p.tvd,
                 c.distance,
@@ -260,7 +273,7 @@ pub fn summary(t: &Trajectory, units: Units) -> String {
 
 pub fn run(args: &Args) -> Result<Outcome> {
     let source = args.survey.display().to_string();
-    let survey = read_survey(&args.survey)?;
+    let mut survey = read_survey(&args.survey)?;
     if survey.md.is_empty() {
         bail!("{source}: no stations");
     }
@@ -271,18 +284,20 @@ pub fn run(args: &Args) -> Result<Outcome> {
         method,
     } = args.survey_args.clone();
     let tie_in = tie_in.unwrap_or_default();
-    let t = compute(&survey, &source, &tie_in, method.into(), vs_azimuth)?;
+    let t = compute(&mut survey, &source, &tie_in, method.into(), vs_azimuth)?;
     let rows = match (&args.at, args.step) {
         (Some(mds), _) => Rows::At(mds.0.clone()),
         (None, Some(step)) => Rows::Step(step),
         (None, None) => Rows::Stations,
     };
+    let metadata = metadata(&t, units, &tie_in, &source);
+    let summary = summary(&t, units);
     let mut table = match rows {
-        Rows::Stations => render_stations(&t, survey, &tie_in, units),
+        Rows::Stations => render_stations(t, survey, &tie_in, units),
         _ => render(&select(&t, &rows)?, units),
     };
-    table.metadata = metadata(&t, units, &tie_in, &source);
+    table.metadata = metadata;
     write_table(table, &args.output, args.precision)?;
-    eprintln!("trajectory: {}", summary(&t, units));
+    eprintln!("trajectory: {summary}");
     Ok(Outcome::Success)
 }
