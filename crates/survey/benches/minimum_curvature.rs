@@ -9,6 +9,9 @@
 
 use std::hint::black_box;
 
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 use boresight_survey::{Method, Station, Stations, TieIn, Trajectory};
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 

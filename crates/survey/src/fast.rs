@@ -36,10 +36,10 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     (f64::from_bits(sin), f64::from_bits(cos))
 }
 
-/// sin r for |r| ≤ π/4 (fdlibm `__kernel_sin` with no tail).
+/// sin r for |r| ≤ π/4 (fdlibm `__kernel_sin` with no tail): no reduction needed.
 #[allow(clippy::excessive_precision)]
 #[inline(always)]
-fn kernel_sin(r: f64) -> f64 {
+pub(crate) fn kernel_sin(r: f64) -> f64 {
     const S1: f64 = -1.66666666666666324348e-01;
     const S2: f64 = 8.33333333332248946124e-03;
     const S3: f64 = -1.98412698298579493134e-04;

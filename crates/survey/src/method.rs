@@ -2,7 +2,7 @@
 
 use std::f64::consts::PI;
 
-use crate::fast::{atan_first_quadrant, sin_cos};
+use crate::fast::{atan_first_quadrant, kernel_sin, sin_cos};
 
 /// How the path between two stations is modelled.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -100,13 +100,53 @@ pub(crate) struct Dogleg {
 /// (`1 − sin²` would lose them near a reversal); β/2 is the atan of the two.
 #[inline(always)]
 pub(crate) fn dogleg(d1: &Direction, d2: &Direction) -> Dogleg {
+    if is_small_turn(d1, d2) {
+        dogleg_small(d1, d2)
+    } else {
+        dogleg_any(d1, d2)
+    }
+}
+
+/// Both half-differences within π/4 (an interval that turns less than 90° in inclination
+/// and in azimuth: nearly every one): the sine kernel needs no reduction there, and
+/// `cos² = 1 − sin²` loses nothing because sin² ≤ 1/2.
+#[inline(always)]
+pub(crate) fn is_small_turn(d1: &Direction, d2: &Direction) -> bool {
+    use std::f64::consts::FRAC_PI_4;
+    ((0.5 * (d2.inc - d1.inc)).abs() <= FRAC_PI_4) & ((0.5 * (d2.azi - d1.azi)).abs() <= FRAC_PI_4)
+}
+
+/// [`dogleg`] for a small turn: two sine kernels instead of two reduced sines and cosines.
+#[inline(always)]
+pub(crate) fn dogleg_small(d1: &Direction, d2: &Direction) -> Dogleg {
+    let s_di = kernel_sin(0.5 * (d2.inc - d1.inc));
+    let s_da = kernel_sin(0.5 * (d2.azi - d1.azi));
+    let (u, v) = (s_di * s_di, s_da * s_da);
+    half_angles(d1, d2, u, 1.0 - u, v, 1.0 - v)
+}
+
+/// [`dogleg`] for any turn.
+#[inline(always)]
+fn dogleg_any(d1: &Direction, d2: &Direction) -> Dogleg {
     let (s_di, c_di) = sin_cos(0.5 * (d2.inc - d1.inc));
     let (s_da, c_da) = sin_cos(0.5 * (d2.azi - d1.azi));
+    half_angles(d1, d2, s_di * s_di, c_di * c_di, s_da * s_da, c_da * c_da)
+}
+
+/// sin(β/2), cos(β/2) and β from sin² and cos² of ΔI/2 and of ΔA/2.
+#[inline(always)]
+fn half_angles(
+    d1: &Direction,
+    d2: &Direction,
+    sdi2: f64,
+    cdi2: f64,
+    sda2: f64,
+    cda2: f64,
+) -> Dogleg {
     let sines = d1.sin_inc * d2.sin_inc;
-    let (v, cdi2) = (s_da * s_da, c_di * c_di);
-    let sin_half = (s_di * s_di + sines * v).sqrt();
+    let sin_half = (sdi2 + sines * sda2).sqrt();
     let cos_sum2 = (cdi2 - sines).max(0.0);
-    let cos_half = (cdi2 * (c_da * c_da) + cos_sum2 * v).sqrt();
+    let cos_half = (cdi2 * cda2 + cos_sum2 * sda2).sqrt();
     Dogleg {
         sin_half,
         cos_half,
@@ -147,6 +187,18 @@ pub(crate) fn angle_step(a: f64, b: f64) -> f64 {
     if d >= PI { d - 2.0 * PI } else { d }
 }
 
+/// `ΔMD/2 · RF · (t1 + t2)`: the minimum-curvature (or, with RF = 1, the balanced
+/// tangential) step of domain.md §8.
+#[inline(always)]
+pub(crate) fn arc_step(dmd: f64, rf: f64, d1: &Direction, d2: &Direction) -> [f64; 3] {
+    let k = 0.5 * dmd * rf;
+    [
+        k * (d1.sin_inc * d1.cos_azi + d2.sin_inc * d2.cos_azi),
+        k * (d1.sin_inc * d1.sin_azi + d2.sin_inc * d2.sin_azi),
+        k * (d1.cos_inc + d2.cos_inc),
+    ]
+}
+
 /// (ΔN, ΔE, ΔTVD) over a course length `dmd` from d1 to d2, and the dogleg β.
 #[inline(always)]
 pub(crate) fn increment(
@@ -163,12 +215,7 @@ pub(crate) fn increment(
             } else {
                 1.0
             };
-            let k = 0.5 * dmd * rf;
-            [
-                k * (d1.sin_inc * d1.cos_azi + d2.sin_inc * d2.cos_azi),
-                k * (d1.sin_inc * d1.sin_azi + d2.sin_inc * d2.sin_azi),
-                k * (d1.cos_inc + d2.cos_inc),
-            ]
+            arc_step(dmd, rf, d1, d2)
         }
         Method::Tangential => {
             let t = d2.tangent();
@@ -227,6 +274,26 @@ mod tests {
         let beta = dogleg(&a, &b).beta;
         let exact = (a.inc + 1e-9) - a.inc; // the representable step
         assert!((beta / exact - 1.0).abs() < 1e-15, "{beta:e} {exact:e}");
+    }
+
+    #[test]
+    fn both_forms_of_the_dogleg_agree_on_small_turns() {
+        let mut worst: f64 = 0.0;
+        for k in 0..20_000 {
+            let x = k as f64;
+            let a = dir((x * 0.37) % 180.0, (x * 1.13) % 360.0);
+            let b = dir(
+                (a.inc.to_degrees() + ((x * 0.71) % 80.0) - 40.0).clamp(0.0, 180.0),
+                a.azi.to_degrees() + ((x * 0.53) % 170.0) - 85.0,
+            );
+            if !is_small_turn(&a, &b) {
+                continue;
+            }
+            let (s, g) = (dogleg_small(&a, &b), dogleg_any(&a, &b));
+            worst = worst.max((s.beta - g.beta).abs() / g.beta.max(1e-300));
+            assert!((s.cos_half - g.cos_half).abs() < 4e-16, "{k}");
+        }
+        assert!(worst < 4e-15, "{worst:e}");
     }
 
     #[test]

@@ -9,7 +9,10 @@ use std::f64::consts::{PI, TAU};
 use rayon::prelude::*;
 
 use crate::SurveyError;
-use crate::method::{Direction, Method, increment, is_reversal};
+use crate::method::{
+    Direction, Dogleg, Method, arc_step, dogleg, dogleg_small, increment, is_reversal,
+    is_small_turn, ratio_factor,
+};
 
 /// Rows per unit of parallel work. Fixed, so results are the same on any machine.
 const CHUNK: usize = 1 << 16;
@@ -520,6 +523,7 @@ fn chunk(
     let mut cos_azi = [0.0; BLOCK + 1];
     let (mut d_north, mut d_east, mut d_tvd) = ([0.0; BLOCK], [0.0; BLOCK], [0.0; BLOCK]);
     let mut faults = [0u8; BLOCK];
+    let (mut sin_half, mut cos_half, mut beta) = ([0.0; BLOCK], [0.0; BLOCK], [0.0; BLOCK]);
     let last = Direction::new(st.inc[start - 1], north_is_zero(st.azi[start - 1]));
     let mut carry = (st.md[start - 1], last);
     for b0 in (0..len).step_by(BLOCK) {
@@ -555,20 +559,44 @@ fn chunk(
         let dls = &mut out.dls[b0..b0 + m];
         let (d_north, d_east, d_tvd) = (&mut d_north[..m], &mut d_east[..m], &mut d_tvd[..m]);
         let faults = &mut faults[..m];
-        for j in 0..m {
-            let dmd = md[j + 1] - md[j];
-            let (d, beta) = increment(method, dmd, &dir(j), &dir(j + 1));
-            (d_north[j], d_east[j], d_tvd[j]) = (d[0], d[1], d[2]);
-            dls[j] = beta / dmd;
-            // `&`, not `&&`: no branch in the loop.
-            let ok = md[j + 1].is_finite()
-                & (dmd > 0.0)
-                & (inc[j + 1] >= 0.0)
-                & (inc[j + 1] <= PI)
-                & (raw_azi[j] >= 0.0)
-                & (raw_azi[j] <= TAU)
-                & !is_reversal(beta);
-            faults[j] = u8::from(!ok);
+        if method == Method::MinimumCurvature {
+            // Minimum curvature in two passes, each simple enough to vectorise: the
+            // doglegs, then the steps (the same operations as `increment`).
+            let (sin_half, cos_half) = (&mut sin_half[..m], &mut cos_half[..m]);
+            let beta = &mut beta[..m];
+            // A block of small turns (nearly every block) takes the short form without a
+            // per-row test; either way each row gets what `dogleg` gives it.
+            if (0..m).all(|j| is_small_turn(&dir(j), &dir(j + 1))) {
+                for j in 0..m {
+                    let dl = dogleg_small(&dir(j), &dir(j + 1));
+                    (sin_half[j], cos_half[j], beta[j]) = (dl.sin_half, dl.cos_half, dl.beta);
+                }
+            } else {
+                for j in 0..m {
+                    let dl = dogleg(&dir(j), &dir(j + 1));
+                    (sin_half[j], cos_half[j], beta[j]) = (dl.sin_half, dl.cos_half, dl.beta);
+                }
+            }
+            for j in 0..m {
+                let dmd = md[j + 1] - md[j];
+                let rf = ratio_factor(&Dogleg {
+                    sin_half: sin_half[j],
+                    cos_half: cos_half[j],
+                    beta: beta[j],
+                });
+                let d = arc_step(dmd, rf, &dir(j), &dir(j + 1));
+                (d_north[j], d_east[j], d_tvd[j]) = (d[0], d[1], d[2]);
+                dls[j] = beta[j] / dmd;
+                faults[j] = u8::from(!row_ok(md[j + 1], dmd, inc[j + 1], raw_azi[j], beta[j]));
+            }
+        } else {
+            for j in 0..m {
+                let dmd = md[j + 1] - md[j];
+                let (d, beta) = increment(method, dmd, &dir(j), &dir(j + 1));
+                (d_north[j], d_east[j], d_tvd[j]) = (d[0], d[1], d[2]);
+                dls[j] = beta / dmd;
+                faults[j] = u8::from(!row_ok(md[j + 1], dmd, inc[j + 1], raw_azi[j], beta));
+            }
         }
         if faults.iter().any(|f| *f != 0) {
             return Err(first_fault(method, st, start + b0, m, inserted));
@@ -587,6 +615,17 @@ fn chunk(
         displacement: [north, east, tvd],
         full_turn,
     })
+}
+
+/// A row the kernel can take: finite MD after the one before, angles in range, no
+/// reversal. `&`, not `&&`: no branch in the loop.
+#[inline(always)]
+fn row_ok(md: f64, dmd: f64, inc: f64, raw_azi: f64, beta: f64) -> bool {
+    md.is_finite()
+        & (dmd > 0.0)
+        & (0.0..=PI).contains(&inc)
+        & (0.0..=TAU).contains(&raw_azi)
+        & !is_reversal(beta)
 }
 
 /// The first bad row of the block `rows_from..rows_from + m`, as an error naming its row
