@@ -16,4 +16,4 @@ mod trajectory;
 
 pub use error::SurveyError;
 pub use method::Method;
-pub use trajectory::{Closure, Columns, Point, Station, Stations, TieIn, Trajectory};
+pub use trajectory::{AngleUnit, Closure, Columns, Point, Station, Stations, TieIn, Trajectory};

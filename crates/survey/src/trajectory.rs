@@ -31,17 +31,62 @@ pub struct Station {
     pub azi: f64,
 }
 
-/// Stations as three columns of equal length (radians).
+/// The unit a column of angles is kept in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum AngleUnit {
+    #[default]
+    Radians,
+    Degrees,
+}
+
+impl AngleUnit {
+    /// Radians per unit: multiplying by it is what `f64::to_radians` does, to the bit.
+    #[inline(always)]
+    fn radians_per_unit(self) -> f64 {
+        match self {
+            AngleUnit::Radians => 1.0,
+            AngleUnit::Degrees => PI / 180.0,
+        }
+    }
+
+    /// A value in this unit, from radians.
+    fn of_radians(self, x: f64) -> f64 {
+        match self {
+            AngleUnit::Radians => x,
+            AngleUnit::Degrees => x.to_degrees(),
+        }
+    }
+}
+
+/// Stations as three columns of equal length. The angles may be kept in degrees, as a
+/// survey file gives them: the kernel converts each value as it reads it (the same
+/// multiplication as `to_radians`), so a million-station survey needs no radian copy,
+/// and the columns written back out are the numbers that were read.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Stations {
     md: Vec<f64>,
     inc: Vec<f64>,
     azi: Vec<f64>,
+    unit: AngleUnit,
 }
 
 impl Stations {
-    /// The columns as given; fails when their lengths differ.
+    /// The columns as given, angles in radians; fails when their lengths differ.
     pub fn new(md: Vec<f64>, inc: Vec<f64>, azi: Vec<f64>) -> Result<Self, SurveyError> {
+        Self::with_unit(md, inc, azi, AngleUnit::Radians)
+    }
+
+    /// The columns as given, angles in degrees; fails when their lengths differ.
+    pub fn from_degrees(md: Vec<f64>, inc: Vec<f64>, azi: Vec<f64>) -> Result<Self, SurveyError> {
+        Self::with_unit(md, inc, azi, AngleUnit::Degrees)
+    }
+
+    fn with_unit(
+        md: Vec<f64>,
+        inc: Vec<f64>,
+        azi: Vec<f64>,
+        unit: AngleUnit,
+    ) -> Result<Self, SurveyError> {
         if md.len() != inc.len() || md.len() != azi.len() {
             return Err(SurveyError::ColumnLengths {
                 md: md.len(),
@@ -49,7 +94,7 @@ impl Stations {
                 azi: azi.len(),
             });
         }
-        Ok(Self { md, inc, azi })
+        Ok(Self { md, inc, azi, unit })
     }
 
     pub fn with_capacity(n: usize) -> Self {
@@ -57,13 +102,15 @@ impl Stations {
             md: Vec::with_capacity(n),
             inc: Vec::with_capacity(n),
             azi: Vec::with_capacity(n),
+            unit: AngleUnit::Radians,
         }
     }
 
+    /// Appends a station given in radians.
     pub fn push(&mut self, s: Station) {
         self.md.push(s.md);
-        self.inc.push(s.inc);
-        self.azi.push(s.azi);
+        self.inc.push(self.unit.of_radians(s.inc));
+        self.azi.push(self.unit.of_radians(s.azi));
     }
 
     pub fn len(&self) -> usize {
@@ -74,30 +121,49 @@ impl Stations {
         self.md.is_empty()
     }
 
+    /// Station `i`, angles in radians.
     pub fn get(&self, i: usize) -> Option<Station> {
+        let k = self.unit.radians_per_unit();
         Some(Station {
             md: *self.md.get(i)?,
-            inc: *self.inc.get(i)?,
-            azi: *self.azi.get(i)?,
+            inc: *self.inc.get(i)? * k,
+            azi: *self.azi.get(i)? * k,
         })
+    }
+
+    /// The unit of [`Stations::inc`] and [`Stations::azi`].
+    pub fn unit(&self) -> AngleUnit {
+        self.unit
     }
 
     pub fn md(&self) -> &[f64] {
         &self.md
     }
 
+    /// Inclinations in [`Stations::unit`].
     pub fn inc(&self) -> &[f64] {
         &self.inc
     }
 
+    /// Azimuths in [`Stations::unit`].
     pub fn azi(&self) -> &[f64] {
         &self.azi
     }
 
+    /// Puts a station (radians) in front.
     fn insert_first(&mut self, s: Station) {
         self.md.insert(0, s.md);
-        self.inc.insert(0, s.inc);
-        self.azi.insert(0, s.azi);
+        self.inc.insert(0, self.unit.of_radians(s.inc));
+        self.azi.insert(0, self.unit.of_radians(s.azi));
+    }
+
+    /// Rewrites every azimuth of a full turn (2π, 360°) as 0.
+    fn full_turns_to_zero(&mut self) {
+        let k = self.unit.radians_per_unit();
+        self.azi
+            .par_iter_mut()
+            .filter(|a| **a * k == TAU)
+            .for_each(|a| *a = 0.0);
     }
 }
 
@@ -184,12 +250,14 @@ pub struct Trajectory {
     pub(crate) vs_azimuth: f64,
 }
 
-/// A trajectory taken apart into its columns (radians, DLS in radians per unit length).
+/// A trajectory taken apart into its columns: inc and azi in `angle_unit` (the stations'
+/// own), DLS in radians per unit length.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Columns {
     pub md: Vec<f64>,
     pub inc: Vec<f64>,
     pub azi: Vec<f64>,
+    pub angle_unit: AngleUnit,
     pub tvd: Vec<f64>,
     pub north: Vec<f64>,
     pub east: Vec<f64>,
@@ -288,12 +356,8 @@ impl Trajectory {
                 tvd.iter_mut().for_each(|v| *v += o[2]);
             });
         // An azimuth of 2π is north: kept as 0 (the kernel read it so).
-        if full_turn || stations.azi[0] == TAU {
-            stations
-                .azi
-                .par_iter_mut()
-                .filter(|a| **a == TAU)
-                .for_each(|a| *a = 0.0);
+        if full_turn || stations.get(0).is_some_and(|s| s.azi == TAU) {
+            stations.full_turns_to_zero();
         }
         let mut trajectory = Self {
             stations,
@@ -384,6 +448,7 @@ impl Trajectory {
             md: self.stations.md,
             inc: self.stations.inc,
             azi: self.stations.azi,
+            angle_unit: self.stations.unit,
             tvd: self.tvd,
             north: self.north,
             east: self.east,
@@ -524,8 +589,10 @@ fn chunk(
     let (mut d_north, mut d_east, mut d_tvd) = ([0.0; BLOCK], [0.0; BLOCK], [0.0; BLOCK]);
     let mut faults = [0u8; BLOCK];
     let (mut sin_half, mut cos_half, mut beta) = ([0.0; BLOCK], [0.0; BLOCK], [0.0; BLOCK]);
-    let last = Direction::new(st.inc[start - 1], north_is_zero(st.azi[start - 1]));
-    let mut carry = (st.md[start - 1], last);
+    let k = st.unit.radians_per_unit();
+    let before = Direction::new(st.inc[start - 1] * k, north_is_zero(st.azi[start - 1] * k));
+    let mut carry = (st.md[start - 1], before);
+    let mut given_azi = [0.0; BLOCK];
     for b0 in (0..len).step_by(BLOCK) {
         let m = (len - b0).min(BLOCK);
         let rows = start + b0..start + b0 + m;
@@ -534,20 +601,24 @@ fn chunk(
         (sin_inc[0], cos_inc[0], sin_azi[0], cos_azi[0]) =
             (p.sin_inc, p.cos_inc, p.sin_azi, p.cos_azi);
         md[1..=m].copy_from_slice(&st.md[rows.clone()]);
-        inc[1..=m].copy_from_slice(&st.inc[rows.clone()]);
+        let raw_inc = &st.inc[rows.clone()];
         let raw_azi = &st.azi[rows];
         // Every column cut to the block's length, so that the loops below need no bounds
         // checks (an early exit would keep them from vectorising).
-        let (md, inc, azi) = (&md[..=m], &inc[..=m], &mut azi[..=m]);
+        let (md, inc, azi) = (&md[..=m], &mut inc[..=m], &mut azi[..=m]);
+        let given_azi = &mut given_azi[..m];
         let (sin_inc, cos_inc) = (&mut sin_inc[..=m], &mut cos_inc[..=m]);
         let (sin_azi, cos_azi) = (&mut sin_azi[..=m], &mut cos_azi[..=m]);
-        full_turn |= raw_azi.contains(&TAU);
         for j in 1..m + 1 {
-            azi[j] = north_is_zero(raw_azi[j - 1]);
+            inc[j] = raw_inc[j - 1] * k;
+            given_azi[j - 1] = raw_azi[j - 1] * k;
+            azi[j] = north_is_zero(given_azi[j - 1]);
             let d = Direction::new(inc[j], azi[j]);
             (sin_inc[j], cos_inc[j], sin_azi[j], cos_azi[j]) =
                 (d.sin_inc, d.cos_inc, d.sin_azi, d.cos_azi);
         }
+        full_turn |= given_azi.contains(&TAU);
+        let (inc, azi) = (&*inc, &*azi);
         let dir = |j: usize| Direction {
             inc: inc[j],
             azi: azi[j],
@@ -587,7 +658,7 @@ fn chunk(
                 let d = arc_step(dmd, rf, &dir(j), &dir(j + 1));
                 (d_north[j], d_east[j], d_tvd[j]) = (d[0], d[1], d[2]);
                 dls[j] = beta[j] / dmd;
-                faults[j] = u8::from(!row_ok(md[j + 1], dmd, inc[j + 1], raw_azi[j], beta[j]));
+                faults[j] = u8::from(!row_ok(md[j + 1], dmd, inc[j + 1], given_azi[j], beta[j]));
             }
         } else {
             for j in 0..m {
@@ -595,7 +666,7 @@ fn chunk(
                 let (d, beta) = increment(method, dmd, &dir(j), &dir(j + 1));
                 (d_north[j], d_east[j], d_tvd[j]) = (d[0], d[1], d[2]);
                 dls[j] = beta / dmd;
-                faults[j] = u8::from(!row_ok(md[j + 1], dmd, inc[j + 1], raw_azi[j], beta));
+                faults[j] = u8::from(!row_ok(md[j + 1], dmd, inc[j + 1], given_azi[j], beta));
             }
         }
         if faults.iter().any(|f| *f != 0) {
@@ -620,11 +691,11 @@ fn chunk(
 /// A row the kernel can take: finite MD after the one before, angles in range, no
 /// reversal. `&`, not `&&`: no branch in the loop.
 #[inline(always)]
-fn row_ok(md: f64, dmd: f64, inc: f64, raw_azi: f64, beta: f64) -> bool {
+fn row_ok(md: f64, dmd: f64, inc: f64, azi: f64, beta: f64) -> bool {
     md.is_finite()
         & (dmd > 0.0)
         & (0.0..=PI).contains(&inc)
-        & (0.0..=TAU).contains(&raw_azi)
+        & (0.0..=TAU).contains(&azi)
         & !is_reversal(beta)
 }
 
@@ -859,6 +930,44 @@ mod tests {
                 "{e:?}"
             );
         }
+    }
+
+    #[test]
+    fn stations_in_degrees_give_the_bits_of_stations_in_radians() {
+        let md: Vec<f64> = (0..300).map(|i| i as f64 * 10.0).collect();
+        let inc: Vec<f64> = (0..300).map(|i| (i as f64 * 0.6).min(180.0)).collect();
+        let mut azi: Vec<f64> = (0..300).map(|i| (i as f64 * 7.3) % 360.0).collect();
+        azi[5] = 360.0;
+        let rad = |v: &[f64]| v.iter().map(|d| d.to_radians()).collect::<Vec<_>>();
+        let tie = TieIn::default();
+        let mc = Method::MinimumCurvature;
+        let degrees = Stations::from_degrees(md.clone(), inc.clone(), azi.clone());
+        let radians = Stations::new(md.clone(), rad(&inc), rad(&azi));
+        let d = Trajectory::compute(degrees.expect("lengths"), &tie, mc).expect("valid"); // ok: test
+        let r = Trajectory::compute(radians.expect("lengths"), &tie, mc).expect("valid"); // ok: test
+        assert_eq!(d.points(), r.points());
+        // The columns come back in degrees, as given, with 360 read as 0.
+        let columns = d.into_columns();
+        assert_eq!(columns.angle_unit, AngleUnit::Degrees);
+        assert_eq!(columns.inc, inc);
+        azi[5] = 0.0;
+        assert_eq!(columns.azi, azi);
+        // Out of range is named in degrees.
+        let mut bad = inc.clone();
+        bad[7] = 180.5;
+        let e = Trajectory::compute(
+            Stations::from_degrees(md.clone(), bad, azi.clone()).expect("lengths"), // ok: test
+            &tie,
+            mc,
+        );
+        assert_eq!(
+            e,
+            Err(SurveyError::Inclination {
+                row: 7,
+                value: 180.5
+            })
+        );
+        assert!(Stations::from_degrees(md, inc, vec![0.0]).is_err());
     }
 
     #[test]

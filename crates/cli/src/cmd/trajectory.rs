@@ -3,7 +3,9 @@
 use std::path::PathBuf;
 
 use anyhow::{Result, anyhow, bail};
-use boresight_survey::{Columns, Method, Point, Stations, SurveyError, TieIn, Trajectory};
+use boresight_survey::{
+    AngleUnit, Columns, Method, Point, Stations, SurveyError, TieIn, Trajectory,
+};
 use clap::ValueEnum;
 use rayon::prelude::*;
 
@@ -110,12 +112,15 @@ pub enum Rows {
     Step(f64),
 }
 
-/// Survey columns (degrees) to stations (radians): the MDs are moved, the angles converted
-/// into new columns (the degrees stay with the survey, to be echoed as given).
+/// Survey columns (degrees) to stations: moved, not copied or converted (the survey crate
+/// reads degrees as it goes). `survey` keeps where its rows came from, for errors.
 pub fn stations(survey: &mut SurveyColumns) -> Result<Stations> {
-    let radians = |v: &[f64]| v.par_iter().map(|d| d.to_radians()).collect::<Vec<f64>>();
-    let (inc, azi) = rayon::join(|| radians(&survey.inc), || radians(&survey.azi));
-    Ok(Stations::new(std::mem::take(&mut survey.md), inc, azi)?)
+    let take = std::mem::take;
+    Ok(Stations::from_degrees(
+        take(&mut survey.md),
+        take(&mut survey.inc),
+        take(&mut survey.azi),
+    )?)
 }
 
 /// The trajectory table: `md, inc, azi, tvd, north, east, dls, vsec`, degrees and DLS per
@@ -141,47 +146,42 @@ fn push_positions(t: &mut Table, points: &[Point], units: Units) {
     t.push("vsec", col(&|p| p.vsec));
 }
 
-/// The station rows, with inc and azi exactly as the survey gave them (not through
-/// radians and back; an azimuth of 360 reads 0), the tie-in row first when it was
-/// inserted. The trajectory's columns are moved into the table, not copied. Pure.
-pub fn render_stations(
-    t: Trajectory,
-    survey: SurveyColumns,
-    tie_in: &TieIn,
-    units: Units,
-) -> Table {
+/// The station rows, with md, inc and azi exactly as the survey gave them (they were never
+/// converted; an azimuth of 360 reads 0), the tie-in row first when it was inserted. The
+/// trajectory's columns are moved into the table, not copied. Pure.
+pub fn render_stations(t: Trajectory, units: Units) -> Table {
     let vsec = t.vertical_section();
     let Columns {
         md,
+        mut inc,
+        mut azi,
+        angle_unit,
         tvd,
         north,
         east,
         mut dls,
-        ..
     } = t.into_columns();
-    let inserted = md.len() > survey.inc.len();
-    let echo = |mut v: Vec<f64>, first: f64| {
-        if inserted {
-            v.insert(0, first);
+    if angle_unit == AngleUnit::Radians {
+        for v in inc.iter_mut().chain(azi.iter_mut()) {
+            *v = v.to_degrees();
         }
-        Values::F64(v)
-    };
-    let mut azi = survey.azi;
-    azi.par_iter_mut()
-        .filter(|a| **a == 360.0)
-        .for_each(|a| *a = 0.0);
+    }
     let course = units.dls_course();
     dls.par_iter_mut()
         .for_each(|d| *d = (*d * course).to_degrees());
     let mut table = Table::default();
-    table.push("md", Values::F64(md));
-    table.push("inc", echo(survey.inc, tie_in.inc.to_degrees()));
-    table.push("azi", echo(azi, tie_in.azi.to_degrees()));
-    table.push("tvd", Values::F64(tvd));
-    table.push("north", Values::F64(north));
-    table.push("east", Values::F64(east));
-    table.push("dls", Values::F64(dls));
-    table.push("vsec", Values::F64(vsec));
+    for (name, column) in [
+        ("md", md),
+        ("inc", inc),
+        ("azi", azi),
+        ("tvd", tvd),
+        ("north", north),
+        ("east", east),
+        ("dls", dls),
+        ("vsec", vsec),
+    ] {
+        table.push(name, Values::F64(column));
+    }
     table
 }
 
@@ -293,7 +293,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let metadata = metadata(&t, units, &tie_in, &source);
     let summary = summary(&t, units);
     let mut table = match rows {
-        Rows::Stations => render_stations(t, survey, &tie_in, units),
+        Rows::Stations => render_stations(t, units),
         _ => render(&select(&t, &rows)?, units),
     };
     table.metadata = metadata;
