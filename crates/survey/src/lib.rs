@@ -9,7 +9,6 @@
 //! never converts. DLS is kept as radians per unit length, scaled at the edges.
 
 mod error;
-mod fast;
 mod interpolate;
 mod method;
 mod trajectory;

@@ -2,7 +2,7 @@
 
 use std::f64::consts::PI;
 
-use crate::fast::{atan_first_quadrant, kernel_sin, sin_cos};
+use boresight_trig::{atan_first_quadrant, kernel_sin, sin_cos};
 
 /// How the path between two stations is modelled.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

@@ -536,11 +536,7 @@ impl Kernel {
             #[allow(unsafe_code)]
             // SAFETY: `Kernel::Avx2` is only chosen after the CPU was seen to have AVX2.
             (Kernel::Avx2, _) => unsafe { chunk_avx2(method, st, start, inserted, out) },
-            // The specialised copy for the default method.
-            (Kernel::Portable, Method::MinimumCurvature) => {
-                chunk(Method::MinimumCurvature, st, start, inserted, out)
-            }
-            (Kernel::Portable, other) => chunk(other, st, start, inserted, out),
+            (Kernel::Portable, _) => chunk_specialised(method, st, start, inserted, out),
         }
     }
 }
@@ -549,6 +545,18 @@ impl Kernel {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn chunk_avx2(
+    method: Method,
+    st: &Stations,
+    start: usize,
+    inserted: bool,
+    out: ChunkOut<'_>,
+) -> Result<ChunkTotal, SurveyError> {
+    chunk_specialised(method, st, start, inserted, out)
+}
+
+/// [`chunk`] with a copy of its own for the default method, the method a constant in it.
+#[inline(always)]
+fn chunk_specialised(
     method: Method,
     st: &Stations,
     start: usize,
