@@ -2,7 +2,7 @@
 
 use std::f64::consts::PI;
 
-use boresight_trig::{atan_first_quadrant, kernel_sin, sin_cos};
+use boresight_trig::{atan_first_quadrant, atan_short, is_atan_short, kernel_sin, sin_cos};
 
 /// How the path between two stations is modelled.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -100,10 +100,25 @@ pub(crate) struct Dogleg {
 /// (`1 − sin²` would lose them near a reversal); β/2 is the atan of the two.
 #[inline(always)]
 pub(crate) fn dogleg(d1: &Direction, d2: &Direction) -> Dogleg {
-    if is_small_turn(d1, d2) {
-        dogleg_small(d1, d2)
+    let (sin_half, cos_half) = if is_small_turn(d1, d2) {
+        half_sines_small(d1, d2)
     } else {
-        dogleg_any(d1, d2)
+        half_sines_any(d1, d2)
+    };
+    Dogleg {
+        sin_half,
+        cos_half,
+        beta: 2.0 * half_atan(sin_half, cos_half),
+    }
+}
+
+/// β/2 from its sine and cosine: the short series for a dogleg under 3.6°.
+#[inline(always)]
+pub(crate) fn half_atan(sin_half: f64, cos_half: f64) -> f64 {
+    if is_atan_short(sin_half, cos_half) {
+        atan_short(sin_half, cos_half)
+    } else {
+        atan_first_quadrant(sin_half, cos_half)
     }
 }
 
@@ -116,42 +131,38 @@ pub(crate) fn is_small_turn(d1: &Direction, d2: &Direction) -> bool {
     ((0.5 * (d2.inc - d1.inc)).abs() <= FRAC_PI_4) & ((0.5 * (d2.azi - d1.azi)).abs() <= FRAC_PI_4)
 }
 
-/// [`dogleg`] for a small turn: two sine kernels instead of two reduced sines and cosines.
+/// sin(β/2), cos(β/2) for a small turn: two sine kernels instead of two reduced sines and
+/// cosines.
 #[inline(always)]
-pub(crate) fn dogleg_small(d1: &Direction, d2: &Direction) -> Dogleg {
+pub(crate) fn half_sines_small(d1: &Direction, d2: &Direction) -> (f64, f64) {
     let s_di = kernel_sin(0.5 * (d2.inc - d1.inc));
     let s_da = kernel_sin(0.5 * (d2.azi - d1.azi));
     let (u, v) = (s_di * s_di, s_da * s_da);
-    half_angles(d1, d2, u, 1.0 - u, v, 1.0 - v)
+    half_sines(d1, d2, u, 1.0 - u, v, 1.0 - v)
 }
 
-/// [`dogleg`] for any turn.
+/// sin(β/2), cos(β/2) for any turn.
 #[inline(always)]
-fn dogleg_any(d1: &Direction, d2: &Direction) -> Dogleg {
+pub(crate) fn half_sines_any(d1: &Direction, d2: &Direction) -> (f64, f64) {
     let (s_di, c_di) = sin_cos(0.5 * (d2.inc - d1.inc));
     let (s_da, c_da) = sin_cos(0.5 * (d2.azi - d1.azi));
-    half_angles(d1, d2, s_di * s_di, c_di * c_di, s_da * s_da, c_da * c_da)
+    half_sines(d1, d2, s_di * s_di, c_di * c_di, s_da * s_da, c_da * c_da)
 }
 
-/// sin(β/2), cos(β/2) and β from sin² and cos² of ΔI/2 and of ΔA/2.
+/// sin(β/2) and cos(β/2) from sin² and cos² of ΔI/2 and of ΔA/2.
 #[inline(always)]
-fn half_angles(
+fn half_sines(
     d1: &Direction,
     d2: &Direction,
     sdi2: f64,
     cdi2: f64,
     sda2: f64,
     cda2: f64,
-) -> Dogleg {
+) -> (f64, f64) {
     let sines = d1.sin_inc * d2.sin_inc;
     let sin_half = (sdi2 + sines * sda2).sqrt();
     let cos_sum2 = (cdi2 - sines).max(0.0);
-    let cos_half = (cdi2 * cda2 + cos_sum2 * sda2).sqrt();
-    Dogleg {
-        sin_half,
-        cos_half,
-        beta: 2.0 * atan_first_quadrant(sin_half, cos_half),
-    }
+    (sin_half, (cdi2 * cda2 + cos_sum2 * sda2).sqrt())
 }
 
 /// The ratio factor `RF = (2/β) tan(β/2) = sin(β/2) / (cos(β/2) · β/2)`, and its series
@@ -289,9 +300,10 @@ mod tests {
             if !is_small_turn(&a, &b) {
                 continue;
             }
-            let (s, g) = (dogleg_small(&a, &b), dogleg_any(&a, &b));
-            worst = worst.max((s.beta - g.beta).abs() / g.beta.max(1e-300));
-            assert!((s.cos_half - g.cos_half).abs() < 4e-16, "{k}");
+            let ((ss, sc), (gs, gc)) = (half_sines_small(&a, &b), half_sines_any(&a, &b));
+            let (s, g) = (half_atan(ss, sc), half_atan(gs, gc));
+            worst = worst.max((s - g).abs() / g.max(1e-300));
+            assert!((sc - gc).abs() < 4e-16, "{k}");
         }
         assert!(worst < 4e-15, "{worst:e}");
     }

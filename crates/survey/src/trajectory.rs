@@ -6,12 +6,13 @@
 
 use std::f64::consts::{PI, TAU};
 
+use boresight_trig::{atan_short, is_atan_short};
 use rayon::prelude::*;
 
 use crate::SurveyError;
 use crate::method::{
-    Direction, Dogleg, Method, arc_step, dogleg, dogleg_small, increment, is_reversal,
-    is_small_turn, ratio_factor,
+    Direction, Dogleg, Method, arc_step, half_atan, half_sines_any, half_sines_small, increment,
+    is_reversal, is_small_turn, ratio_factor,
 };
 
 /// Rows per unit of parallel work. Fixed, so results are the same on any machine.
@@ -314,8 +315,11 @@ impl Trajectory {
             checked(0, &first, None)?;
         }
         let n = stations.len();
-        let (mut tvd, mut north, mut east, mut dls) =
-            (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        // The four columns zeroed on both threads at once (memory that the allocator
+        // hands back for reuse has to be cleared, 32 MB for a million stations).
+        let zeros = || vec![0.0; n];
+        let ((mut tvd, mut north), (mut east, mut dls)) =
+            rayon::join(|| rayon::join(zeros, zeros), || rayon::join(zeros, zeros));
         (tvd[0], north[0], east[0]) = (tie_in.tvd, tie_in.north, tie_in.east);
         // Chunks of a fixed size, so that the result does not depend on the thread count:
         // each chunk sums its own increments from zero, then the chunks are shifted by
@@ -643,17 +647,29 @@ fn chunk(
             // doglegs, then the steps (the same operations as `increment`).
             let (sin_half, cos_half) = (&mut sin_half[..m], &mut cos_half[..m]);
             let beta = &mut beta[..m];
-            // A block of small turns (nearly every block) takes the short form without a
-            // per-row test; either way each row gets what `dogleg` gives it.
+            // A block of small turns, and then of small doglegs (nearly every block), takes
+            // the short forms without a per-row test; either way each row gets what
+            // `dogleg` gives it.
             if (0..m).all(|j| is_small_turn(&dir(j), &dir(j + 1))) {
                 for j in 0..m {
-                    let dl = dogleg_small(&dir(j), &dir(j + 1));
-                    (sin_half[j], cos_half[j], beta[j]) = (dl.sin_half, dl.cos_half, dl.beta);
+                    (sin_half[j], cos_half[j]) = half_sines_small(&dir(j), &dir(j + 1));
                 }
             } else {
                 for j in 0..m {
-                    let dl = dogleg(&dir(j), &dir(j + 1));
-                    (sin_half[j], cos_half[j], beta[j]) = (dl.sin_half, dl.cos_half, dl.beta);
+                    (sin_half[j], cos_half[j]) = if is_small_turn(&dir(j), &dir(j + 1)) {
+                        half_sines_small(&dir(j), &dir(j + 1))
+                    } else {
+                        half_sines_any(&dir(j), &dir(j + 1))
+                    };
+                }
+            }
+            if (0..m).all(|j| is_atan_short(sin_half[j], cos_half[j])) {
+                for j in 0..m {
+                    beta[j] = 2.0 * atan_short(sin_half[j], cos_half[j]);
+                }
+            } else {
+                for j in 0..m {
+                    beta[j] = 2.0 * half_atan(sin_half[j], cos_half[j]);
                 }
             }
             for j in 0..m {

@@ -102,6 +102,22 @@ const PI_2_LO: f64 = 6.123_233_995_736_766e-17;
 const PI_HI: f64 = std::f64::consts::PI;
 const PI_LO: f64 = 1.224_646_799_147_353_2e-16;
 
+/// Whether [`atan_short`] is exact enough for atan(y/x): 0 ≤ y ≤ x/32.
+#[inline(always)]
+pub fn is_atan_short(y: f64, x: f64) -> bool {
+    (y >= 0.0) & (y <= x * (1.0 / 32.0))
+}
+
+/// atan(y/x) for 0 ≤ y ≤ x/32 (a dogleg under 3.6°, nearly every interval of a survey):
+/// five terms of the series t − t³/3 + t⁵/5 − t⁷/7 + t⁹/9. The first left out, t¹¹/11, is
+/// below 2⁻⁵³·t there, so this is as exact as the full kernel at a third of its work.
+#[inline(always)]
+pub fn atan_short(y: f64, x: f64) -> f64 {
+    let t = y / x;
+    let z = t * t;
+    t - t * z * (1.0 / 3.0 - z * (1.0 / 5.0 - z * (1.0 / 7.0 - z * (1.0 / 9.0))))
+}
+
 /// atan(y/x) in [0, π/2] for y, x ≥ 0, not both zero (a half dogleg from its sine and
 /// cosine). The ratio is folded into [0, tan(π/8)] (swap, then atan t = π/4 +
 /// atan((t − 1)/(t + 1))) and π/4, π/2 are added in high and low parts.
@@ -200,6 +216,22 @@ mod tests {
         let pi = std::f64::consts::PI;
         assert!((sin_cos(pi).0 - pi.sin()).abs() < 1e-30);
         assert!((sin_cos(2.0 * pi).0 - (2.0 * pi).sin()).abs() < 1e-30);
+    }
+
+    #[test]
+    fn the_short_atan_matches_the_c_library() {
+        let mut state = 13;
+        let mut worst: f64 = 0.0;
+        for _ in 0..1_000_000 {
+            let (x, y) = (uniform(&mut state) + 0.5, uniform(&mut state));
+            let y = y * x / 32.0;
+            assert!(is_atan_short(y, x));
+            let want = y.atan2(x);
+            worst = worst.max((atan_short(y, x) - want).abs() / want.max(f64::MIN_POSITIVE));
+        }
+        assert!(worst <= 2.3e-16, "{worst:e}");
+        assert_eq!(atan_short(0.0, 1.0), 0.0);
+        assert!(!is_atan_short(1.0, 31.0) && is_atan_short(1.0, 32.0));
     }
 
     #[test]
