@@ -185,6 +185,38 @@ fn next_line(bytes: &[u8], pos: usize) -> (&[u8], usize) {
     (line.strip_suffix(b"\r").unwrap_or(line), next)
 }
 
+/// A column that is not md, inc or azi.
+const NO_ROLE: u8 = u8::MAX;
+
+/// The numbers of a plain line (every cell it needs a number with no space around it),
+/// read in one walk: each number is parsed where it starts and must end at a comma or at
+/// the line's end, so the commas need not be found first. None for any other line, which
+/// the general path then reads (and names, when it is wrong); a line taken here is one the
+/// general path would read to the same bits.
+#[inline]
+fn plain_line(line: &[u8], role_of: &[u8; 64], need: usize) -> Option<[f64; 3]> {
+    let mut values = [0.0; 3];
+    let mut pos = 0;
+    for (k, role) in role_of.iter().enumerate().take(need) {
+        if *role == NO_ROLE {
+            pos += memchr::memchr(b',', line.get(pos..)?)? + 1;
+            continue;
+        }
+        let (x, n) = fast_float2::parse_partial::<f64, _>(line.get(pos..)?).ok()?;
+        if n == 0 || !x.is_finite() {
+            return None;
+        }
+        pos += n;
+        values[*role as usize] = x;
+        match line.get(pos) {
+            Some(b',') => pos += 1,
+            None if k + 1 == need => {}
+            _ => return None,
+        }
+    }
+    Some(values)
+}
+
 /// A cell that did not parse: the byte offset of its line and what went wrong.
 struct CellError {
     offset: usize,
@@ -203,6 +235,10 @@ fn parse_chunk(
     let need = idx.iter().copied().max().unwrap_or(0) + 1;
     let [md, inc, azi] = out;
     let mut fields: [&[u8]; 64] = [&[]; 64];
+    let mut role_of = [NO_ROLE; 64];
+    for (role, column) in idx.iter().enumerate() {
+        role_of[*column] = role as u8;
+    }
     let mut rows = 0;
     let mut pos = 0;
     while pos < body.len() {
@@ -210,6 +246,11 @@ fn parse_chunk(
         let (line, next) = next_line(body, pos);
         pos = next;
         if line.is_empty() || line[0] == b'#' {
+            continue;
+        }
+        if let Some([m, i, a]) = plain_line(line, &role_of, need) {
+            (md[rows], inc[rows], azi[rows]) = (m, i, a);
+            rows += 1;
             continue;
         }
         let mut count = 0;
@@ -379,6 +420,34 @@ mod tests {
         assert_eq!(normalized("azi_true_deg"), "azi");
         assert_eq!(normalized("inc_deg"), "inc");
         assert_eq!(normalized("MD"), "md");
+    }
+
+    #[test]
+    fn plain_lines_are_read_in_one_walk_and_the_rest_left_to_the_general_path() {
+        let mut role_of = [NO_ROLE; 64];
+        (role_of[0], role_of[2], role_of[3]) = (0, 1, 2); // md, x, inc, azi
+        let plain = |line: &str| plain_line(line.as_bytes(), &role_of, 4);
+        assert_eq!(plain("10.5,abc,3.25,359.5"), Some([10.5, 3.25, 359.5]));
+        assert_eq!(plain("1e3,,-0.0,7,extra"), Some([1000.0, -0.0, 7.0]));
+        for line in [
+            " 10,x,1,2",  // a space: the general path trims it
+            "10 ,x,1,2",  // likewise
+            "10,x,1",     // a field short
+            "10,x,1,2x",  // not a number
+            "10,x,nan,2", // not finite
+            "10,x,,2",    // empty
+            "10",         // no comma to skip to
+        ] {
+            assert_eq!(plain(line), None, "{line}");
+        }
+        // Both paths give the same bits where both read a line.
+        let text = "md,x,inc,azi\n10.5,abc,3.25,359.5\n 11 ,y, 3.5 ,0.25 \n";
+        let columns = parse_csv(Path::new("m.csv"), text.as_bytes())
+            .expect("ok") // ok: test
+            .expect("no quotes"); // ok: test
+        assert_eq!(columns.md, vec![10.5, 11.0]);
+        assert_eq!(columns.inc, vec![3.25, 3.5]);
+        assert_eq!(columns.azi, vec![359.5, 0.25]);
     }
 
     #[test]
