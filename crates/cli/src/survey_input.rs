@@ -3,14 +3,15 @@
 //! CSV takes a fast path (the whole file in memory, fields split by hand, numbers parsed
 //! with fast-float) because a million-station survey should read in tens of milliseconds;
 //! a file with quoted fields goes through the `csv` crate. Parquet and JSON go through the
-//! table reader.
+//! table reader. The separator is the header's: a comma, else a tab or a semicolon
+//! ([`crate::table::csv_separator`]); a UTF-8 byte-order mark before it is skipped.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{Result, anyhow, bail};
 use rayon::prelude::*;
 
-use crate::table::{Format, Values, read_table};
+use crate::table::{Format, UTF8_BOM, Values, csv_separator, read_table};
 
 /// The three columns, in degrees and the file's length unit.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -95,6 +96,12 @@ fn normalized(name: &str) -> String {
 
 /// The index of each role's column: an exact alias first, else a normalized one.
 fn find_columns(path: &Path, names: &[String]) -> Result<[usize; 3]> {
+    // A byte-order mark is no part of the first name, whichever reader left it there.
+    let names: Vec<String> = names
+        .iter()
+        .map(|n| n.trim_start_matches('\u{feff}').to_string())
+        .collect();
+    let names = names.as_slice();
     let mut found = [0usize; 3];
     for (k, (role, aliases)) in ROLES.iter().enumerate() {
         let exact: Vec<usize> = (0..names.len())
@@ -189,17 +196,17 @@ fn next_line(bytes: &[u8], pos: usize) -> (&[u8], usize) {
 const NO_ROLE: u8 = u8::MAX;
 
 /// The numbers of a plain line (every cell it needs a number with no space around it),
-/// read in one walk: each number is parsed where it starts and must end at a comma or at
+/// read in one walk: each number is parsed where it starts and must end at a separator or at
 /// the line's end, so the commas need not be found first. None for any other line, which
 /// the general path then reads (and names, when it is wrong); a line taken here is one the
 /// general path would read to the same bits.
 #[inline]
-fn plain_line(line: &[u8], role_of: &[u8; 64], need: usize) -> Option<[f64; 3]> {
+fn plain_line(line: &[u8], sep: u8, role_of: &[u8; 64], need: usize) -> Option<[f64; 3]> {
     let mut values = [0.0; 3];
     let mut pos = 0;
     for (k, role) in role_of.iter().enumerate().take(need) {
         if *role == NO_ROLE {
-            pos += memchr::memchr(b',', line.get(pos..)?)? + 1;
+            pos += memchr::memchr(sep, line.get(pos..)?)? + 1;
             continue;
         }
         let (x, n) = fast_float2::parse_partial::<f64, _>(line.get(pos..)?).ok()?;
@@ -209,7 +216,7 @@ fn plain_line(line: &[u8], role_of: &[u8; 64], need: usize) -> Option<[f64; 3]> 
         pos += n;
         values[*role as usize] = x;
         match line.get(pos) {
-            Some(b',') => pos += 1,
+            Some(c) if *c == sep => pos += 1,
             None if k + 1 == need => {}
             _ => return None,
         }
@@ -227,6 +234,7 @@ struct CellError {
 /// as `body` has lines); returns how many rows it wrote.
 fn parse_chunk(
     body: &[u8],
+    sep: u8,
     base: usize,
     idx: [usize; 3],
     names: &[String],
@@ -248,7 +256,7 @@ fn parse_chunk(
         if line.is_empty() || line[0] == b'#' {
             continue;
         }
-        if let Some([m, i, a]) = plain_line(line, &role_of, need) {
+        if let Some([m, i, a]) = plain_line(line, sep, &role_of, need) {
             (md[rows], inc[rows], azi[rows]) = (m, i, a);
             rows += 1;
             continue;
@@ -256,7 +264,7 @@ fn parse_chunk(
         let mut count = 0;
         let mut rest = line;
         while count < need {
-            match memchr::memchr(b',', rest) {
+            match memchr::memchr(sep, rest) {
                 Some(i) => {
                     fields[count] = &rest[..i];
                     rest = &rest[i + 1..];
@@ -307,6 +315,7 @@ fn parse_chunk(
 /// parallel in pieces of about a megabyte cut at line ends. None when the file has a
 /// quoted field (the `csv` crate reads those).
 fn parse_csv(path: &Path, bytes: &[u8]) -> Result<Option<SurveyColumns>> {
+    let bytes = bytes.strip_prefix(UTF8_BOM).unwrap_or(bytes);
     let mut pos = 0;
     let mut header_line = 0;
     let header = loop {
@@ -329,7 +338,11 @@ fn parse_csv(path: &Path, bytes: &[u8]) -> Result<Option<SurveyColumns>> {
             path.display()
         )
     })?;
-    let names: Vec<String> = header.split(',').map(|s| s.trim().to_string()).collect();
+    let sep = csv_separator(header.as_bytes());
+    let names: Vec<String> = header
+        .split(char::from(sep))
+        .map(|s| s.trim().to_string())
+        .collect();
     let idx = find_columns(path, &names)?;
     if idx.iter().any(|i| *i >= 64) {
         bail!(
@@ -379,7 +392,7 @@ fn parse_csv(path: &Path, bytes: &[u8]) -> Result<Option<SurveyColumns>> {
     }
     let written: Vec<Result<usize, CellError>> = jobs
         .into_par_iter()
-        .map(|(from, to, out)| parse_chunk(&body[from..to], from, idx, &names, out))
+        .map(|(from, to, out)| parse_chunk(&body[from..to], sep, from, idx, &names, out))
         .collect();
     // Close the gaps that comment or blank lines left in the pieces.
     let mut filled = 0;
@@ -426,7 +439,7 @@ mod tests {
     fn plain_lines_are_read_in_one_walk_and_the_rest_left_to_the_general_path() {
         let mut role_of = [NO_ROLE; 64];
         (role_of[0], role_of[2], role_of[3]) = (0, 1, 2); // md, x, inc, azi
-        let plain = |line: &str| plain_line(line.as_bytes(), &role_of, 4);
+        let plain = |line: &str| plain_line(line.as_bytes(), b',', &role_of, 4);
         assert_eq!(plain("10.5,abc,3.25,359.5"), Some([10.5, 3.25, 359.5]));
         assert_eq!(plain("1e3,,-0.0,7,extra"), Some([1000.0, -0.0, 7.0]));
         for line in [
@@ -497,5 +510,42 @@ mod tests {
         assert!(e.to_string().contains("no azi column"), "{e}");
         let e = parse_csv(p, b"md,inc,azi\n0,nan,0\n").expect_err("nan");
         assert!(e.to_string().contains("line 2"), "{e}");
+    }
+
+    #[test]
+    fn separators_and_a_byte_order_mark_are_taken_from_the_header() {
+        let want = SurveyColumns {
+            md: vec![0.0, 100.0],
+            inc: vec![0.0, 5.5],
+            azi: vec![0.0, 45.25],
+            rows: RowSource::Csv("s.csv".into()),
+        };
+        for text in [
+            "\u{feff}MD,Incl,Azim\r\n0,0,0\r\n100,5.5,45.25\r\n",
+            "\u{feff}# exported\nMD;Incl;Azim;TVD\n0;0;0;0\n100;5.5;45.25;99.8\n",
+            "md\tinc (deg)\tazi (deg)\n0\t0\t0\n 100 \t 5.5\t45.25\n",
+        ] {
+            let got = parse_csv(Path::new("s.csv"), text.as_bytes())
+                .expect("ok") // ok: test
+                .expect("no quotes"); // ok: test
+            assert_eq!(got, want, "{text:?}");
+        }
+        // A decimal comma in a semicolon file is named, not misread.
+        let e = parse_csv(Path::new("s.csv"), b"md;inc;azi\n0;0;0\n100;5,5;45\n")
+            .expect_err("decimal comma");
+        assert_eq!(
+            e.to_string(),
+            "s.csv: line 3: column 'inc': '5,5' is not a finite number"
+        );
+        // The csv crate's path (quoted fields) takes the same separator and mark.
+        let dir = tempfile::tempdir().expect("temp dir"); // ok: test
+        let path = dir.path().join("q.csv");
+        std::fs::write(
+            &path,
+            "\u{feff}\"MD\";\"Inc\";\"Azi\"\n0;0;0\n100;5.5;45.25\n",
+        )
+        .expect("write"); // ok: test
+        let got = read_survey(&path).expect("quoted survey"); // ok: test
+        assert_eq!((got.md, got.inc, got.azi), (want.md, want.inc, want.azi));
     }
 }

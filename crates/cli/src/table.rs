@@ -2,7 +2,7 @@
 //! `check` reads back. No maths here: the numbers come from the library crates.
 
 use std::fmt::Write as _;
-use std::io::Write;
+use std::io::{Read, Write};
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
@@ -250,8 +250,37 @@ pub fn read_table(path: &Path) -> Result<Table> {
     }
 }
 
+/// The byte-order mark some editors (Excel among them) put before a UTF-8 CSV's header.
+pub const UTF8_BOM: &[u8] = b"\xef\xbb\xbf";
+
+/// A CSV file's separator, from its header line: a comma when it has one, else a tab,
+/// else a semicolon (as spreadsheets write CSV where the comma is the decimal mark), else
+/// a comma (a single column).
+pub fn csv_separator(header: &[u8]) -> u8 {
+    [b',', b'\t', b';']
+        .into_iter()
+        .find(|c| header.contains(c))
+        .unwrap_or(b',')
+}
+
+/// The separator of the CSV file at `path`, from its first line that is neither blank
+/// nor a `#` comment (the first 64 KiB are enough for any header).
+fn csv_file_separator(path: &Path) -> Result<u8> {
+    let mut head = Vec::with_capacity(1 << 16);
+    std::fs::File::open(path)
+        .and_then(|f| f.take(1 << 16).read_to_end(&mut head))
+        .with_context(|| path.display().to_string())?;
+    let header = head
+        .split(|b| *b == b'\n')
+        .map(|l| l.strip_prefix(UTF8_BOM).unwrap_or(l).trim_ascii())
+        .find(|l| !l.is_empty() && !l.starts_with(b"#"))
+        .unwrap_or(&[]);
+    Ok(csv_separator(header))
+}
+
 fn read_csv_table(path: &Path) -> Result<Table> {
     let mut reader = csv::ReaderBuilder::new()
+        .delimiter(csv_file_separator(path)?)
         .comment(Some(b'#'))
         .trim(csv::Trim::All)
         .from_path(path)
