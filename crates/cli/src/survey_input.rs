@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Result, anyhow, bail};
 use rayon::prelude::*;
 
-use crate::table::{Format, UTF8_BOM, Values, csv_separator, read_table};
+use crate::table::{Format, Values, csv_header, csv_separator, read_table};
 
 /// The three columns, in degrees and the file's length unit.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -96,12 +96,6 @@ fn normalized(name: &str) -> String {
 
 /// The index of each role's column: an exact alias first, else a normalized one.
 fn find_columns(path: &Path, names: &[String]) -> Result<[usize; 3]> {
-    // A byte-order mark is no part of the first name, whichever reader left it there.
-    let names: Vec<String> = names
-        .iter()
-        .map(|n| n.trim_start_matches('\u{feff}').to_string())
-        .collect();
-    let names = names.as_slice();
     let mut found = [0usize; 3];
     for (k, (role, aliases)) in ROLES.iter().enumerate() {
         let exact: Vec<usize> = (0..names.len())
@@ -315,19 +309,8 @@ fn parse_chunk(
 /// parallel in pieces of about a megabyte cut at line ends. None when the file has a
 /// quoted field (the `csv` crate reads those).
 fn parse_csv(path: &Path, bytes: &[u8]) -> Result<Option<SurveyColumns>> {
-    let bytes = bytes.strip_prefix(UTF8_BOM).unwrap_or(bytes);
-    let mut pos = 0;
-    let mut header_line = 0;
-    let header = loop {
-        if pos >= bytes.len() {
-            bail!("{}: empty file (no header)", path.display());
-        }
-        let (line, next) = next_line(bytes, pos);
-        header_line += 1;
-        pos = next;
-        if !line.trim_ascii().is_empty() && line[0] != b'#' {
-            break line;
-        }
+    let Some((header, pos, header_line)) = csv_header(bytes) else {
+        bail!("{}: empty file (no header)", path.display());
     };
     if memchr::memchr(b'"', &bytes[..pos]).is_some() {
         return Ok(None);

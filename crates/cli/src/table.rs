@@ -2,7 +2,7 @@
 //! `check` reads back. No maths here: the numbers come from the library crates.
 
 use std::fmt::Write as _;
-use std::io::{Read, Write};
+use std::io::Write;
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
@@ -251,7 +251,33 @@ pub fn read_table(path: &Path) -> Result<Table> {
 }
 
 /// The byte-order mark some editors (Excel among them) put before a UTF-8 CSV's header.
-pub const UTF8_BOM: &[u8] = b"\xef\xbb\xbf";
+const UTF8_BOM: &[u8] = b"\xef\xbb\xbf";
+
+/// The header of a CSV text: its first line that is neither blank nor a `#` comment, a
+/// byte-order mark before the text skipped. Gives the line (without its `\r\n`), the
+/// offset just after it, and its 1-based line number; None when there is no header.
+pub fn csv_header(bytes: &[u8]) -> Option<(&[u8], usize, usize)> {
+    let mut pos = if bytes.starts_with(UTF8_BOM) {
+        UTF8_BOM.len()
+    } else {
+        0
+    };
+    let mut number = 0;
+    while pos < bytes.len() {
+        let rest = &bytes[pos..];
+        let (line, len) = match memchr::memchr(b'\n', rest) {
+            Some(i) => (&rest[..i], i + 1),
+            None => (rest, rest.len()),
+        };
+        let line = line.strip_suffix(b"\r").unwrap_or(line);
+        number += 1;
+        pos += len;
+        if !line.trim_ascii().is_empty() && line[0] != b'#' {
+            return Some((line, pos, number));
+        }
+    }
+    None
+}
 
 /// A CSV file's separator, from its header line: a comma when it has one, else a tab,
 /// else a semicolon (as spreadsheets write CSV where the comma is the decimal mark), else
@@ -263,28 +289,14 @@ pub fn csv_separator(header: &[u8]) -> u8 {
         .unwrap_or(b',')
 }
 
-/// The separator of the CSV file at `path`, from its first line that is neither blank
-/// nor a `#` comment (the first 64 KiB are enough for any header).
-fn csv_file_separator(path: &Path) -> Result<u8> {
-    let mut head = Vec::with_capacity(1 << 16);
-    std::fs::File::open(path)
-        .and_then(|f| f.take(1 << 16).read_to_end(&mut head))
-        .with_context(|| path.display().to_string())?;
-    let header = head
-        .split(|b| *b == b'\n')
-        .map(|l| l.strip_prefix(UTF8_BOM).unwrap_or(l).trim_ascii())
-        .find(|l| !l.is_empty() && !l.starts_with(b"#"))
-        .unwrap_or(&[]);
-    Ok(csv_separator(header))
-}
-
 fn read_csv_table(path: &Path) -> Result<Table> {
+    let bytes = std::fs::read(path).with_context(|| path.display().to_string())?;
+    let separator = csv_header(&bytes).map_or(b',', |(header, _, _)| csv_separator(header));
     let mut reader = csv::ReaderBuilder::new()
-        .delimiter(csv_file_separator(path)?)
+        .delimiter(separator)
         .comment(Some(b'#'))
         .trim(csv::Trim::All)
-        .from_path(path)
-        .with_context(|| path.display().to_string())?;
+        .from_reader(bytes.strip_prefix(UTF8_BOM).unwrap_or(&bytes));
     let names: Vec<String> = reader
         .headers()
         .with_context(|| format!("{}: line 1", path.display()))?
