@@ -4,30 +4,24 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
+use boresight_pipeline::{StationConfig, StationMode, Units};
 use boresight_solver::{NorthReference, ProbeModel, QcLimits, SiteField, SolveModel, wmm_field};
+use boresight_survey::{Method, TieIn};
 use clap::ValueEnum;
 
 /// Depth and position unit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
-pub enum Units {
+pub enum UnitsArg {
     #[default]
     M,
     Ft,
 }
 
-impl Units {
-    /// The course length DLS is quoted per: 30 m or 100 ft.
-    pub fn dls_course(self) -> f64 {
-        match self {
-            Units::M => 30.0,
-            Units::Ft => 100.0,
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Units::M => "m",
-            Units::Ft => "ft",
+impl From<UnitsArg> for Units {
+    fn from(u: UnitsArg) -> Units {
+        match u {
+            UnitsArg::M => Units::M,
+            UnitsArg::Ft => Units::Ft,
         }
     }
 }
@@ -85,24 +79,7 @@ pub struct SensorArgs {
 impl SensorArgs {
     /// The settings of a solve, for an output file's metadata.
     pub fn metadata(&self, solver: &boresight_solver::Solver) -> Vec<(String, String)> {
-        let north = solver.north();
-        vec![
-            ("model".into(), solver.model().name().into()),
-            (
-                "declination_deg".into(),
-                north.declination.to_degrees().to_string(),
-            ),
-            (
-                "grid_convergence_deg".into(),
-                north.grid_convergence.to_degrees().to_string(),
-            ),
-            (
-                "calibration".into(),
-                self.calibration
-                    .as_ref()
-                    .map_or_else(|| "ideal".into(), |p| p.display().to_string()),
-            ),
-        ]
+        boresight_formats::render::solver_metadata(solver, self.calibration.as_deref())
     }
 
     pub fn probe(&self) -> Result<ProbeModel> {
@@ -299,26 +276,17 @@ pub struct LogArgs {
 }
 
 impl LogArgs {
-    pub fn options(&self, accel: AccelUnit) -> boresight_reader::ReadOptions {
-        boresight_reader::ReadOptions {
+    pub fn options(&self, accel: AccelUnit) -> boresight_pipeline::ReadOptions {
+        boresight_pipeline::ReadOptions {
             accel_topic: self.accel_topic.clone(),
             mag_topic: self.mag_topic.clone(),
             depth_topic: self.depth_topic.clone(),
             temp_topic: self.temp_topic.clone(),
             accel_to_g: accel.to_g(),
             skip_corrupt: self.skip_corrupt,
-            ..boresight_reader::ReadOptions::default()
+            ..boresight_pipeline::ReadOptions::default()
         }
     }
-}
-
-/// Where stations come from.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum StationMode {
-    /// Where the tool stood still.
-    Stops,
-    /// One per this many metres of depth while the tool moves.
-    Every(f64),
 }
 
 fn parse_station_mode(text: &str) -> Result<StationMode, String> {
@@ -362,8 +330,8 @@ pub struct DetectArgs {
 }
 
 impl DetectArgs {
-    pub fn config(&self) -> boresight_solver::stations::StationConfig {
-        boresight_solver::stations::StationConfig {
+    pub fn config(&self) -> StationConfig {
+        StationConfig {
             min_duration_ns: (self.min_still * 1e9) as i64,
             trim_ns: (self.trim.max(0.0) * 1e9) as i64,
             depth_tolerance: self.still_depth,
@@ -373,4 +341,66 @@ impl DetectArgs {
             noisy_mag: self.noisy_nt,
         }
     }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum MethodArg {
+    #[default]
+    MinimumCurvature,
+    Tangential,
+    BalancedTangential,
+    AverageAngle,
+    RadiusOfCurvature,
+}
+
+impl From<MethodArg> for Method {
+    fn from(m: MethodArg) -> Self {
+        match m {
+            MethodArg::MinimumCurvature => Method::MinimumCurvature,
+            MethodArg::Tangential => Method::Tangential,
+            MethodArg::BalancedTangential => Method::BalancedTangential,
+            MethodArg::AverageAngle => Method::AverageAngle,
+            MethodArg::RadiusOfCurvature => Method::RadiusOfCurvature,
+        }
+    }
+}
+
+/// `MD,INC,AZI,TVD,NORTH,EAST`, angles in degrees.
+pub fn parse_tie_in(text: &str) -> Result<TieIn, String> {
+    let v: Vec<f64> = text.split(',').map(finite).collect::<Result<_, _>>()?;
+    match v.as_slice() {
+        [md, inc, azi, tvd, north, east] => Ok(TieIn {
+            md: *md,
+            inc: inc.to_radians(),
+            azi: azi.to_radians(),
+            tvd: *tvd,
+            north: *north,
+            east: *east,
+        }),
+        _ => Err("expected MD,INC,AZI,TVD,NORTH,EAST (six numbers)".into()),
+    }
+}
+
+/// The options of the trajectory that `trajectory` and `process` share.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SurveyArgs {
+    /// The known point the survey starts from (MD in --units, angles in degrees); inserted
+    /// as the first row when its MD is above the first station.
+    #[arg(long, value_name = "MD,INC,AZI,TVD,NORTH,EAST", value_parser = parse_tie_in, allow_hyphen_values = true)]
+    pub tie_in: Option<TieIn>,
+    /// Vertical-section azimuth in degrees (default: the closure azimuth at TD).
+    #[arg(long, value_name = "DEG", value_parser = finite, allow_hyphen_values = true)]
+    pub vs_azimuth: Option<f64>,
+    /// Depth and position unit; DLS per 30 m or per 100 ft.
+    #[arg(long, value_enum, default_value_t = UnitsArg::M)]
+    pub units: UnitsArg,
+    /// How the path between stations is modelled.
+    #[arg(long, value_enum, default_value_t = MethodArg::MinimumCurvature)]
+    pub method: MethodArg,
+}
+
+/// The file stem of a log, for names made from it.
+pub fn stem(path: &std::path::Path) -> String {
+    path.file_stem()
+        .map_or_else(|| "log".into(), |s| s.to_string_lossy().to_string())
 }

@@ -1,8 +1,8 @@
 //! `boresight`: borehole survey probe logs to well trajectories.
 //!
-//! The binary only wires the library crates together: it parses options, reads and writes
-//! files, and maps failures to exit codes (interface.md, "Exit codes and errors"). The
-//! maths lives in `boresight-solver` and `boresight-survey`.
+//! The binary only wires the library crates together: it parses options, shows progress,
+//! draws plots and maps failures to exit codes (interface.md, "Exit codes and errors").
+//! The pipeline is `boresight-pipeline`'s, the file formats `boresight-formats`'.
 
 use std::process::ExitCode;
 
@@ -16,10 +16,7 @@ static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 mod args;
 mod cmd;
-mod output;
-mod parquet;
-mod survey_input;
-mod table;
+mod plot;
 
 #[derive(Debug, Parser)]
 #[command(

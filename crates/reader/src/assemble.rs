@@ -6,13 +6,13 @@
 
 use std::collections::VecDeque;
 
-use boresight_solver::{Sample, Vector3};
+use boresight_types::Sample;
 
 /// One reading of one channel, in the tool's units (g, nT, m, °C).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Reading {
-    Accel { t_ns: i64, g: Vector3<f64> },
-    Mag { t_ns: i64, nt: Vector3<f64> },
+    Accel { t_ns: i64, g: [f64; 3] },
+    Mag { t_ns: i64, nt: [f64; 3] },
     Depth { t_ns: i64, md: f64 },
     Temp { t_ns: i64, celsius: f64 },
 }
@@ -45,9 +45,9 @@ impl Lerp for f64 {
     }
 }
 
-impl Lerp for Vector3<f64> {
+impl Lerp for [f64; 3] {
     fn lerp(a: Self, b: Self, w: f64) -> Self {
-        a + (b - a) * w
+        std::array::from_fn(|k| a[k] + (b[k] - a[k]) * w)
     }
 }
 
@@ -92,8 +92,8 @@ impl<T: Lerp> Track<T> {
 /// Turns time-ordered readings into samples.
 #[derive(Debug)]
 pub struct Assembler {
-    pending: VecDeque<(i64, Vector3<f64>)>,
-    mag: Track<Vector3<f64>>,
+    pending: VecDeque<(i64, [f64; 3])>,
+    mag: Track<[f64; 3]>,
     depth: Track<f64>,
     temp: Track<f64>,
     /// How long an accelerometer reading waits for the other channels to pass its time
@@ -175,8 +175,8 @@ impl Assembler {
 mod tests {
     use super::*;
 
-    fn v(x: f64) -> Vector3<f64> {
-        Vector3::new(x, 0.0, 0.0)
+    fn v(x: f64) -> [f64; 3] {
+        [x, 0.0, 0.0]
     }
 
     #[test]
@@ -258,8 +258,8 @@ mod tests {
         a.finish(&mut |s| out.push(s));
         assert_eq!(out.len(), 100);
         for s in &out[..91] {
-            assert_eq!(s.mag.x, s.accel.x);
-            assert_eq!(s.md, Some(s.accel.x), "{s:?}");
+            assert_eq!(s.mag[0], s.accel[0]);
+            assert_eq!(s.md, Some(s.accel[0]), "{s:?}");
         }
     }
 

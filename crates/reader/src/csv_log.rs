@@ -1,11 +1,13 @@
 //! CSV probe logs (interface.md, "Raw probe logs: CSV"): one row per sample, read in place
-//! from the memory map, one pass, every field parsed by fast-float.
+//! from the memory map in one pass, through the project's one delimited-text reader
+//! ([`crate::delimited`]), every number parsed by fast-float.
 
 use std::path::Path;
 
-use boresight_solver::{Sample, Vector3};
+use boresight_types::Sample;
 
 use crate::ReadError;
+use crate::delimited::{Delimited, DelimitedError};
 
 /// Where each column is.
 #[derive(Debug, Clone, PartialEq)]
@@ -17,10 +19,6 @@ pub struct CsvLayout {
     mag: [usize; 3],
     md: Option<usize>,
     temp: Option<usize>,
-    /// The 1-based line of the header.
-    pub header_line: usize,
-    /// Byte offset of the first data line.
-    body: usize,
 }
 
 impl CsvLayout {
@@ -33,53 +31,41 @@ impl CsvLayout {
     }
 }
 
-fn line_at(bytes: &[u8], pos: usize) -> (&[u8], usize) {
-    let rest = &bytes[pos..];
-    let (line, next) = match memchr::memchr(b'\n', rest) {
-        Some(i) => (&rest[..i], pos + i + 1),
-        None => (rest, bytes.len()),
-    };
-    (line.strip_suffix(b"\r").unwrap_or(line), next)
+fn csv_error(path: &Path, e: DelimitedError) -> ReadError {
+    ReadError::Csv {
+        path: path.to_path_buf(),
+        line: e.line,
+        column: e.column,
+        message: e.message,
+    }
 }
 
-/// Finds the header (after `#` comment lines) and the columns.
-pub fn layout(path: &Path, bytes: &[u8]) -> Result<CsvLayout, ReadError> {
-    let mut pos = 0;
-    let mut line_no = 0;
-    let header = loop {
-        if pos >= bytes.len() {
-            return Err(ReadError::Csv {
-                path: path.to_path_buf(),
-                line: line_no.max(1),
-                column: None,
-                message: "no header line".into(),
-            });
-        }
-        let (line, next) = line_at(bytes, pos);
-        line_no += 1;
-        pos = next;
-        if !line.trim_ascii().is_empty() && line[0] != b'#' {
-            break line;
-        }
-    };
+/// Reads the header (after `#` comment lines) and finds the columns.
+pub fn layout<'a>(path: &Path, bytes: &'a [u8]) -> Result<(Delimited<'a>, CsvLayout), ReadError> {
+    let table = Delimited::new(bytes)
+        .map_err(|e| csv_error(path, e))?
+        .ok_or_else(|| ReadError::Csv {
+            path: path.to_path_buf(),
+            line: 1,
+            column: None,
+            message: "no header line".into(),
+        })?;
     let bad = |message: String| ReadError::Csv {
         path: path.to_path_buf(),
-        line: line_no,
+        line: table.header_line(),
         column: None,
         message,
     };
-    let header = std::str::from_utf8(header).map_err(|_| bad("the header is not UTF-8".into()))?;
-    let names: Vec<String> = header.split(',').map(|s| s.trim().to_string()).collect();
-    let find = |n: &str| names.iter().position(|h| h.eq_ignore_ascii_case(n));
+    let names = table.names().to_vec();
     let need = |n: &str| {
-        find(n).ok_or_else(|| {
+        table.find(n).ok_or_else(|| {
             bad(format!(
                 "no column '{n}' (the header has: {})",
                 names.join(", ")
             ))
         })
     };
-    let time = match (find("time_s"), find("timestamp_ns")) {
+    let time = match (table.find("time_s"), table.find("timestamp_ns")) {
         (Some(i), _) => (i, false),
         (None, Some(i)) => (i, true),
         (None, None) => {
@@ -89,106 +75,72 @@ pub fn layout(path: &Path, bytes: &[u8]) -> Result<CsvLayout, ReadError> {
             )));
         }
     };
-    Ok(CsvLayout {
+    let layout = CsvLayout {
         time,
         accel: [need("gx")?, need("gy")?, need("gz")?],
         mag: [need("bx")?, need("by")?, need("bz")?],
-        md: find("md_m"),
-        temp: find("temp_c"),
+        md: table.find("md_m"),
+        temp: table.find("temp_c"),
         names,
-        header_line: line_no,
-        body: pos,
-    })
+    };
+    Ok((table, layout))
 }
 
-/// Reads every row as a sample; `accel_to_g` scales the accelerometer columns.
-/// Returns the number of rows.
+/// Reads every row as a sample; `accel_to_g` scales the accelerometer columns. `release`
+/// is told every 16 MiB which bytes have been read. Returns the number of rows.
 pub fn read(
     path: &Path,
-    bytes: &[u8],
+    table: &Delimited<'_>,
     layout: &CsvLayout,
     accel_to_g: f64,
     release: &dyn Fn(usize, usize),
     sink: &mut dyn FnMut(Sample, usize),
 ) -> Result<u64, ReadError> {
     let mut released = 0;
-    let width = layout.names.len();
-    let mut fields: Vec<&[u8]> = Vec::with_capacity(width);
-    let mut pos = layout.body;
-    let mut line_no = layout.header_line;
     let mut rows = 0;
-    while pos < bytes.len() {
-        let (line, next) = line_at(bytes, pos);
-        if pos - released > 16 << 20 {
-            release(released, pos);
-            released = pos;
-        }
-        pos = next;
-        line_no += 1;
-        if line.is_empty() || line[0] == b'#' {
-            continue;
-        }
-        fields.clear();
-        fields.extend(line.split(|b| *b == b','));
-        let error = |column: Option<usize>, message: String| ReadError::Csv {
-            path: path.to_path_buf(),
-            line: line_no,
-            column: column.map(|c| layout.names[c].clone()),
-            message,
-        };
-        if fields.len() < width {
-            return Err(error(
-                None,
-                format!("{} fields where the header has {width}", fields.len()),
-            ));
-        }
-        let number = |i: usize| -> Result<f64, ReadError> {
-            let cell = fields[i].trim_ascii();
-            match fast_float2::parse::<f64, _>(cell) {
-                Ok(v) if v.is_finite() => Ok(v),
-                _ => Err(error(
-                    Some(i),
-                    format!("'{}' is not a finite number", String::from_utf8_lossy(cell)),
-                )),
+    table
+        .for_each_row(&mut |row| {
+            if row.offset() - released > 16 << 20 {
+                release(released, row.offset());
+                released = row.offset();
             }
-        };
-        let optional = |i: Option<usize>| -> Result<Option<f64>, ReadError> {
-            match i {
-                Some(i) if !fields[i].trim_ascii().is_empty() => number(i).map(Some),
-                _ => Ok(None),
-            }
-        };
-        let (ti, ns) = layout.time;
-        let t_ns = if ns {
-            let cell = fields[ti].trim_ascii();
-            std::str::from_utf8(cell)
-                .ok()
-                .and_then(|s| s.parse::<i64>().ok())
-                .ok_or_else(|| {
-                    error(
-                        Some(ti),
-                        format!(
-                            "'{}' is not a whole number of ns",
-                            String::from_utf8_lossy(cell)
-                        ),
-                    )
-                })?
-        } else {
-            let s = number(ti)?;
-            (s * 1e9).round() as i64
-        };
-        let [ax, ay, az] = layout.accel;
-        let [mx, my, mz] = layout.mag;
-        let sample = Sample {
-            t_ns,
-            accel: Vector3::new(number(ax)?, number(ay)?, number(az)?) * accel_to_g,
-            mag: Vector3::new(number(mx)?, number(my)?, number(mz)?),
-            md: optional(layout.md)?,
-            temp: optional(layout.temp)?,
-        };
-        sink(sample, line_no);
-        rows += 1;
-    }
+            let (ti, ns) = layout.time;
+            let t_ns = if ns {
+                let cell = row.cell(ti);
+                std::str::from_utf8(cell)
+                    .ok()
+                    .and_then(|s| s.parse::<i64>().ok())
+                    .ok_or_else(|| {
+                        row.error(
+                            Some(ti),
+                            format!(
+                                "'{}' is not a whole number of ns",
+                                String::from_utf8_lossy(cell)
+                            ),
+                        )
+                    })?
+            } else {
+                (row.number(ti)? * 1e9).round() as i64
+            };
+            let [ax, ay, az] = layout.accel;
+            let [mx, my, mz] = layout.mag;
+            let optional = |i: Option<usize>| i.map_or(Ok(None), |i| row.optional_number(i));
+            let sample = Sample {
+                t_ns,
+                accel: [
+                    row.number(ax)? * accel_to_g,
+                    row.number(ay)? * accel_to_g,
+                    row.number(az)? * accel_to_g,
+                ],
+                mag: [row.number(mx)?, row.number(my)?, row.number(mz)?],
+                md: optional(layout.md)?,
+                temp: optional(layout.temp)?,
+            };
+            sink(sample, row.line());
+            rows += 1;
+            Ok(())
+        })
+        .map_err(|e| csv_error(path, e))?;
     Ok(rows)
 }
 
@@ -198,11 +150,9 @@ mod tests {
 
     fn read_all(text: &str) -> Result<Vec<Sample>, ReadError> {
         let p = Path::new("log.csv");
-        let l = layout(p, text.as_bytes())?;
+        let (table, l) = layout(p, text.as_bytes())?;
         let mut out = Vec::new();
-        read(p, text.as_bytes(), &l, 1.0, &|_, _| {}, &mut |s, _| {
-            out.push(s)
-        })?;
+        read(p, &table, &l, 1.0, &|_, _| {}, &mut |s, _| out.push(s))?;
         Ok(out)
     }
 

@@ -1,24 +1,28 @@
 //! Probe logs to time-ordered samples (interface.md, "Raw probe logs").
 //!
-//! One streaming API whatever the format: [`Log::open`] maps the file, [`Log::read`] hands
+//! One streaming API whatever the format: [`Log::open`] maps the file ([`Log::from_bytes`]
+//! takes bytes already in memory: the reading is over a byte slice, no I/O), [`Log::read`] hands
 //! every sample to a callback in time order and returns a [`ReadReport`] (channels, counts,
 //! spans, warnings). Units are converted here, at the edge: ROS specific force to gravity
 //! (g = −f / 9.80665), tesla to nT, m/s² to g where asked. The slower channels (depth,
 //! temperature, and fluxgates at their own rate) are interpolated to the accelerometer's
 //! timestamps. Memory stays flat: samples are not collected.
+//!
+//! Every delimited text the project reads (logs here, and the surveys, station tables and
+//! golden files of `boresight-formats`) goes through one reader, [`delimited`].
 
 mod assemble;
 pub mod cdr;
 mod csv_log;
+pub mod delimited;
 mod error;
 mod json;
 mod mcap_log;
-pub mod write;
 
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 
-use boresight_solver::Sample;
+pub use boresight_types::Sample;
 
 pub use assemble::{Assembler, Reading};
 pub use error::ReadError;
@@ -155,11 +159,19 @@ impl ReadReport {
     }
 }
 
-/// A log file, memory-mapped.
+/// A log's bytes: a file mapped read-only, or bytes already in memory.
+#[derive(Debug)]
+enum Bytes {
+    Mapped(memmap2::Mmap),
+    Owned(Vec<u8>),
+}
+
+/// A probe log: a file mapped into memory ([`Log::open`]) or bytes a program already holds
+/// ([`Log::from_bytes`]); the reading is the same, over a byte slice.
 #[derive(Debug)]
 pub struct Log {
     path: PathBuf,
-    map: Option<memmap2::Mmap>,
+    bytes: Bytes,
     format: Format,
 }
 
@@ -197,33 +209,45 @@ fn map_with(
 }
 
 impl Log {
-    /// Opens a log: MCAP by its magic (or a `.mcap` name), CSV otherwise.
+    /// Opens a log file: MCAP by its magic (or a `.mcap` name), CSV otherwise.
     pub fn open(path: &Path) -> Result<Log, ReadError> {
-        let map = map_file(path)?;
-        let bytes: &[u8] = map.as_deref().unwrap_or(&[]);
-        if bytes.is_empty() {
-            return Err(ReadError::Empty {
-                path: path.to_path_buf(),
-            });
+        let bytes = match map_file(path)? {
+            Some(map) => Bytes::Mapped(map),
+            None => Bytes::Owned(Vec::new()),
+        };
+        Log::with_bytes(path.to_path_buf(), bytes)
+    }
+
+    /// A log held in memory; `name` stands for its file in messages (and its `.mcap`
+    /// extension, if any, says it must be MCAP).
+    pub fn from_bytes(name: impl Into<PathBuf>, bytes: Vec<u8>) -> Result<Log, ReadError> {
+        Log::with_bytes(name.into(), Bytes::Owned(bytes))
+    }
+
+    fn with_bytes(path: PathBuf, bytes: Bytes) -> Result<Log, ReadError> {
+        let data: &[u8] = match &bytes {
+            Bytes::Mapped(m) => m,
+            Bytes::Owned(v) => v,
+        };
+        if data.is_empty() {
+            return Err(ReadError::Empty { path });
         }
         let magic = mcap::MAGIC;
-        let n = bytes.len().min(magic.len());
+        let n = data.len().min(magic.len());
         let is_mcap_name = path
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("mcap"));
-        let format = if bytes[..n] == magic[..n] {
+        let format = if data[..n] == magic[..n] {
             Format::Mcap
-        } else if is_mcap_name || bytes.iter().take(4096).any(|b| *b == 0) {
+        } else if is_mcap_name || data.iter().take(4096).any(|b| *b == 0) {
             // Named MCAP without its magic, or binary: not a log this tool reads.
-            return Err(ReadError::UnknownFormat {
-                path: path.to_path_buf(),
-            });
+            return Err(ReadError::UnknownFormat { path });
         } else {
             Format::Csv
         };
         Ok(Log {
-            path: path.to_path_buf(),
-            map,
+            path,
+            bytes,
             format,
         })
     }
@@ -245,7 +269,10 @@ impl Log {
     }
 
     fn bytes(&self) -> &[u8] {
-        self.map.as_deref().unwrap_or(&[])
+        match &self.bytes {
+            Bytes::Mapped(m) => m,
+            Bytes::Owned(v) => v,
+        }
     }
 
     /// Gives the pages of bytes `from..to` back to the kernel once they have been read,
@@ -255,7 +282,7 @@ impl Log {
         const PAGE: usize = 4096;
         let (a, b) = (from.div_ceil(PAGE) * PAGE, to / PAGE * PAGE);
         #[cfg(unix)]
-        if let Some(map) = &self.map
+        if let Bytes::Mapped(map) = &self.bytes
             && b > a
             && b <= map.len()
         {
@@ -286,14 +313,14 @@ impl Log {
         };
         match self.format {
             Format::Csv => {
-                let layout = csv_log::layout(&self.path, self.bytes())?;
+                let (table, layout) = csv_log::layout(&self.path, self.bytes())?;
                 report.columns = layout.names.clone();
                 report.has_depth = layout.has_depth();
                 report.has_temperature = layout.has_temperature();
                 let release = |a, b| self.release(a, b);
                 csv_log::read(
                     &self.path,
-                    self.bytes(),
+                    &table,
                     &layout,
                     opts.accel_to_g,
                     &release,

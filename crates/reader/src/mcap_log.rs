@@ -8,7 +8,6 @@ use std::collections::HashMap;
 use std::io::Read;
 use std::path::Path;
 
-use boresight_solver::Vector3;
 use rayon::prelude::*;
 
 use crate::assemble::Reading;
@@ -23,8 +22,7 @@ const OP_MESSAGE: u8 = 0x05;
 const OP_CHUNK: u8 = 0x06;
 const OP_DATA_END: u8 = 0x0F;
 
-/// Standard gravity: ROS reports m/s² (REP-145), the tool works in g.
-pub const STANDARD_GRAVITY: f64 = 9.80665;
+pub use boresight_types::STANDARD_GRAVITY;
 
 /// What a channel gives the tool.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -202,7 +200,7 @@ impl Channels {
 
 /// A message's reading, in the tool's units.
 fn decode(w: &Wanted, t_ns: i64, data: &[u8], opts: &ReadOptions) -> Result<Reading, String> {
-    let v3 = |a: [f64; 3], k: f64| Vector3::new(a[0] * k, a[1] * k, a[2] * k);
+    let v3 = |a: [f64; 3], k: f64| [a[0] * k, a[1] * k, a[2] * k];
     let reading = match (w.codec, w.role) {
         (Codec::Json, Role::Accel) => Reading::Accel {
             t_ns,

@@ -1,9 +1,9 @@
 use std::io::Cursor;
 use std::path::{Path, PathBuf};
 
-use boresight_reader::write::{LogFormat, LogWriter, McapOptions};
+use boresight_reader::Sample;
 use boresight_reader::{Log, ReadError, ReadOptions, ReadReport};
-use boresight_solver::{Sample, Vector3};
+use boresight_sim::write::{LogFormat, LogWriter, McapOptions};
 
 /// `n` samples at 100 Hz: a slowly turning tool, depth every sample (written every
 /// `slow_every`), temperature rising.
@@ -13,8 +13,8 @@ pub fn samples(n: usize) -> Vec<Sample> {
             let t = i as f64 * 0.01;
             Sample {
                 t_ns: 1_000_000_000 + i as i64 * 10_000_000,
-                accel: Vector3::new(0.1 * (t * 0.3).sin(), 0.2 * (t * 0.2).cos(), 0.97),
-                mag: Vector3::new(20_000.0 + 10.0 * t, -3_000.0 + t.sin(), 44_000.5),
+                accel: [0.1 * (t * 0.3).sin(), 0.2 * (t * 0.2).cos(), 0.97],
+                mag: [20_000.0 + 10.0 * t, -3_000.0 + t.sin(), 44_000.5],
                 md: Some(100.0 + 0.5 * t),
                 temp: Some(40.0 + 0.01 * t),
             }

@@ -12,6 +12,8 @@
 //! --[`NorthReference`] (§5)--> true or grid azimuth --[`QcLimits`] (§6)--> flags.
 //!
 //! Angles are radians everywhere in this crate; degrees live at the edges (files, CLI).
+//! Finding stations in a log is `boresight-stations`' work, simulating one
+//! `boresight-sim`'s: this crate is the sensor maths alone.
 
 pub mod angle;
 pub mod calibrate;
@@ -21,11 +23,8 @@ pub mod forward;
 mod north;
 mod qc;
 pub mod rotation;
-pub mod sample;
 mod sensor;
-pub mod simulate;
 mod solve;
-pub mod stations;
 
 pub use calibration_file::CalibrationFileError;
 pub use error::ModelError;
@@ -33,6 +32,5 @@ pub use forward::{Attitude, EarthField};
 pub use nalgebra::{Matrix3, Vector3};
 pub use north::{NorthReference, SiteField, WmmError, wmm_field};
 pub use qc::{QcFlag, QcFlags, QcLimits};
-pub use sample::Sample;
 pub use sensor::{MountingAngles, ProbeModel, TriadModel};
 pub use solve::{BodyAngles, SolveModel, Solver, StationSolution, angles_from_body, paper_eq10};

@@ -3,13 +3,13 @@
 //! `axes` form, and prints the residuals before and after and how well each parameter was
 //! determined.
 
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use anyhow::{Result, anyhow};
-use boresight_reader::Log;
-use boresight_solver::calibrate::{Calibration, Reference, Residuals, Still, calibrate};
-use boresight_solver::stations::{StationFinder, StillDetector};
+use boresight_formats::calibration::{calibration_file, calibration_report};
+use boresight_formats::write_bytes;
+use boresight_pipeline::{Log, calibrate_log};
+use boresight_solver::calibrate::Reference;
 
 use crate::Outcome;
 use crate::args::{AccelUnit, DetectArgs, LogArgs, NorthArgs, finite, positive};
@@ -42,45 +42,6 @@ pub struct Args {
     pub accel_unit: AccelUnit,
 }
 
-fn residual_lines(label: &str, r: &Residuals) -> String {
-    format!(
-        "  {label:<7} |g| - G: rms {:.3} mg, worst {:.3} mg   |B| - B: rms {:.2} nT, worst {:.2} nT   dip: rms {:.4}°, worst {:.4}°\n",
-        r.gravity.0 * 1e3,
-        r.gravity.1 * 1e3,
-        r.field.0,
-        r.field.1,
-        r.dip.0.to_degrees(),
-        r.dip.1.to_degrees()
-    )
-}
-
-/// The report printed after a fit. Pure.
-pub fn render(stills: usize, cal: &Calibration) -> String {
-    let mut s = format!("calibrate: {stills} stills\nresiduals:\n");
-    s.push_str(&residual_lines("before", &cal.before));
-    s.push_str(&residual_lines("after", &cal.after));
-    s.push_str("parameters (g = T (raw - bias), m = M (raw - bias)), value ± standard error:\n");
-    for p in &cal.parameters {
-        let _ = writeln!(
-            s,
-            "  {:<28} {:>16.9} ± {:.3e}",
-            p.name, p.value, p.std_error
-        );
-    }
-    if cal.correlations.is_empty() {
-        s.push_str("correlations: none above 0.9\n");
-    } else {
-        s.push_str("worst correlations:\n");
-        for (a, b, rho) in cal.correlations.iter().take(8) {
-            let _ = writeln!(s, "  {a} ~ {b}: {rho:+.3}");
-        }
-    }
-    for w in &cal.warnings {
-        let _ = writeln!(s, "warning: {w}");
-    }
-    s
-}
-
 pub fn run(args: &Args) -> Result<Outcome> {
     let site = args.north.site_field()?;
     let b_total = args
@@ -100,43 +61,22 @@ pub fn run(args: &Args) -> Result<Outcome> {
         dip,
     };
     let log = Log::open(&args.log)?;
-    let finder = StationFinder::Stills(StillDetector::new(args.detect.config()));
-    let (stills, report) = crate::cmd::process::find_stations(
+    let run = calibrate_log(
         &log,
         &args.read.options(args.accel_unit),
-        finder,
-        &mut |_| {},
+        args.detect.config(),
+        &reference,
     )?;
-    for w in report.truncation_warning().iter().chain(&report.warnings) {
+    for w in run
+        .report
+        .truncation_warning()
+        .iter()
+        .chain(&run.report.warnings)
+    {
         eprintln!("boresight: warning: {}: {w}", args.log.display());
     }
-    let points: Vec<Still> = stills
-        .iter()
-        .map(|s| Still {
-            accel: s.accel,
-            mag: s.mag,
-        })
-        .collect();
-    let mut cal =
-        calibrate(&points, &reference).map_err(|e| anyhow!("{}: {e}", args.log.display()))?;
-    // A fit that cannot meet the invariants says the reference or the stills are wrong.
-    if cal.after.field.0 > 100.0 || cal.after.dip.0.to_degrees() > 0.5 {
-        cal.warnings.push(format!(
-            "the fit leaves {:.0} nT and {:.2}° rms: check --ref-b-total and --ref-dip, and that the stills are still",
-            cal.after.field.0,
-            cal.after.dip.0.to_degrees()
-        ));
-    }
-    let text = format!(
-        "# boresight calibrate {} ({} stills; reference G {} g, B {} nT, dip {}°)\n{}",
-        args.log.display(),
-        points.len(),
-        reference.gravity,
-        reference.b_total,
-        reference.dip.to_degrees(),
-        cal.model.to_toml()
-    );
-    crate::output::write_bytes(&args.output, text.as_bytes())?;
-    print!("{}", render(points.len(), &cal));
+    let text = calibration_file(&args.log.display().to_string(), &run, &reference);
+    write_bytes(&args.output, text.as_bytes())?;
+    print!("{}", calibration_report(run.stills, &run.calibration));
     Ok(Outcome::Success)
 }

@@ -1,13 +1,11 @@
 //! `boresight inspect LOG`: what a log holds (channels or columns, schema, encoding,
 //! counts, rates, time and depth span, gaps, stills found), readable or `--json`.
 
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use anyhow::Result;
-use boresight_reader::{Format, Log, ReadReport};
-use boresight_solver::stations::{RawStation, StationFinder, StillDetector};
-use serde_json::json;
+use boresight_formats::inspect::{inspect_json, inspect_text};
+use boresight_pipeline::{Log, inspect_log};
 
 use crate::Outcome;
 use crate::args::{AccelUnit, DetectArgs, LogArgs};
@@ -29,149 +27,18 @@ pub struct Args {
     pub accel_unit: AccelUnit,
 }
 
-/// What the samples showed.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct SampleSpan {
-    pub md_min: Option<f64>,
-    pub md_max: Option<f64>,
-    /// The longest time between two samples, and where it starts (s on the log clock).
-    pub longest_gap: Option<(f64, f64)>,
-    pub stills: Vec<RawStation>,
-}
-
-fn seconds(ns: Option<i64>) -> Option<f64> {
-    ns.map(|t| t as f64 * 1e-9)
-}
-
-/// The readable report. Pure.
-pub fn render_text(path: &str, report: &ReadReport, span: &SampleSpan) -> String {
-    let mut s = String::new();
-    let format = match report.format {
-        Some(Format::Mcap) => "MCAP",
-        Some(Format::Csv) => "CSV",
-        None => "?",
-    };
-    let _ = writeln!(s, "{path}: {format} probe log");
-    if report.format == Some(Format::Mcap) {
-        let _ = writeln!(s, "channels:");
-        for c in &report.channels {
-            let role = c.info.role.map_or("-", |r| r.name());
-            let rate = c
-                .stats
-                .rate_hz()
-                .map_or("-".into(), |r| format!("{r:.2} Hz"));
-            let _ = writeln!(
-                s,
-                "  {:<22} {:<32} {:<5} {:>9} msgs  {:>10}  -> {role}",
-                c.info.topic, c.info.schema_name, c.info.message_encoding, c.stats.count, rate
-            );
-        }
-    } else {
-        let _ = writeln!(s, "columns: {}", report.columns.join(", "));
-    }
-    let _ = writeln!(s, "samples: {}", report.samples);
-    if let (Some(a), Some(b)) = (seconds(report.first_ns), seconds(report.last_ns)) {
-        let rate = if b > a && report.samples > 1 {
-            format!(", {:.2} Hz", (report.samples - 1) as f64 / (b - a))
-        } else {
-            String::new()
-        };
-        let _ = writeln!(s, "time: {a:.3} s to {b:.3} s ({:.3} s{rate})", b - a);
-    }
-    match (span.md_min, span.md_max) {
-        (Some(a), Some(b)) => {
-            let _ = writeln!(s, "depth: {a:.3} m to {b:.3} m");
-        }
-        _ => {
-            let _ = writeln!(s, "depth: none (a stand run)");
-        }
-    }
-    if let Some((gap, at)) = span.longest_gap {
-        let _ = writeln!(s, "longest gap: {gap:.3} s at {at:.3} s");
-    }
-    let _ = writeln!(s, "stills found: {}", span.stills.len());
-    for st in span.stills.iter().take(200) {
-        let md = st.md.map_or("-".into(), |m| format!("{m:.3} m"));
-        let _ = writeln!(
-            s,
-            "  {md:>12}  {:.1} s to {:.1} s, {} samples{}",
-            st.t_start_ns as f64 * 1e-9,
-            st.t_end_ns as f64 * 1e-9,
-            st.samples,
-            if st.noisy { ", NOISY" } else { "" }
-        );
-    }
-    if span.stills.len() > 200 {
-        let _ = writeln!(s, "  ... and {} more", span.stills.len() - 200);
-    }
-    for w in report.truncation_warning().iter().chain(&report.warnings) {
-        let _ = writeln!(s, "warning: {w}");
-    }
-    s
-}
-
-/// The `--json` report. Pure.
-pub fn render_json(path: &str, report: &ReadReport, span: &SampleSpan) -> serde_json::Value {
-    json!({
-        "file": path,
-        "format": match report.format { Some(Format::Mcap) => "mcap", Some(Format::Csv) => "csv", None => "unknown" },
-        "channels": report.channels.iter().map(|c| json!({
-            "topic": c.info.topic,
-            "schema": c.info.schema_name,
-            "schema_encoding": c.info.schema_encoding,
-            "message_encoding": c.info.message_encoding,
-            "role": c.info.role.map(|r| r.name()),
-            "messages": c.stats.count,
-            "rate_hz": c.stats.rate_hz(),
-            "first_s": seconds(c.stats.first_ns),
-            "last_s": seconds(c.stats.last_ns),
-        })).collect::<Vec<_>>(),
-        "columns": report.columns,
-        "samples": report.samples,
-        "first_s": seconds(report.first_ns),
-        "last_s": seconds(report.last_ns),
-        "md_min": span.md_min,
-        "md_max": span.md_max,
-        "longest_gap_s": span.longest_gap.map(|g| g.0),
-        "stills": span.stills.iter().map(|s| json!({
-            "md": s.md, "t_start_s": s.t_start_ns as f64 * 1e-9, "t_end_s": s.t_end_ns as f64 * 1e-9,
-            "samples": s.samples, "noisy": s.noisy, "truncated": s.truncated,
-        })).collect::<Vec<_>>(),
-        "truncated": report.truncation.is_some(),
-        "warnings": report.truncation_warning().into_iter().chain(report.warnings.iter().cloned()).collect::<Vec<_>>(),
-    })
-}
-
 pub fn run(args: &Args) -> Result<Outcome> {
     let log = Log::open(&args.log)?;
-    let mut span = SampleSpan::default();
-    let finder = StationFinder::Stills(StillDetector::new(args.detect.config()));
-    let mut previous: Option<i64> = None;
-    let each = &mut |s: &boresight_solver::Sample| {
-        if let Some(md) = s.md {
-            span.md_min = Some(span.md_min.map_or(md, |m| m.min(md)));
-            span.md_max = Some(span.md_max.map_or(md, |m| m.max(md)));
-        }
-        if let Some(p) = previous {
-            let gap = (s.t_ns - p) as f64 * 1e-9;
-            if span.longest_gap.is_none_or(|(g, _)| gap > g) {
-                span.longest_gap = Some((gap, p as f64 * 1e-9));
-            }
-        }
-        previous = Some(s.t_ns);
-    };
-    let (stills, report) = crate::cmd::process::find_stations(
+    let inspection = inspect_log(
         &log,
         &args.read.options(args.accel_unit),
-        finder,
-        each,
+        args.detect.config(),
     )?;
-    span.stills = stills;
     let path = args.log.display().to_string();
     if args.json {
-        println!("{:#}", render_json(&path, &report, &span));
+        println!("{:#}", inspect_json(&path, &inspection));
     } else {
-        print!("{}", render_text(&path, &report, &span));
+        print!("{}", inspect_text(&path, &inspection));
     }
     Ok(Outcome::Success)
 }

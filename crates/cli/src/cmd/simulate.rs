@@ -6,16 +6,17 @@ use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, anyhow, bail};
-use boresight_reader::write::{LogFormat, LogWriter, McapOptions};
-use boresight_solver::simulate::{RunShape, StandShape, simulate_run, stand_run};
+use boresight_formats::render::{stand_truth_table, survey_truth_table};
+use boresight_formats::{persist, read_survey, temp_beside, write_table};
+use boresight_pipeline::Sample;
+use boresight_sim::simulate::{RunShape, StandShape, stand_run};
+use boresight_sim::write::{LogFormat, LogWriter, McapOptions};
+use boresight_sim::{demo_plan, survey_run};
 use boresight_solver::{EarthField, ProbeModel};
-use boresight_survey::{Method, Station, TieIn, Trajectory};
+use boresight_survey::Station;
 
 use crate::Outcome;
-use crate::args::{finite, positive};
-use crate::output::write_table;
-use crate::survey_input::read_survey;
-use crate::table::{Table, Values};
+use crate::args::{finite, positive, stem};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum LogFormatArg {
@@ -90,32 +91,6 @@ pub struct Args {
 }
 
 /// The demo plan: vertical to 300 m, build at 3°/30 m to 45° on azimuth 60°, hold to 1200 m.
-fn demo_plan() -> Vec<Station> {
-    let mut out = vec![
-        Station {
-            md: 0.0,
-            inc: 0.0,
-            azi: 60f64.to_radians(),
-        },
-        Station {
-            md: 300.0,
-            inc: 0.0,
-            azi: 60f64.to_radians(),
-        },
-    ];
-    out.push(Station {
-        md: 750.0,
-        inc: 45f64.to_radians(),
-        azi: 60f64.to_radians(),
-    });
-    out.push(Station {
-        md: 1200.0,
-        inc: 45f64.to_radians(),
-        azi: 60f64.to_radians(),
-    });
-    out
-}
-
 fn plan(args: &Args) -> Result<Vec<Station>> {
     match &args.plan {
         None => Ok(demo_plan()),
@@ -151,10 +126,7 @@ fn log_format(args: &Args) -> Result<LogFormat> {
 
 /// `<LOG stem>.truth.csv` beside the log.
 pub fn truth_path(log: &Path) -> PathBuf {
-    let stem = log
-        .file_stem()
-        .map_or_else(|| "log".into(), |s| s.to_string_lossy().to_string());
-    log.with_file_name(format!("{stem}.truth.csv"))
+    log.with_file_name(format!("{}.truth.csv", stem(log)))
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
@@ -169,7 +141,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     };
     let format = log_format(args)?;
     let declination = args.declination.to_radians();
-    let tmp = crate::output::temp_beside(&args.output)?;
+    let tmp = temp_beside(&args.output)?;
     let options = McapOptions {
         summary: !args.no_summary,
         ..McapOptions::default()
@@ -188,15 +160,14 @@ pub fn run(args: &Args) -> Result<Outcome> {
     )
     .map_err(|e| anyhow!("{}: {e}", args.output.display()))?;
     let mut write_error = None;
-    let mut emit = |s: boresight_solver::Sample| {
+    let mut emit = |s: Sample| {
         if write_error.is_none()
             && let Err(e) = writer.write(&s)
         {
             write_error = Some(e);
         }
     };
-    let mut truth = Table::default();
-    if let Some(count) = args.stand {
+    let truth = if let Some(count) = args.stand {
         if count < 1 {
             bail!("--stand needs at least one orientation");
         }
@@ -208,37 +179,9 @@ pub fn run(args: &Args) -> Result<Outcome> {
             noise_accel: args.noise_g,
             noise_mag: args.noise_nt,
         };
-        let attitudes = stand_run(&shape, &probe, &field, args.seed, &mut emit);
-        let f = |g: &dyn Fn(&boresight_solver::Attitude) -> f64| {
-            Values::F64(attitudes.iter().map(g).collect())
-        };
-        truth.push("inc", f(&|a| a.inclination.to_degrees()));
-        truth.push("azi_mag", f(&|a| a.azimuth.to_degrees()));
-        truth.push("toolface", f(&|a| a.toolface.to_degrees()));
+        stand_truth_table(&stand_run(&shape, &probe, &field, args.seed, &mut emit))
     } else {
-        let plan = plan(args)?;
-        let t = Trajectory::compute(
-            &plan,
-            &TieIn {
-                inc: plan[0].inc,
-                azi: plan[0].azi,
-                md: plan[0].md,
-                ..TieIn::default()
-            },
-            Method::MinimumCurvature,
-        )
-        .map_err(|e| anyhow!("--plan: {e}"))?;
-        let (first, last) = (plan[0].md, plan[plan.len() - 1].md);
-        let mut stops = Vec::new();
-        let mut md = first + args.stop_every;
-        while md <= last + 1e-9 {
-            stops.push(md.min(last));
-            md += args.stop_every;
-        }
         let shape = RunShape {
-            start_md: first,
-            end_md: last,
-            stops,
             stop_seconds: args.stop_seconds,
             speed: args.speed,
             rate_hz: args.rate,
@@ -248,55 +191,25 @@ pub fn run(args: &Args) -> Result<Outcome> {
             toolface_rate: args.toolface_rate.to_radians(),
             ..RunShape::default()
         };
-        let direction = |md: f64| {
-            t.at_md(md.clamp(first, last))
-                .map(|p| (p.inc, p.azi))
-                .unwrap_or((0.0, 0.0))
-        };
-        let truths = simulate_run(
-            &shape,
+        let run = survey_run(
+            &plan(args)?,
+            args.stop_every,
+            shape,
             &probe,
             &field,
             declination,
-            &direction,
             args.seed,
             &mut emit,
-        );
-        // The truth in process's columns: the true stations by minimum curvature.
-        let stations: Vec<Station> = truths
-            .iter()
-            .map(|s| Station {
-                md: s.md,
-                inc: s.inclination,
-                azi: s.azimuth,
-            })
-            .collect();
-        let tt = Trajectory::compute(&stations, &TieIn::default(), Method::MinimumCurvature)
-            .map_err(|e| anyhow!("truth: {e}"))?;
-        truth = crate::cmd::trajectory::render(&tt.points(), crate::args::Units::M);
-        let offset = tt.len() - truths.len();
-        let pad = |v: Vec<f64>| {
-            let mut out = vec![None; offset];
-            out.extend(v.into_iter().map(Some));
-            Values::OptF64(out)
-        };
-        let col = |g: &dyn Fn(&boresight_solver::simulate::TruthStation) -> f64| {
-            pad(truths.iter().map(g).collect())
-        };
-        truth.push("toolface", col(&|s| s.toolface.to_degrees()));
-        truth.push("azi_mag", col(&|s| s.azimuth_mag.to_degrees()));
-        truth.push("dip", col(&|_| args.dip));
-        truth.push("g_total", col(&|_| 1.0));
-        truth.push("b_total", col(&|_| args.b_total));
-        truth.push("temp", col(&|s| s.temp));
-    }
+        )?;
+        survey_truth_table(&run, args.dip, args.b_total)
+    };
     if let Some(e) = write_error {
         bail!("{}: {e}", args.output.display());
     }
     writer
         .finish()
         .map_err(|e| anyhow!("{}: {e}", args.output.display()))?;
-    crate::output::persist(tmp, &args.output)?;
+    persist(tmp, &args.output)?;
     let truth_file = truth_path(&args.output);
     let rows = truth.rows();
     write_table(truth, &truth_file, None)?;

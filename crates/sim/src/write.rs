@@ -6,9 +6,7 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::io::{Seek, Write};
 
-use boresight_solver::Sample;
-
-use crate::STANDARD_GRAVITY;
+use boresight_types::{STANDARD_GRAVITY, Sample};
 
 /// The log formats.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -309,12 +307,12 @@ impl<W: Write + Seek> LogWriter<W> {
             let mut line = format!(
                 "{},{},{},{},{},{},{}",
                 s.t_ns as f64 * 1e-9,
-                s.accel.x,
-                s.accel.y,
-                s.accel.z,
-                s.mag.x,
-                s.mag.y,
-                s.mag.z
+                s.accel[0],
+                s.accel[1],
+                s.accel[2],
+                s.mag[0],
+                s.mag[1],
+                s.mag[2]
             );
             if let Some(md) = s.md {
                 let _ = write!(line, ",{md}");
@@ -326,10 +324,7 @@ impl<W: Write + Seek> LogWriter<W> {
             return Ok(());
         }
         let ros = self.format == LogFormat::McapRos2;
-        let (a, m) = (
-            [s.accel.x, s.accel.y, s.accel.z],
-            [s.mag.x, s.mag.y, s.mag.z],
-        );
+        let (a, m) = (s.accel, s.mag);
         let mut messages: Vec<(usize, Vec<u8>)> = vec![
             (
                 0,

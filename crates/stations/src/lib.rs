@@ -1,10 +1,11 @@
-//! Stations from a continuous log (domain.md §7): windows in which the tool stood still,
+//! Samples to raw stations (domain.md §7): the step between reading a log and solving it.
+//! Stations from a continuous log: windows in which the tool stood still,
 //! trimmed at both ends and averaged robustly; or, for logs recorded while the tool
 //! moves, one station per depth bin.
 
 use nalgebra::Vector3;
 
-use crate::Sample;
+use boresight_types::Sample;
 
 /// How stills are found. Units: ns, m, g, nT.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -105,12 +106,12 @@ pub fn average(samples: &[Sample], config: &StationConfig, truncated: bool) -> O
         let mut v: Vec<f64> = samples.iter().map(f).collect();
         robust_mean(&mut v)
     };
-    let (ax, sx) = column(&|s| s.accel.x);
-    let (ay, sy) = column(&|s| s.accel.y);
-    let (az, sz) = column(&|s| s.accel.z);
-    let (mx, tx) = column(&|s| s.mag.x);
-    let (my, ty) = column(&|s| s.mag.y);
-    let (mz, tz) = column(&|s| s.mag.z);
+    let (ax, sx) = column(&|s| s.accel[0]);
+    let (ay, sy) = column(&|s| s.accel[1]);
+    let (az, sz) = column(&|s| s.accel[2]);
+    let (mx, tx) = column(&|s| s.mag[0]);
+    let (my, ty) = column(&|s| s.mag[1]);
+    let (mz, tz) = column(&|s| s.mag[2]);
     let optional = |f: &dyn Fn(&Sample) -> Option<f64>| {
         let mut v: Vec<f64> = samples.iter().filter_map(f).collect();
         (!v.is_empty()).then(|| robust_mean(&mut v))
@@ -171,8 +172,8 @@ impl StillDetector {
             _ => false,
         };
         depth_ok
-            && (s.accel - a).amax() <= c.accel_tolerance
-            && (s.mag - m).amax() <= c.mag_tolerance
+            && (Vector3::from(s.accel) - a).amax() <= c.accel_tolerance
+            && (Vector3::from(s.mag) - m).amax() <= c.mag_tolerance
     }
 
     /// Feeds a sample; emits a station when a still long enough ends.
@@ -195,8 +196,18 @@ impl StillDetector {
         // The reference settles on the mean of the run's first 10 samples.
         if self.run.len() <= 10 {
             let n = self.run.len() as f64;
-            let a = self.run.iter().map(|x| x.accel).sum::<Vector3<f64>>() / n;
-            let m = self.run.iter().map(|x| x.mag).sum::<Vector3<f64>>() / n;
+            let a = self
+                .run
+                .iter()
+                .map(|x| Vector3::from(x.accel))
+                .sum::<Vector3<f64>>()
+                / n;
+            let m = self
+                .run
+                .iter()
+                .map(|x| Vector3::from(x.mag))
+                .sum::<Vector3<f64>>()
+                / n;
             let md = match self.run.iter().map(|x| x.md).collect::<Option<Vec<f64>>>() {
                 Some(v) => Some(v.iter().sum::<f64>() / n),
                 None => self.run[0].md,
@@ -313,8 +324,8 @@ mod tests {
     fn sample(t_s: f64, md: f64, jitter: f64) -> Sample {
         Sample {
             t_ns: (t_s * 1e9) as i64,
-            accel: Vector3::new(0.1 + jitter, 0.2, 0.97),
-            mag: Vector3::new(20_000.0 + 1000.0 * jitter, 0.0, 44_000.0),
+            accel: [0.1 + jitter, 0.2, 0.97],
+            mag: [20_000.0 + 1000.0 * jitter, 0.0, 44_000.0],
             md: Some(md),
             temp: Some(50.0),
         }
@@ -378,7 +389,7 @@ mod tests {
         let mut samples = run();
         for (k, s) in samples.iter_mut().enumerate() {
             if k % 97 == 0 {
-                s.accel.x += 0.05; // beyond the 0.02 g tolerance, one sample at a time
+                s.accel[0] += 0.05; // beyond the 0.02 g tolerance, one sample at a time
             }
         }
         let mut d = StillDetector::new(StationConfig::default());

@@ -4,8 +4,7 @@
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
-use anyhow::{Context, Result, bail};
-
+use crate::error::{FormatError, Result};
 use crate::table::{Format, Table};
 
 /// Writes `table` to `path` (or CSV to standard output for `-`). Takes the table by value:
@@ -17,11 +16,10 @@ pub fn write_table(table: Table, path: &Path, precision: Option<usize>) -> Resul
         table
             .write_csv(&mut out, precision)
             .and_then(|()| out.flush())
-            .context("writing to standard output")?;
+            .map_err(|e| FormatError::io("standard output", e))?;
         return Ok(());
     }
     let format = Format::from_path(path)?;
-    let named = || path.display().to_string();
     let mut tmp = temp_beside(path)?;
     match format {
         Format::Csv | Format::Json => {
@@ -31,9 +29,11 @@ pub fn write_table(table: Table, path: &Path, precision: Option<usize>) -> Resul
             } else {
                 table.write_json(&mut out, precision)
             };
-            written.and_then(|()| out.flush()).with_context(named)?;
+            written
+                .and_then(|()| out.flush())
+                .map_err(|e| FormatError::io(path, e))?;
         }
-        Format::Parquet => table.into_parquet(tmp.as_file_mut()).with_context(named)?,
+        Format::Parquet => table.into_parquet(tmp.as_file_mut(), path)?,
     }
     persist(tmp, path)
 }
@@ -49,11 +49,10 @@ pub fn temp_beside(path: &Path) -> Result<tempfile::NamedTempFile> {
         .prefix(".boresight-")
         .suffix(".tmp")
         .tempfile_in(dir)
-        .with_context(|| {
-            format!(
-                "{}: cannot create a file in {}",
-                path.display(),
-                dir.display()
+        .map_err(|e| {
+            FormatError::invalid(
+                path,
+                format!("cannot create a file in {}: {e}", dir.display()),
             )
         })
 }
@@ -61,8 +60,7 @@ pub fn temp_beside(path: &Path) -> Result<tempfile::NamedTempFile> {
 /// Writes `bytes` to `path` whole, or not at all.
 pub fn write_bytes(path: &Path, bytes: &[u8]) -> Result<()> {
     let mut tmp = temp_beside(path)?;
-    tmp.write_all(bytes)
-        .with_context(|| path.display().to_string())?;
+    tmp.write_all(bytes).map_err(|e| FormatError::io(path, e))?;
     persist(tmp, path)
 }
 
@@ -91,7 +89,7 @@ pub fn persist(tmp: tempfile::NamedTempFile, path: &Path) -> Result<()> {
         if let Some(aside) = &aside {
             let _ = std::fs::rename(aside, path); // put the old file back
         }
-        bail!("{}: {}", path.display(), e.error);
+        return Err(FormatError::io(path, e.error));
     }
     if let Some(aside) = aside {
         let _ = aside.close(); // removes the old file
@@ -102,7 +100,7 @@ pub fn persist(tmp: tempfile::NamedTempFile, path: &Path) -> Result<()> {
         use std::os::unix::fs::PermissionsExt;
         let mode = existing.map_or(0o644, |p| p.mode() & 0o7777);
         std::fs::set_permissions(path, std::fs::Permissions::from_mode(mode))
-            .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+            .map_err(|e| FormatError::io(path, e))?;
     }
     #[cfg(not(unix))]
     let _ = existing;

@@ -5,11 +5,14 @@ use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
 
-use anyhow::{Context, Result, bail};
 use polars::prelude::{
     Column, DataFrame, DataType, Float64Chunked, IntoColumn, KeyValueMetadata, ParquetCompression,
     ParquetReader, ParquetWriter, PlSmallStr, SerReader,
 };
+
+use boresight_reader::delimited::Delimited;
+
+use crate::error::{FormatError, Result};
 
 /// One column's values.
 #[derive(Debug, Clone, PartialEq)]
@@ -29,6 +32,10 @@ impl Values {
             Values::U32(v) => v.len(),
             Values::Str(v) => v.len(),
         }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
     }
 
     /// The column as numbers (missing = NaN), or None for text.
@@ -93,10 +100,10 @@ impl Format {
             Some("csv") => Ok(Format::Csv),
             Some("json") => Ok(Format::Json),
             Some("parquet") | Some("pq") => Ok(Format::Parquet),
-            _ => bail!(
-                "{}: unknown output format (use a .csv, .json or .parquet file name, or - for CSV on standard output)",
-                path.display()
-            ),
+            _ => Err(FormatError::invalid(
+                path,
+                "unknown output format (use a .csv, .json or .parquet file name, or - for CSV on standard output)",
+            )),
         }
     }
 }
@@ -179,7 +186,9 @@ impl Table {
 
     /// Parquet: f64, u32 and utf8 columns, the metadata as file key-value metadata. The f64
     /// vectors become polars' buffers as they are (no copy).
-    pub fn into_parquet(self, out: &mut std::fs::File) -> Result<()> {
+    pub fn into_parquet(self, out: &mut std::fs::File, path: &Path) -> Result<()> {
+        let failed =
+            |e: &dyn std::fmt::Display| FormatError::invalid(path, format!("writing parquet: {e}"));
         // Page headers and the footer go out in small pieces: buffer them.
         let mut buffered = std::io::BufWriter::with_capacity(1 << 20, out);
         if self
@@ -195,8 +204,9 @@ impl Table {
                     _ => None,
                 })
                 .collect();
-            crate::parquet::write_f64_columns(&columns, &self.metadata, &mut buffered)?;
-            buffered.flush().context("writing parquet")?;
+            crate::parquet::write_f64_columns(&columns, &self.metadata, &mut buffered)
+                .map_err(|e| failed(&e))?;
+            buffered.flush().map_err(|e| failed(&e))?;
             return Ok(());
         }
         let rows = self.rows();
@@ -213,14 +223,14 @@ impl Table {
                 }
             })
             .collect();
-        let mut df = DataFrame::new(rows, columns).context("building the table")?;
+        let mut df = DataFrame::new(rows, columns).map_err(|e| failed(&e))?;
         let metadata = KeyValueMetadata::from_static(self.metadata);
         ParquetWriter::new(&mut buffered)
             .with_compression(ParquetCompression::Snappy)
             .with_key_value_metadata(Some(metadata))
             .finish(&mut df)
-            .context("writing parquet")?;
-        buffered.flush().context("writing parquet")?;
+            .map_err(|e| failed(&e))?;
+        buffered.flush().map_err(|e| failed(&e))?;
         Ok(())
     }
 }
@@ -243,73 +253,41 @@ fn json_string(s: &str) -> String {
 /// Parquet, by extension. CSV columns that all parse as numbers (empty = missing) are
 /// numbers, the others text.
 pub fn read_table(path: &Path) -> Result<Table> {
-    match Format::from_path(path).with_context(|| format!("{}: cannot read", path.display()))? {
+    let format = Format::from_path(path).map_err(|_| {
+        FormatError::invalid(
+            path,
+            "cannot read: unknown format (a .csv, .json or .parquet file)",
+        )
+    })?;
+    match format {
         Format::Csv => read_csv_table(path),
         Format::Json => read_json_table(path),
         Format::Parquet => read_parquet_table(path),
     }
 }
 
-/// The byte-order mark some editors (Excel among them) put before a UTF-8 CSV's header.
-const UTF8_BOM: &[u8] = b"\xef\xbb\xbf";
-
-/// The header of a CSV text: its first line that is neither blank nor a `#` comment, a
-/// byte-order mark before the text skipped. Gives the line (without its `\r\n`), the
-/// offset just after it, and its 1-based line number; None when there is no header.
-pub fn csv_header(bytes: &[u8]) -> Option<(&[u8], usize, usize)> {
-    let mut pos = if bytes.starts_with(UTF8_BOM) {
-        UTF8_BOM.len()
-    } else {
-        0
-    };
-    let mut number = 0;
-    while pos < bytes.len() {
-        let rest = &bytes[pos..];
-        let (line, len) = match memchr::memchr(b'\n', rest) {
-            Some(i) => (&rest[..i], i + 1),
-            None => (rest, rest.len()),
-        };
-        let line = line.strip_suffix(b"\r").unwrap_or(line);
-        number += 1;
-        pos += len;
-        if !line.trim_ascii().is_empty() && line[0] != b'#' {
-            return Some((line, pos, number));
-        }
-    }
-    None
-}
-
-/// A CSV file's separator, from its header line: a comma when it has one, else a tab,
-/// else a semicolon (as spreadsheets write CSV where the comma is the decimal mark), else
-/// a comma (a single column).
-pub fn csv_separator(header: &[u8]) -> u8 {
-    [b',', b'\t', b';']
-        .into_iter()
-        .find(|c| header.contains(c))
-        .unwrap_or(b',')
-}
-
+/// A CSV table through the project's one delimited-text reader.
 fn read_csv_table(path: &Path) -> Result<Table> {
-    let bytes = std::fs::read(path).with_context(|| path.display().to_string())?;
-    let separator = csv_header(&bytes).map_or(b',', |(header, _, _)| csv_separator(header));
-    let mut reader = csv::ReaderBuilder::new()
-        .delimiter(separator)
-        .comment(Some(b'#'))
-        .trim(csv::Trim::All)
-        .from_reader(bytes.strip_prefix(UTF8_BOM).unwrap_or(&bytes));
-    let names: Vec<String> = reader
-        .headers()
-        .with_context(|| format!("{}: line 1", path.display()))?
-        .iter()
-        .map(str::to_string)
-        .collect();
+    let bytes = std::fs::read(path).map_err(|e| FormatError::io(path, e))?;
+    csv_table(path, &bytes)
+}
+
+/// The cells of a CSV text, each column typed as numbers when every cell reads as one.
+pub fn csv_table(path: &Path, bytes: &[u8]) -> Result<Table> {
+    let text = |e| FormatError::text(path, e);
+    let Some(reader) = Delimited::new(bytes).map_err(text)? else {
+        return Err(FormatError::invalid(path, "empty file (no header)"));
+    };
+    let names = reader.names().to_vec();
     let mut cells: Vec<Vec<String>> = vec![Vec::new(); names.len()];
-    for record in reader.records() {
-        let record = record.map_err(|e| csv_error(path, &e))?;
-        for (k, cell) in cells.iter_mut().enumerate() {
-            cell.push(record.get(k).unwrap_or("").to_string());
-        }
-    }
+    reader
+        .for_each_row(&mut |row| {
+            for (k, cell) in cells.iter_mut().enumerate() {
+                cell.push(row.text(k)?.to_string());
+            }
+            Ok(())
+        })
+        .map_err(text)?;
     let mut table = Table::default();
     for (name, column) in names.into_iter().zip(cells) {
         let numbers: Option<Vec<Option<f64>>> = column
@@ -334,33 +312,13 @@ fn read_csv_table(path: &Path) -> Result<Table> {
     Ok(table)
 }
 
-/// One line naming the file and the line of a CSV error.
-pub fn csv_error(path: &Path, e: &csv::Error) -> anyhow::Error {
-    match e.position() {
-        Some(p) => anyhow::anyhow!("{}: line {}: {}", path.display(), p.line(), csv_kind(e)),
-        None => anyhow::anyhow!("{}: {}", path.display(), csv_kind(e)),
-    }
-}
-
-fn csv_kind(e: &csv::Error) -> String {
-    match e.kind() {
-        csv::ErrorKind::UnequalLengths {
-            expected_len, len, ..
-        } => format!("{len} fields where the header has {expected_len}"),
-        csv::ErrorKind::Utf8 { .. } => "not valid UTF-8".to_string(),
-        _ => e.to_string(),
-    }
-}
-
 fn read_json_table(path: &Path) -> Result<Table> {
-    let text = std::fs::read_to_string(path).with_context(|| path.display().to_string())?;
+    let text = std::fs::read_to_string(path).map_err(|e| FormatError::io(path, e))?;
     let records: Vec<serde_json::Map<String, serde_json::Value>> = serde_json::from_str(&text)
         .map_err(|e| {
-            anyhow::anyhow!(
-                "{}: line {}, column {}: {e}",
-                path.display(),
-                e.line(),
-                e.column()
+            FormatError::invalid(
+                path,
+                format!("line {}, column {}: {e}", e.line(), e.column()),
             )
         })?;
     let mut table = Table::default();
@@ -388,7 +346,7 @@ fn read_json_table(path: &Path) -> Result<Table> {
 }
 
 fn read_parquet_table(path: &Path) -> Result<Table> {
-    let file = std::fs::File::open(path).with_context(|| path.display().to_string())?;
+    let file = std::fs::File::open(path).map_err(|e| FormatError::io(path, e))?;
     let mut reader = ParquetReader::new(file);
     let metadata = reader
         .get_metadata()
@@ -402,24 +360,24 @@ fn read_parquet_table(path: &Path) -> Result<Table> {
         .unwrap_or_default();
     let df = reader
         .finish()
-        .map_err(|e| anyhow::anyhow!("{}: not a readable parquet file: {e}", path.display()))?;
+        .map_err(|e| FormatError::invalid(path, format!("not a readable parquet file: {e}")))?;
     let mut table = Table {
         metadata,
         ..Table::default()
     };
     for column in df.columns() {
         let name = column.name().to_string();
+        let bad = |e: polars::prelude::PolarsError| {
+            FormatError::invalid(path, format!("column {name}: {e}"))
+        };
         let values = if column.dtype().is_primitive_numeric() {
-            let c = column
-                .cast(&DataType::Float64)
-                .with_context(|| format!("{}: column {name}", path.display()))?;
-            Values::OptF64(c.f64()?.iter().collect())
+            let c = column.cast(&DataType::Float64).map_err(bad)?;
+            Values::OptF64(c.f64().map_err(bad)?.iter().collect())
         } else {
-            let c = column
-                .cast(&DataType::String)
-                .with_context(|| format!("{}: column {name}", path.display()))?;
+            let c = column.cast(&DataType::String).map_err(bad)?;
             Values::Str(
-                c.str()?
+                c.str()
+                    .map_err(bad)?
                     .iter()
                     .map(|s| s.unwrap_or("").to_string())
                     .collect(),

@@ -6,8 +6,9 @@ use std::f64::consts::TAU;
 
 use nalgebra::Vector3;
 
-use crate::forward::{Attitude, EarthField, ideal_body_vectors};
-use crate::{ProbeModel, Sample};
+use boresight_solver::ProbeModel;
+use boresight_solver::forward::{Attitude, EarthField, ideal_body_vectors};
+use boresight_types::Sample;
 
 /// A small, fast, seedable generator (xoshiro256**, seeded by SplitMix64).
 #[derive(Debug, Clone)]
@@ -151,8 +152,8 @@ pub fn simulate_run(
         }
         emit(Sample {
             t_ns: shape.t0_ns + (t * 1e9).round() as i64,
-            accel: rg,
-            mag: rm,
+            accel: rg.into(),
+            mag: rm.into(),
             md: Some(md),
             temp: Some(temp_at(md)),
         });
@@ -243,8 +244,8 @@ pub fn stand_run(
         let (rg, rm) = probe.raw_from_true(&g, &m);
         emit(Sample {
             t_ns: (t * 1e9).round() as i64,
-            accel: rg + rng.noise3(noise.0),
-            mag: rm + rng.noise3(noise.1),
+            accel: (rg + rng.noise3(noise.0)).into(),
+            mag: (rm + rng.noise3(noise.1)).into(),
             md: None,
             temp: Some(25.0),
         });

@@ -11,7 +11,6 @@
 
 use std::io::Write;
 
-use anyhow::{Context, Result};
 use polars_parquet::parquet::CowBuffer;
 use polars_parquet::parquet::compression::{Compression, CompressionOptions, compress};
 use polars_parquet::parquet::metadata::{KeyValue, SchemaDescriptor};
@@ -25,6 +24,8 @@ use polars_parquet::parquet::write::{
     DynIter, DynStreamingIterator, FileWriter, Version, WriteOptions,
 };
 use polars_parquet::parquet::{error::ParquetError, fallible_streaming_iterator};
+
+type Result<T> = std::result::Result<T, ParquetError>;
 use rayon::prelude::*;
 
 /// Rows per row group and values per page (512 KiB of doubles): two row groups are in
@@ -78,7 +79,9 @@ pub fn write_f64_columns(
     // Encode row group k + 1 while row group k is written.
     let mut pending = groups.first().map(encode).transpose()?;
     for k in 0..groups.len() {
-        let encoded = pending.take().context("a row group was not encoded")?;
+        let encoded = pending
+            .take()
+            .ok_or_else(|| ParquetError::OutOfSpec("a row group was not encoded".into()))?;
         let (written, next) = rayon::join(
             || write_row_group(&mut writer, groups[k].len(), encoded),
             || groups.get(k + 1).map(encode).transpose(),

@@ -1,0 +1,298 @@
+//! Drawing trajectories as SVG with plotters' SVG backend: plan view (east against north,
+//! equal aspect), vertical section (VS against TVD, TVD growing downward) and, where the
+//! columns exist, QC against MD (G_total, B_total, dip with their tolerance bands, flagged
+//! stations marked). Several trajectories overlay with a legend. Used by `plot` and by
+//! `process --plot`.
+
+use anyhow::{Result, anyhow, bail};
+use boresight_formats::Table;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::args::positive;
+
+/// The QC references and tolerances drawn as bands.
+#[derive(Debug, Clone, clap::Args)]
+pub struct Bands {
+    /// Reference gravity, g (band ± --tol-g).
+    #[arg(long = "plot-ref-gravity", value_name = "G", value_parser = positive, default_value = "1.0")]
+    pub ref_gravity: f64,
+    /// Reference total field, nT (band ± --tol-b).
+    #[arg(long = "plot-ref-b-total", value_name = "NT", value_parser = positive)]
+    pub ref_b_total: Option<f64>,
+    /// Reference dip, degrees (band ± --tol-dip).
+    #[arg(long = "plot-ref-dip", value_name = "DEG", value_parser = crate::args::finite, allow_hyphen_values = true)]
+    pub ref_dip: Option<f64>,
+    #[arg(long = "plot-tol-g", value_name = "G", value_parser = positive, default_value = "0.003")]
+    pub tol_g: f64,
+    #[arg(long = "plot-tol-b", value_name = "NT", value_parser = positive, default_value = "300")]
+    pub tol_b: f64,
+    #[arg(long = "plot-tol-dip", value_name = "DEG", value_parser = positive, default_value = "0.25")]
+    pub tol_dip: f64,
+}
+
+/// One trajectory to draw.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Trace {
+    pub name: String,
+    pub md: Vec<f64>,
+    pub tvd: Vec<f64>,
+    pub north: Vec<f64>,
+    pub east: Vec<f64>,
+    pub vsec: Vec<f64>,
+    /// (md, value) per QC quantity, where the file has it.
+    pub g_total: Vec<(f64, f64)>,
+    pub b_total: Vec<(f64, f64)>,
+    pub dip: Vec<(f64, f64)>,
+    /// MDs of flagged stations.
+    pub flagged: Vec<f64>,
+}
+
+impl Trace {
+    /// A trace from a trajectory table (process or trajectory output).
+    pub fn from_table(name: &str, t: &Table) -> Result<Trace> {
+        let col = |c: &str| -> Result<Vec<f64>> {
+            t.column(c)
+                .and_then(|v| v.as_f64())
+                .ok_or_else(|| anyhow!("{name}: no numeric column '{c}'"))
+        };
+        let md = col("md")?;
+        let pairs = |c: &str| -> Vec<(f64, f64)> {
+            t.column(c)
+                .and_then(|v| v.as_f64())
+                .map(|v| {
+                    md.iter()
+                        .zip(v)
+                        .filter(|(_, y)| y.is_finite())
+                        .map(|(m, y)| (*m, y))
+                        .collect()
+                })
+                .unwrap_or_default()
+        };
+        let flagged = t
+            .column("qc")
+            .map(|q| {
+                q.as_strings()
+                    .iter()
+                    .zip(&md)
+                    .filter(|(q, _)| !q.is_empty())
+                    .map(|(_, m)| *m)
+                    .collect()
+            })
+            .unwrap_or_default();
+        Ok(Trace {
+            name: name.to_string(),
+            tvd: col("tvd")?,
+            north: col("north")?,
+            east: col("east")?,
+            vsec: col("vsec")?,
+            g_total: pairs("g_total"),
+            b_total: pairs("b_total"),
+            dip: pairs("dip"),
+            flagged,
+            md,
+        })
+    }
+}
+
+const PALETTE: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(23, 190, 207),
+];
+
+fn span(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in values.filter(|v| v.is_finite()) {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    let pad = ((hi - lo) * 0.05)
+        .max(1e-9)
+        .max(hi.abs().max(lo.abs()) * 1e-6);
+    (lo - pad, hi + pad)
+}
+
+type DrawResult = Result<(), Box<dyn std::error::Error>>;
+
+fn plan_view(area: &DrawingArea<SVGBackend<'_>, Shift>, traces: &[Trace], u: &str) -> DrawResult {
+    let (e0, e1) = span(traces.iter().flat_map(|t| t.east.iter().copied()));
+    let (n0, n1) = span(traces.iter().flat_map(|t| t.north.iter().copied()));
+    // Equal aspect: one metre is as long east as north.
+    let (w, h) = area.dim_in_pixel();
+    let (pw, ph) = ((w as f64 - 90.0).max(1.0), (h as f64 - 80.0).max(1.0));
+    let scale = ((e1 - e0) / pw).max((n1 - n0) / ph);
+    let (ec, nc) = ((e0 + e1) / 2.0, (n0 + n1) / 2.0);
+    let (e0, e1) = (ec - scale * pw / 2.0, ec + scale * pw / 2.0);
+    let (n0, n1) = (nc - scale * ph / 2.0, nc + scale * ph / 2.0);
+    let mut chart = ChartBuilder::on(area)
+        .caption("Plan view", ("sans-serif", 18))
+        .margin(10)
+        .x_label_area_size(35)
+        .y_label_area_size(55)
+        .build_cartesian_2d(e0..e1, n0..n1)?;
+    chart
+        .configure_mesh()
+        .x_desc(format!("East ({u})"))
+        .y_desc(format!("North ({u})"))
+        .draw()?;
+    for (k, t) in traces.iter().enumerate() {
+        let color = PALETTE[k % PALETTE.len()];
+        chart
+            .draw_series(LineSeries::new(
+                t.east.iter().copied().zip(t.north.iter().copied()),
+                color.stroke_width(2),
+            ))?
+            .label(t.name.clone())
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
+            });
+    }
+    if traces.len() > 1 {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
+    }
+    Ok(())
+}
+
+fn section_view(
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
+    traces: &[Trace],
+    u: &str,
+) -> DrawResult {
+    let (v0, v1) = span(traces.iter().flat_map(|t| t.vsec.iter().copied()));
+    let (d0, d1) = span(traces.iter().flat_map(|t| t.tvd.iter().copied()));
+    let mut chart = ChartBuilder::on(area)
+        .caption("Vertical section", ("sans-serif", 18))
+        .margin(10)
+        .x_label_area_size(35)
+        .y_label_area_size(55)
+        // TVD grows downward.
+        .build_cartesian_2d(v0..v1, d1..d0)?;
+    chart
+        .configure_mesh()
+        .x_desc(format!("Vertical section ({u})"))
+        .y_desc(format!("TVD ({u})"))
+        .draw()?;
+    for (k, t) in traces.iter().enumerate() {
+        let color = PALETTE[k % PALETTE.len()];
+        chart.draw_series(LineSeries::new(
+            t.vsec.iter().copied().zip(t.tvd.iter().copied()),
+            color.stroke_width(2),
+        ))?;
+    }
+    Ok(())
+}
+
+/// A QC quantity against MD, with its band and the flagged stations marked.
+fn qc_panel(
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
+    traces: &[Trace],
+    title: &str,
+    values: &dyn Fn(&Trace) -> &[(f64, f64)],
+    band: Option<(f64, f64)>,
+    u: &str,
+) -> DrawResult {
+    let (m0, m1) = span(traces.iter().flat_map(|t| values(t).iter().map(|p| p.0)));
+    let mut ys: Vec<f64> = traces
+        .iter()
+        .flat_map(|t| values(t).iter().map(|p| p.1))
+        .collect();
+    if let Some((r, tol)) = band {
+        ys.extend([r - 1.5 * tol, r + 1.5 * tol]);
+    }
+    let (y0, y1) = span(ys.into_iter());
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 14))
+        .margin(8)
+        .x_label_area_size(30)
+        .y_label_area_size(70)
+        .build_cartesian_2d(m0..m1, y0..y1)?;
+    chart
+        .configure_mesh()
+        .x_desc(format!("MD ({u})"))
+        .y_desc(title)
+        .draw()?;
+    if let Some((r, tol)) = band {
+        chart.draw_series(std::iter::once(Rectangle::new(
+            [(m0, r - tol), (m1, r + tol)],
+            RGBColor(44, 160, 44).mix(0.15).filled(),
+        )))?;
+        chart.draw_series(LineSeries::new(
+            [(m0, r), (m1, r)],
+            RGBColor(44, 160, 44).stroke_width(1),
+        ))?;
+    }
+    for (k, t) in traces.iter().enumerate() {
+        let color = PALETTE[k % PALETTE.len()];
+        let v = values(t);
+        chart.draw_series(v.iter().map(|p| Circle::new(*p, 2, color.filled())))?;
+        let flagged = v.iter().filter(|p| t.flagged.contains(&p.0));
+        chart.draw_series(flagged.map(|p| Cross::new(*p, 5, RED.stroke_width(2))))?;
+    }
+    Ok(())
+}
+
+/// The SVG of the traces. Pure: no I/O.
+pub fn render(traces: &[Trace], units: &str, bands: &Bands) -> Result<String> {
+    if traces.is_empty() {
+        bail!("nothing to plot");
+    }
+    let has_qc = traces.iter().any(|t| !t.g_total.is_empty());
+    let (w, h) = (1200u32, if has_qc { 1150 } else { 620 });
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        let draw = || -> DrawResult {
+            root.fill(&WHITE)?;
+            let (top, bottom) = if has_qc {
+                root.split_vertically(620)
+            } else {
+                (root.clone(), root.clone())
+            };
+            let (left, right) = top.split_horizontally(w / 2);
+            plan_view(&left, traces, units)?;
+            section_view(&right, traces, units)?;
+            if has_qc {
+                let panels = bottom.split_evenly((3, 1));
+                qc_panel(
+                    &panels[0],
+                    traces,
+                    "G total (g)",
+                    &|t| &t.g_total,
+                    Some((bands.ref_gravity, bands.tol_g)),
+                    units,
+                )?;
+                qc_panel(
+                    &panels[1],
+                    traces,
+                    "B total (nT)",
+                    &|t| &t.b_total,
+                    bands.ref_b_total.map(|b| (b, bands.tol_b)),
+                    units,
+                )?;
+                qc_panel(
+                    &panels[2],
+                    traces,
+                    "Dip (°)",
+                    &|t| &t.dip,
+                    bands.ref_dip.map(|d| (d, bands.tol_dip)),
+                    units,
+                )?;
+            }
+            root.present()?;
+            Ok(())
+        };
+        draw().map_err(|e| anyhow!("drawing: {e}"))?;
+    }
+    Ok(svg)
+}

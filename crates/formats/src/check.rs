@@ -1,0 +1,223 @@
+//! Regression check of a result against a golden table, row by row (matched by MD),
+//! within position and angle tolerances: what `boresight check` reports. Pure: no I/O.
+
+use crate::table::Table;
+
+/// Columns compared as positions (tolerance --tol-pos).
+const POSITIONS: [&str; 4] = ["tvd", "north", "east", "vsec"];
+/// Columns compared as angles (tolerance --tol-angle); the circular ones wrap at 360.
+const ANGLES: [(&str, bool); 6] = [
+    ("inc", false),
+    ("azi", true),
+    ("dls", false),
+    ("toolface", true),
+    ("azi_mag", true),
+    ("dip", false),
+];
+
+/// One difference between the two files.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Difference {
+    pub md: f64,
+    pub column: String,
+    /// |out − golden| (NaN for a missing row or a qc mismatch).
+    pub delta: f64,
+    pub tolerance: f64,
+    pub detail: String,
+}
+
+impl Difference {
+    /// How far beyond tolerance, for ranking: ∞ for missing rows and flag changes.
+    fn excess(&self) -> f64 {
+        if self.delta.is_nan() {
+            f64::INFINITY
+        } else {
+            self.delta / self.tolerance
+        }
+    }
+
+    pub fn is_failure(&self) -> bool {
+        self.delta.is_nan() || self.delta > self.tolerance
+    }
+}
+
+/// The comparison: every difference (within tolerance or not), and the rows compared.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Comparison {
+    pub rows: usize,
+    pub differences: Vec<Difference>,
+}
+
+fn numbers(t: &Table, name: &str) -> Option<Vec<f64>> {
+    t.column(name).and_then(|c| c.as_f64())
+}
+
+/// Compares `out` with `golden`. Pure: no I/O.
+pub fn compare(
+    out: &Table,
+    golden: &Table,
+    tol_pos: f64,
+    tol_angle: f64,
+    min_inc_azi: f64,
+) -> Result<Comparison, String> {
+    let out_md =
+        numbers(out, "md").ok_or_else(|| "the result has no numeric md column".to_string())?;
+    let gold_md = numbers(golden, "md")
+        .ok_or_else(|| "the golden file has no numeric md column".to_string())?;
+    let mut order: Vec<usize> = (0..out_md.len()).collect();
+    order.sort_by(|a, b| out_md[*a].total_cmp(&out_md[*b]));
+    let nearest = |md: f64| -> Option<usize> {
+        let k = order.partition_point(|&i| out_md[i] < md);
+        [k.checked_sub(1), Some(k)]
+            .into_iter()
+            .flatten()
+            .filter_map(|k| order.get(k).copied())
+            .min_by(|a, b| (out_md[*a] - md).abs().total_cmp(&(out_md[*b] - md).abs()))
+            .filter(|&i| (out_md[i] - md).abs() <= tol_pos)
+    };
+    let mut cmp = Comparison::default();
+    let mut matched = vec![false; out_md.len()];
+    let columns: Vec<(&str, f64, bool)> = POSITIONS
+        .iter()
+        .map(|c| (*c, tol_pos, false))
+        .chain(ANGLES.iter().map(|(c, wrap)| (*c, tol_angle, *wrap)))
+        .filter(|(c, _, _)| out.column(c).is_some() && golden.column(c).is_some())
+        .collect();
+    let values: Vec<(Vec<f64>, Vec<f64>)> = columns
+        .iter()
+        .map(|(c, _, _)| {
+            (
+                numbers(out, c).unwrap_or_default(),
+                numbers(golden, c).unwrap_or_default(),
+            )
+        })
+        .collect();
+    let golden_inc = numbers(golden, "inc");
+    let qc = match (out.column("qc"), golden.column("qc")) {
+        (Some(a), Some(b)) => Some((a.as_strings(), b.as_strings())),
+        _ => None,
+    };
+    for (g, &md) in gold_md.iter().enumerate() {
+        let Some(o) = nearest(md) else {
+            cmp.differences.push(Difference {
+                md,
+                column: "md".into(),
+                delta: f64::NAN,
+                tolerance: tol_pos,
+                detail: "row of the golden file missing from the result".into(),
+            });
+            continue;
+        };
+        matched[o] = true;
+        cmp.rows += 1;
+        let dmd = (out_md[o] - md).abs();
+        cmp.differences.push(Difference {
+            md,
+            column: "md".into(),
+            delta: dmd,
+            tolerance: tol_pos,
+            detail: format!("{} vs {}", out_md[o], md),
+        });
+        let near_vertical = golden_inc.as_ref().is_some_and(|inc| inc[g] < min_inc_azi);
+        for ((name, tol, wrap), (a, b)) in columns.iter().zip(&values) {
+            if *wrap && near_vertical {
+                continue;
+            }
+            let (x, y) = (a[o], b[g]);
+            let mut delta = (x - y).abs();
+            if *wrap {
+                delta = delta.rem_euclid(360.0);
+                delta = delta.min(360.0 - delta);
+            }
+            if x.is_nan() && y.is_nan() {
+                delta = 0.0;
+            }
+            cmp.differences.push(Difference {
+                md,
+                column: (*name).into(),
+                delta,
+                tolerance: *tol,
+                detail: format!("{x} vs {y}"),
+            });
+        }
+        if let Some((a, b)) = &qc
+            && flag_set(&a[o]) != flag_set(&b[g])
+        {
+            cmp.differences.push(Difference {
+                md,
+                column: "qc".into(),
+                delta: f64::NAN,
+                tolerance: 0.0,
+                detail: format!("'{}' vs '{}'", a[o], b[g]),
+            });
+        }
+    }
+    for (o, m) in matched.iter().enumerate() {
+        if !m {
+            cmp.differences.push(Difference {
+                md: out_md[o],
+                column: "md".into(),
+                delta: f64::NAN,
+                tolerance: tol_pos,
+                detail: "row of the result not in the golden file".into(),
+            });
+        }
+    }
+    Ok(cmp)
+}
+
+fn flag_set(text: &str) -> Vec<&str> {
+    let mut v: Vec<&str> = text
+        .split(';')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .collect();
+    v.sort_unstable();
+    v
+}
+
+/// The report: a verdict line, then the worst rows. Pure.
+pub fn report(cmp: &Comparison, out: &str, golden: &str, show: usize) -> String {
+    let failures: Vec<&Difference> = cmp.differences.iter().filter(|d| d.is_failure()).collect();
+    let mut ranked: Vec<&Difference> = cmp.differences.iter().collect();
+    ranked.sort_by(|a, b| b.excess().total_cmp(&a.excess()));
+    let worst_of = |cols: &[&str]| {
+        cmp.differences
+            .iter()
+            .filter(|d| cols.contains(&d.column.as_str()) && !d.delta.is_nan())
+            .max_by(|a, b| a.delta.total_cmp(&b.delta))
+    };
+    let mut s = String::new();
+    let verdict = if failures.is_empty() { "OK" } else { "FAILED" };
+    s.push_str(&format!(
+        "check {verdict}: {out} against {golden}: {} rows compared, {} differences beyond tolerance\n",
+        cmp.rows,
+        failures.len()
+    ));
+    let mut position_cols: Vec<&str> = POSITIONS.to_vec();
+    position_cols.push("md");
+    let angle_cols: Vec<&str> = ANGLES.iter().map(|(c, _)| *c).collect();
+    for (label, cols) in [("position", &position_cols), ("angle", &angle_cols)] {
+        if let Some(d) = worst_of(cols) {
+            s.push_str(&format!(
+                "  worst {label} difference {:.3e} ({} at MD {}; tolerance {})\n",
+                d.delta, d.column, d.md, d.tolerance
+            ));
+        }
+    }
+    if !failures.is_empty() {
+        s.push_str("  worst rows:\n");
+        for d in ranked.iter().filter(|d| d.is_failure()).take(show) {
+            let delta = if d.delta.is_nan() {
+                String::new()
+            } else {
+                format!(" by {:.6} (tolerance {})", d.delta, d.tolerance)
+            };
+            s.push_str(&format!(
+                "    MD {}: {}{delta}: {}\n",
+                d.md, d.column, d.detail
+            ));
+        }
+    }
+    s
+}

@@ -1,0 +1,51 @@
+use std::path::PathBuf;
+
+use boresight_reader::ReadError;
+use boresight_reader::delimited::DelimitedError;
+
+/// What is wrong with a file read or written, naming the file and, where one is at fault,
+/// the line, column, record or key.
+#[derive(Debug, thiserror::Error)]
+pub enum FormatError {
+    #[error("{}: {source}", path.display())]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    /// A delimited text's line (and column) at fault.
+    #[error("{}: {source}", path.display())]
+    Text {
+        path: PathBuf,
+        source: DelimitedError,
+    },
+    /// Anything else wrong with the file's content, said in full.
+    #[error("{}: {message}", path.display())]
+    Invalid { path: PathBuf, message: String },
+    #[error(transparent)]
+    Read(#[from] ReadError),
+}
+
+impl FormatError {
+    pub(crate) fn invalid(path: impl Into<PathBuf>, message: impl Into<String>) -> FormatError {
+        FormatError::Invalid {
+            path: path.into(),
+            message: message.into(),
+        }
+    }
+
+    pub(crate) fn io(path: impl Into<PathBuf>, source: std::io::Error) -> FormatError {
+        FormatError::Io {
+            path: path.into(),
+            source,
+        }
+    }
+
+    pub(crate) fn text(path: impl Into<PathBuf>, source: DelimitedError) -> FormatError {
+        FormatError::Text {
+            path: path.into(),
+            source,
+        }
+    }
+}
+
+pub type Result<T, E = FormatError> = std::result::Result<T, E>;

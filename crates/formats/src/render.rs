@@ -1,0 +1,277 @@
+//! The shapes of the outputs (interface.md, "Output columns"): results of the pipeline to
+//! tables of named columns, degrees and DLS per course length at this edge, and the
+//! key-value metadata that goes with them. Pure: no I/O.
+
+use std::path::Path;
+
+use boresight_pipeline::{Processed, SolvedReading, SolvedStation};
+use boresight_sim::SurveyRun;
+use boresight_solver::Solver;
+use boresight_solver::forward::Attitude;
+use boresight_survey::{AngleUnit, Columns, Point, TieIn, Trajectory};
+use boresight_types::Units;
+use rayon::prelude::*;
+
+use crate::table::{Table, Values};
+
+/// The trajectory table of some rows: `md, inc, azi, tvd, north, east, dls, vsec`.
+pub fn trajectory_table(points: &[Point], units: Units) -> Table {
+    let col = |f: &dyn Fn(&Point) -> f64| Values::F64(points.iter().map(f).collect());
+    let course = units.dls_course();
+    let mut t = Table::default();
+    t.push("md", col(&|p| p.md));
+    t.push("inc", col(&|p| p.inc.to_degrees()));
+    t.push("azi", col(&|p| p.azi.to_degrees()));
+    t.push("tvd", col(&|p| p.tvd));
+    t.push("north", col(&|p| p.north));
+    t.push("east", col(&|p| p.east));
+    t.push("dls", col(&|p| (p.dls * course).to_degrees()));
+    t.push("vsec", col(&|p| p.vsec));
+    t
+}
+
+/// The station rows of a trajectory, with md, inc and azi exactly as the survey gave them
+/// (they were never converted; an azimuth of 360 reads 0), the tie-in row first when it was
+/// inserted. The trajectory's columns are moved into the table, not copied.
+pub fn station_rows(t: Trajectory, units: Units) -> Table {
+    let vsec = t.vertical_section();
+    let Columns {
+        md,
+        mut inc,
+        mut azi,
+        angle_unit,
+        tvd,
+        north,
+        east,
+        mut dls,
+    } = t.into_columns();
+    if angle_unit == AngleUnit::Radians {
+        for v in inc.iter_mut().chain(azi.iter_mut()) {
+            *v = v.to_degrees();
+        }
+    }
+    let course = units.dls_course();
+    dls.par_iter_mut()
+        .for_each(|d| *d = (*d * course).to_degrees());
+    let mut table = Table::default();
+    for (name, column) in [
+        ("md", md),
+        ("inc", inc),
+        ("azi", azi),
+        ("tvd", tvd),
+        ("north", north),
+        ("east", east),
+        ("dls", dls),
+        ("vsec", vsec),
+    ] {
+        table.push(name, Values::F64(column));
+    }
+    table
+}
+
+/// The metadata of a trajectory: tool, input, units, method, VS azimuth, tie-in, DLS course.
+pub fn trajectory_metadata(
+    t: &Trajectory,
+    units: Units,
+    tie_in: &TieIn,
+    input: &str,
+) -> Vec<(String, String)> {
+    vec![
+        ("tool".into(), tool()),
+        ("input".into(), input.into()),
+        ("units".into(), units.name().into()),
+        ("method".into(), t.method().name().into()),
+        (
+            "vs_azimuth_deg".into(),
+            t.vs_azimuth().to_degrees().to_string(),
+        ),
+        (
+            "tie_in".into(),
+            format!(
+                "{},{},{},{},{},{}",
+                tie_in.md,
+                tie_in.inc.to_degrees(),
+                tie_in.azi.to_degrees(),
+                tie_in.tvd,
+                tie_in.north,
+                tie_in.east
+            ),
+        ),
+        (
+            "dls_per".into(),
+            format!("{} {}", units.dls_course(), units.name()),
+        ),
+    ]
+}
+
+/// `boresight <version>`.
+pub fn tool() -> String {
+    format!("boresight {}", env!("CARGO_PKG_VERSION"))
+}
+
+/// The settings of a solve: model, declination, grid convergence, calibration file.
+pub fn solver_metadata(solver: &Solver, calibration: Option<&Path>) -> Vec<(String, String)> {
+    let north = solver.north();
+    vec![
+        ("model".into(), solver.model().name().into()),
+        (
+            "declination_deg".into(),
+            north.declination.to_degrees().to_string(),
+        ),
+        (
+            "grid_convergence_deg".into(),
+            north.grid_convergence.to_degrees().to_string(),
+        ),
+        (
+            "calibration".into(),
+            calibration.map_or_else(|| "ideal".into(), |p| p.display().to_string()),
+        ),
+    ]
+}
+
+/// Per-station columns after the trajectory's, with empty cells on the tie-in rows.
+fn padded(offset: usize, values: impl Iterator<Item = Option<f64>>) -> Values {
+    let mut out = vec![None; offset];
+    out.extend(values);
+    Values::OptF64(out)
+}
+
+/// The `process` table: the trajectory columns, then toolface, azi_mag, dip, g_total,
+/// b_total, temp, samples, qc (empty on an inserted tie-in row).
+pub fn process_table(p: &Processed, units: Units) -> Table {
+    let mut table = trajectory_table(&p.trajectory.points(), units);
+    let offset = p.tie_in_rows();
+    let col = |f: &dyn Fn(&SolvedStation) -> Option<f64>| padded(offset, p.stations.iter().map(f));
+    table.push(
+        "toolface",
+        col(&|x| Some(x.solution.angles.toolface.to_degrees())),
+    );
+    table.push(
+        "azi_mag",
+        col(&|x| Some(x.solution.angles.azimuth_mag.to_degrees())),
+    );
+    table.push("dip", col(&|x| Some(x.solution.angles.dip.to_degrees())));
+    table.push("g_total", col(&|x| Some(x.solution.angles.g_total)));
+    table.push("b_total", col(&|x| Some(x.solution.angles.b_total)));
+    table.push("temp", col(&|x| x.raw.temp));
+    let mut samples = vec![0u32; offset];
+    samples.extend(p.stations.iter().map(|x| x.raw.samples));
+    table.push("samples", Values::U32(samples));
+    let mut qc = vec![String::new(); offset];
+    qc.extend(p.stations.iter().map(|x| x.flags.to_string()));
+    table.push("qc", Values::Str(qc));
+    table
+}
+
+/// The averaged raw stations: md, times, samples, means and scatter, temperature, qc
+/// (`boresight solve` reads them back).
+pub fn stations_table(stations: &[SolvedStation]) -> Table {
+    let mut t = Table::default();
+    let f = |g: &dyn Fn(&SolvedStation) -> f64| Values::F64(stations.iter().map(g).collect());
+    t.push(
+        "md",
+        Values::OptF64(stations.iter().map(|s| s.raw.md).collect()),
+    );
+    t.push("t_start_s", f(&|s| s.raw.t_start_ns as f64 * 1e-9));
+    t.push("t_end_s", f(&|s| s.raw.t_end_ns as f64 * 1e-9));
+    t.push(
+        "samples",
+        Values::U32(stations.iter().map(|s| s.raw.samples).collect()),
+    );
+    for (name, k) in [("gx", 0), ("gy", 1), ("gz", 2)] {
+        t.push(name, f(&|s| s.raw.accel[k]));
+    }
+    for (name, k) in [("bx", 0), ("by", 1), ("bz", 2)] {
+        t.push(name, f(&|s| s.raw.mag[k]));
+    }
+    for (name, k) in [("gx_std", 0), ("gy_std", 1), ("gz_std", 2)] {
+        t.push(name, f(&|s| s.raw.accel_std[k]));
+    }
+    for (name, k) in [("bx_std", 0), ("by_std", 1), ("bz_std", 2)] {
+        t.push(name, f(&|s| s.raw.mag_std[k]));
+    }
+    t.push(
+        "temp_c",
+        Values::OptF64(stations.iter().map(|s| s.raw.temp).collect()),
+    );
+    t.push(
+        "qc",
+        Values::Str(stations.iter().map(|s| s.flags.to_string()).collect()),
+    );
+    t
+}
+
+/// The `solve` table: md, inc, azi, toolface, azi_mag, dip, g_total, b_total, temp, qc.
+pub fn solve_table(solved: &[SolvedReading]) -> Table {
+    let col = |f: &dyn Fn(&SolvedReading) -> f64| Values::F64(solved.iter().map(f).collect());
+    let mut table = Table::default();
+    table.push("md", col(&|s| s.reading.md));
+    table.push("inc", col(&|s| s.solution.angles.inclination.to_degrees()));
+    table.push("azi", col(&|s| s.solution.azimuth.to_degrees()));
+    table.push(
+        "toolface",
+        col(&|s| s.solution.angles.toolface.to_degrees()),
+    );
+    table.push(
+        "azi_mag",
+        col(&|s| s.solution.angles.azimuth_mag.to_degrees()),
+    );
+    table.push("dip", col(&|s| s.solution.angles.dip.to_degrees()));
+    table.push("g_total", col(&|s| s.solution.angles.g_total));
+    table.push("b_total", col(&|s| s.solution.angles.b_total));
+    table.push(
+        "temp",
+        Values::OptF64(solved.iter().map(|s| s.reading.temp).collect()),
+    );
+    table.push(
+        "qc",
+        Values::Str(solved.iter().map(|s| s.flags.to_string()).collect()),
+    );
+    table
+}
+
+/// The truth of a simulated survey run in `process`'s columns, so that `check` compares a
+/// processed log with it directly. `dip_deg` and `b_total` are the field simulated.
+pub fn survey_truth_table(run: &SurveyRun, dip_deg: f64, b_total: f64) -> Table {
+    let mut truth = trajectory_table(&run.trajectory.points(), Units::M);
+    let offset = run.trajectory.len() - run.truths.len();
+    let col = |g: &dyn Fn(&boresight_sim::simulate::TruthStation) -> f64| {
+        padded(offset, run.truths.iter().map(|s| Some(g(s))))
+    };
+    truth.push("toolface", col(&|s| s.toolface.to_degrees()));
+    truth.push("azi_mag", col(&|s| s.azimuth_mag.to_degrees()));
+    truth.push("dip", col(&|_| dip_deg));
+    truth.push("g_total", col(&|_| 1.0));
+    truth.push("b_total", col(&|_| b_total));
+    truth.push("temp", col(&|s| s.temp));
+    truth
+}
+
+/// The truth of a simulated stand run: the attitude of each orientation.
+pub fn stand_truth_table(attitudes: &[Attitude]) -> Table {
+    let f = |g: &dyn Fn(&Attitude) -> f64| Values::F64(attitudes.iter().map(g).collect());
+    let mut truth = Table::default();
+    truth.push("inc", f(&|a| a.inclination.to_degrees()));
+    truth.push("azi_mag", f(&|a| a.azimuth.to_degrees()));
+    truth.push("toolface", f(&|a| a.toolface.to_degrees()));
+    truth
+}
+
+/// The summary line of a trajectory: points, TD, TVD, closure.
+pub fn trajectory_summary(t: &Trajectory, units: Units) -> String {
+    let u = units.name();
+    match t.last() {
+        Some(p) => {
+            let c = t.closure();
+            format!(
+                "{} points, TD {:.2} {u} MD, TVD {:.2} {u}, closure {:.2} {u} at {:.2}°",
+                t.len(),
+                p.md,
+                p.tvd,
+                c.distance,
+                c.azimuth.to_degrees()
+            )
+        }
+        None => "no points".into(),
+    }
+}

@@ -1,0 +1,268 @@
+//! Reading a station list (md, inc, azi) for `trajectory` (interface.md, "Survey input").
+//!
+//! CSV goes through the project's one delimited-text reader
+//! ([`boresight_reader::delimited`]): mapped whole, cut into pieces at line ends and read
+//! in parallel, a plain line's numbers in one walk, because a million-station survey
+//! should read in tens of milliseconds. Parquet and JSON go through the table reader.
+
+use std::path::{Path, PathBuf};
+
+use boresight_reader::delimited::Delimited;
+
+use crate::error::{FormatError, Result};
+use crate::table::{Format, Values, read_table};
+
+/// The three columns, in degrees and the file's length unit.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SurveyColumns {
+    pub md: Vec<f64>,
+    pub inc: Vec<f64>,
+    pub azi: Vec<f64>,
+    /// Where the rows came from, to name a row's line in an error.
+    pub rows: RowSource,
+}
+
+/// How row numbers map to lines of the file, worked out only when an error needs it
+/// (a million-row survey should not carry a million line numbers).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub enum RowSource {
+    /// Row r is the r-th data row after the header of this CSV file.
+    Csv(PathBuf),
+    /// Row r is record r + 1 (Parquet, JSON).
+    #[default]
+    Records,
+}
+
+impl SurveyColumns {
+    /// "line N" (CSV) or "record N" of row `r`.
+    pub fn place_of_row(&self, r: usize) -> String {
+        let line = match &self.rows {
+            RowSource::Records => return format!("record {}", r + 1),
+            RowSource::Csv(path) => std::fs::read(path).ok().and_then(|bytes| {
+                Delimited::new(&bytes)
+                    .ok()
+                    .flatten()
+                    .and_then(|d| d.line_of_row(r))
+            }),
+        };
+        line.map_or_else(|| format!("row {}", r + 1), |l| format!("line {l}"))
+    }
+}
+
+const ROLES: [(&str, &[&str]); 3] = [
+    ("md", &["md", "depth", "measured_depth"]),
+    ("inc", &["inc", "incl", "inclination", "devi"]),
+    ("azi", &["azi", "az", "azimuth", "azim"]),
+];
+
+/// A header name reduced to compare with the aliases: lower case, units in brackets and a
+/// `_deg`/`_m`/`_ft` or `_true`/`_grid` suffix removed (`Measured Depth ( ft )` ->
+/// `measured_depth`, `azi_true_deg` -> `azi`).
+fn normalized(name: &str) -> String {
+    let mut out = String::new();
+    let mut depth = 0;
+    for c in name.chars() {
+        match c {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth = (depth - 1).max(0),
+            _ if depth == 0 => out.push(c.to_ascii_lowercase()),
+            _ => {}
+        }
+    }
+    let mut s = out.split_whitespace().collect::<Vec<_>>().join("_");
+    for suffix in ["_deg", "_m", "_ft"] {
+        if let Some(t) = s.strip_suffix(suffix) {
+            s = t.to_string();
+        }
+    }
+    for suffix in ["_true", "_grid", "_magnetic"] {
+        if let Some(t) = s.strip_suffix(suffix) {
+            s = t.to_string();
+        }
+    }
+    s
+}
+
+/// The index of each role's column: an exact alias first, else a normalized one.
+fn find_columns(path: &Path, names: &[String]) -> Result<[usize; 3]> {
+    let mut found = [0usize; 3];
+    for (k, (role, aliases)) in ROLES.iter().enumerate() {
+        let exact: Vec<usize> = (0..names.len())
+            .filter(|&i| {
+                aliases
+                    .iter()
+                    .any(|a| names[i].trim().eq_ignore_ascii_case(a))
+            })
+            .collect();
+        let loose: Vec<usize> = (0..names.len())
+            .filter(|&i| aliases.contains(&normalized(&names[i]).as_str()))
+            .collect();
+        found[k] = match (exact.as_slice(), loose.as_slice()) {
+            ([i, ..], _) => *i,
+            ([], [i]) => *i,
+            ([], [a, b, ..]) => {
+                return Err(FormatError::invalid(
+                    path,
+                    format!(
+                        "both '{}' and '{}' could be the {role} column; rename one",
+                        names[*a], names[*b]
+                    ),
+                ));
+            }
+            ([], []) => {
+                return Err(FormatError::invalid(
+                    path,
+                    format!(
+                        "no {role} column (looked for {}; the header has: {})",
+                        aliases.join(", "),
+                        names.join(", ")
+                    ),
+                ));
+            }
+        };
+    }
+    Ok(found)
+}
+
+pub fn read_survey(path: &Path) -> Result<SurveyColumns> {
+    match Format::from_path(path).map_err(|_| {
+        FormatError::invalid(
+            path,
+            "unknown survey format (a .csv, .parquet or .json file)",
+        )
+    })? {
+        Format::Csv => {
+            let map = boresight_reader::map_file_populated(path)?;
+            parse_csv(path, map.as_deref().unwrap_or(&[]))
+        }
+        _ => read_via_table(path),
+    }
+}
+
+fn read_via_table(path: &Path) -> Result<SurveyColumns> {
+    let table = read_table(path)?;
+    let names: Vec<String> = table.columns.iter().map(|(n, _)| n.clone()).collect();
+    let idx = find_columns(path, &names)?;
+    let column = |k: usize| -> Result<Vec<f64>> {
+        let (name, values) = &table.columns[idx[k]];
+        let v = values
+            .as_f64()
+            .ok_or_else(|| FormatError::invalid(path, format!("column '{name}' is not numeric")))?;
+        if let Some(row) = v.iter().position(|x| x.is_nan())
+            && matches!(values, Values::OptF64(_) | Values::F64(_))
+        {
+            return Err(FormatError::invalid(
+                path,
+                format!("row {}: column '{name}' is empty or not a number", row + 1),
+            ));
+        }
+        Ok(v)
+    };
+    Ok(SurveyColumns {
+        md: column(0)?,
+        inc: column(1)?,
+        azi: column(2)?,
+        rows: RowSource::Records,
+    })
+}
+
+/// A CSV survey: the header's md, inc and azi columns, every row's numbers.
+fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
+    let text = |e| FormatError::text(path, e);
+    let Some(reader) = Delimited::new(bytes).map_err(text)? else {
+        return Err(FormatError::invalid(path, "empty file (no header)"));
+    };
+    let idx = find_columns(path, reader.names())?;
+    let [md, inc, azi] = reader.numeric_columns(idx).map_err(text)?;
+    Ok(SurveyColumns {
+        md,
+        inc,
+        azi,
+        rows: RowSource::Csv(path.to_path_buf()),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_normalize_to_aliases() {
+        assert_eq!(normalized("Measured Depth ( ft )"), "measured_depth");
+        assert_eq!(normalized("Inclination ( deg )"), "inclination");
+        assert_eq!(normalized("Azimuth Grid ( deg )"), "azimuth");
+        assert_eq!(normalized("azi_true_deg"), "azi");
+        assert_eq!(normalized("inc_deg"), "inc");
+        assert_eq!(normalized("MD"), "md");
+    }
+
+    #[test]
+    fn csv_surveys_read_and_name_bad_cells() {
+        let p = Path::new("s.csv");
+        let ok = parse_csv(
+            p,
+            b"# comment\nMD,Incl,Az,other\n0,0,0,x\n# note\n\n100,1.5,359.5,y\r\n",
+        )
+        .expect("ok"); // ok: test
+        assert_eq!(ok.md, vec![0.0, 100.0]);
+        assert_eq!(ok.azi, vec![0.0, 359.5]);
+        // Quoted fields take the same reader.
+        let quoted = parse_csv(p, b"md,inc,azi\n0,0,0\n\"10\",1,0\n").expect("ok"); // ok: test
+        assert_eq!(quoted.md, vec![0.0, 10.0]);
+        let quoted = parse_csv(p, b"\"md\",inc,azi\n0,0,0\n").expect("ok"); // ok: test
+        assert_eq!(quoted.md, vec![0.0]);
+        let e = parse_csv(p, b"md,inc,azi\n0,0,0\n10,abc,0\n").expect_err("bad cell");
+        assert_eq!(
+            e.to_string(),
+            "s.csv: line 3, column 'inc': 'abc' is not a finite number"
+        );
+        let e = parse_csv(p, b"md,inc,azi\n0,0\n").expect_err("short row");
+        assert!(e.to_string().starts_with("s.csv: line 2: 2 fields"), "{e}");
+        let e = parse_csv(p, b"md,inclination\n").expect_err("no azi");
+        assert!(e.to_string().contains("no azi column"), "{e}");
+        let e = parse_csv(p, b"md,inc,azi\n0,nan,0\n").expect_err("nan");
+        assert!(e.to_string().contains("line 2"), "{e}");
+        let e = parse_csv(p, b"").expect_err("empty");
+        assert_eq!(e.to_string(), "s.csv: empty file (no header)");
+    }
+
+    #[test]
+    fn separators_and_a_byte_order_mark_are_taken_from_the_header() {
+        let want = SurveyColumns {
+            md: vec![0.0, 100.0],
+            inc: vec![0.0, 5.5],
+            azi: vec![0.0, 45.25],
+            rows: RowSource::Csv("s.csv".into()),
+        };
+        for text in [
+            "\u{feff}MD,Incl,Azim\r\n0,0,0\r\n100,5.5,45.25\r\n",
+            "\u{feff}# exported\nMD;Incl;Azim;TVD\n0;0;0;0\n100;5.5;45.25;99.8\n",
+            "md\tinc (deg)\tazi (deg)\n0\t0\t0\n 100 \t 5.5\t45.25\n",
+            "\u{feff}\"MD\";\"Inc\";\"Azi\"\n0;0;0\n100;5.5;45.25\n",
+        ] {
+            let got = parse_csv(Path::new("s.csv"), text.as_bytes()).expect("ok"); // ok: test
+            assert_eq!(got, want, "{text:?}");
+        }
+        // A decimal comma in a semicolon file is named, not misread.
+        let e = parse_csv(Path::new("s.csv"), b"md;inc;azi\n0;0;0\n100;5,5;45\n")
+            .expect_err("decimal comma");
+        assert_eq!(
+            e.to_string(),
+            "s.csv: line 3, column 'inc': '5,5' is not a finite number"
+        );
+    }
+
+    #[test]
+    fn a_row_is_placed_on_its_line_after_a_mark_and_comments() {
+        let dir = tempfile::tempdir().expect("temp dir"); // ok: test
+        let path = dir.path().join("q.csv");
+        std::fs::write(
+            &path,
+            "\u{feff}# exported\nmd,inc,azi\n# note\n0,0,0\n100,5,45\n",
+        )
+        .expect("write"); // ok: test
+        let got = read_survey(&path).expect("survey"); // ok: test
+        assert_eq!(got.place_of_row(1), "line 5");
+        assert_eq!(got.place_of_row(0), "line 4");
+    }
+}

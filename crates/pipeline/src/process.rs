@@ -1,0 +1,194 @@
+//! A probe log to a trajectory: samples -> stations -> angles -> QC -> minimum curvature.
+
+use std::path::Path;
+
+use boresight_reader::{Log, ReadOptions, ReadReport};
+use boresight_solver::{QcFlag, QcFlags, QcLimits, Solver, StationSolution};
+use boresight_stations::{DepthBinner, RawStation, StationConfig, StationFinder, StillDetector};
+use boresight_survey::{Method, Station, TieIn, Trajectory};
+use boresight_types::{Sample, Units};
+
+use crate::PipelineError;
+
+/// Where stations come from (domain.md §7).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StationMode {
+    /// Where the tool stood still.
+    Stops,
+    /// One per this many metres of depth while the tool moves.
+    Every(f64),
+}
+
+/// Everything that is the same for every log of a run. Angles in radians.
+#[derive(Debug, Clone)]
+pub struct Settings {
+    pub solver: Solver,
+    pub limits: QcLimits,
+    pub read: ReadOptions,
+    pub detect: StationConfig,
+    pub mode: StationMode,
+    pub tie_in: TieIn,
+    /// Vertical-section azimuth; None: the closure azimuth at TD.
+    pub vs_azimuth: Option<f64>,
+    pub units: Units,
+    pub method: Method,
+}
+
+impl Settings {
+    /// The defaults of `boresight process` around a solver: stations at stops, QC against
+    /// 1 g only, minimum curvature from the origin, metres.
+    pub fn new(solver: Solver) -> Settings {
+        Settings {
+            solver,
+            limits: QcLimits::default(),
+            read: ReadOptions::default(),
+            detect: StationConfig::default(),
+            mode: StationMode::Stops,
+            tie_in: TieIn::default(),
+            vs_azimuth: None,
+            units: Units::M,
+            method: Method::MinimumCurvature,
+        }
+    }
+}
+
+/// A station with its solution and its QC flags.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolvedStation {
+    pub raw: RawStation,
+    pub flags: QcFlags,
+    pub solution: StationSolution,
+}
+
+/// A processed log. The trajectory is in the settings' units; its first row is the tie-in
+/// when that was inserted above the first station (it then has no station).
+#[derive(Debug)]
+pub struct Processed {
+    pub stations: Vec<SolvedStation>,
+    pub trajectory: Trajectory,
+    pub report: ReadReport,
+}
+
+impl Processed {
+    /// Whether any station was flagged.
+    pub fn flagged(&self) -> bool {
+        self.stations.iter().any(|s| !s.flags.is_empty())
+    }
+
+    /// Rows of the trajectory before the first station (the inserted tie-in).
+    pub fn tie_in_rows(&self) -> usize {
+        self.trajectory.len() - self.stations.len()
+    }
+}
+
+/// Streams a log through a station finder; `each` sees every sample on the way (for
+/// progress, spans and gaps). Shared by process, calibrate and inspect.
+pub fn find_stations(
+    log: &Log,
+    read: &ReadOptions,
+    mut finder: StationFinder,
+    each: &mut dyn FnMut(&Sample),
+) -> Result<(Vec<RawStation>, ReadReport), PipelineError> {
+    let mut found = Vec::new();
+    let report = log.read(read, &mut |s| {
+        each(&s);
+        finder.push(s, &mut |st| found.push(st));
+    })?;
+    finder.finish(report.truncation.is_some(), &mut |st| found.push(st));
+    Ok((found, report))
+}
+
+/// Finds the stations of a log the way the settings say; `progress` is told every 65 536
+/// samples how many more were read.
+pub fn detect_stations(
+    log: &Log,
+    settings: &Settings,
+    progress: &mut dyn FnMut(u64),
+) -> Result<(Vec<RawStation>, ReadReport), PipelineError> {
+    let finder = match settings.mode {
+        StationMode::Stops => StationFinder::Stills(StillDetector::new(settings.detect)),
+        StationMode::Every(bin) => StationFinder::DepthBins(DepthBinner::new(bin, settings.detect)),
+    };
+    let mut count = 0u64;
+    find_stations(log, &settings.read, finder, &mut |_| {
+        count += 1;
+        if count.is_multiple_of(65_536) {
+            progress(65_536);
+        }
+    })
+}
+
+/// Solves the stations (ordered by MD: a run out of the hole surveys upward), flags them,
+/// and computes the trajectory in the settings' units. `path` names the log in errors.
+pub fn solve_and_survey(
+    path: &Path,
+    mut raw: Vec<RawStation>,
+    settings: &Settings,
+) -> Result<(Vec<SolvedStation>, Trajectory), PipelineError> {
+    let path_buf = || path.to_path_buf();
+    if raw.is_empty() {
+        return Err(PipelineError::NoStations { path: path_buf() });
+    }
+    if raw.iter().any(|s| s.md.is_none()) {
+        return Err(PipelineError::NoDepth { path: path_buf() });
+    }
+    let md_of = |s: &RawStation| s.md.unwrap_or(f64::NAN);
+    raw.sort_by(|a, b| md_of(a).total_cmp(&md_of(b)));
+    let scale = settings.units.per_metre();
+    let mut solved = Vec::with_capacity(raw.len());
+    let mut survey = Vec::with_capacity(raw.len());
+    for s in raw {
+        let sol = settings.solver.solve(&s.accel, &s.mag);
+        let mut flags = settings.limits.check(&sol.angles);
+        if s.noisy {
+            flags.insert(QcFlag::Noisy);
+        }
+        if s.truncated {
+            flags.insert(QcFlag::Truncated);
+        }
+        let md = md_of(&s) * scale;
+        if let Some(last) = survey.last().map(|p: &Station| p.md)
+            && md - last < 1e-6
+        {
+            return Err(PipelineError::DuplicateMd {
+                path: path_buf(),
+                md,
+                t_s: s.t_start_ns as f64 * 1e-9,
+            });
+        }
+        survey.push(Station {
+            md,
+            inc: sol.angles.inclination,
+            azi: sol.azimuth,
+        });
+        solved.push(SolvedStation {
+            raw: s,
+            flags,
+            solution: sol,
+        });
+    }
+    let mut t =
+        Trajectory::compute(&survey, &settings.tie_in, settings.method).map_err(|source| {
+            PipelineError::Survey {
+                path: path_buf(),
+                source,
+            }
+        })?;
+    t.set_vs_azimuth(settings.vs_azimuth);
+    Ok((solved, t))
+}
+
+/// One log through the whole pipeline.
+pub fn process_log(
+    log: &Log,
+    settings: &Settings,
+    progress: &mut dyn FnMut(u64),
+) -> Result<Processed, PipelineError> {
+    let (raw, report) = detect_stations(log, settings, progress)?;
+    let (stations, trajectory) = solve_and_survey(log.path(), raw, settings)?;
+    Ok(Processed {
+        stations,
+        trajectory,
+        report,
+    })
+}

@@ -1,0 +1,104 @@
+//! Station readings already averaged (md, accelerometers, fluxgates) to angles and QC.
+
+use boresight_solver::{QcFlag, QcFlags, QcLimits, SolveModel, Solver, StationSolution, Vector3};
+
+/// One station's averaged raw readings, as `boresight solve` reads them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StationReading {
+    pub md: f64,
+    /// g.
+    pub accel: Vector3<f64>,
+    /// nT.
+    pub mag: Vector3<f64>,
+    pub temp: Option<f64>,
+}
+
+/// A reading with its solution and flags.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolvedReading {
+    pub reading: StationReading,
+    pub solution: StationSolution,
+    pub flags: QcFlags,
+}
+
+/// What a run found, for the summary line.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct QcSummary {
+    pub stations: usize,
+    pub flagged: usize,
+    pub per_flag: Vec<(&'static str, usize)>,
+    /// Largest |azimuth difference| of the chosen model from the exact solve (radians) and
+    /// the MD where it occurs; only for `paper-eq10`.
+    pub worst_model_difference: Option<(f64, f64)>,
+}
+
+/// Solves every reading and counts the flags.
+pub fn solve_readings(
+    readings: &[StationReading],
+    solver: &Solver,
+    limits: &QcLimits,
+) -> (Vec<SolvedReading>, QcSummary) {
+    let mut worst: Option<(f64, f64)> = None;
+    let solved: Vec<SolvedReading> = readings
+        .iter()
+        .map(|r| {
+            let solution = solver.solve(&r.accel, &r.mag);
+            if solver.model() != SolveModel::Exact {
+                let d = solver.azimuth_error_vs_exact(&r.accel, &r.mag).abs();
+                if worst.is_none_or(|(w, _)| d > w) {
+                    worst = Some((d, r.md));
+                }
+            }
+            SolvedReading {
+                reading: *r,
+                solution,
+                flags: limits.check(&solution.angles),
+            }
+        })
+        .collect();
+    let flags: Vec<QcFlags> = solved.iter().map(|s| s.flags).collect();
+    (solved, summarize(&flags, worst))
+}
+
+/// The flag counts of a run.
+pub fn summarize(flags: &[QcFlags], worst: Option<(f64, f64)>) -> QcSummary {
+    QcSummary {
+        stations: flags.len(),
+        flagged: flags.iter().filter(|f| !f.is_empty()).count(),
+        per_flag: QcFlag::ALL
+            .iter()
+            .map(|f| (f.name(), flags.iter().filter(|x| x.contains(*f)).count()))
+            .filter(|(_, n)| *n > 0)
+            .collect(),
+        worst_model_difference: worst,
+    }
+}
+
+impl QcSummary {
+    /// "40 stations, all pass QC" or "40 stations, 3 flagged (B 2, DIP 1)", with the eq. 10
+    /// difference when there is one.
+    pub fn line(&self) -> String {
+        let mut s = format!("{} stations", self.stations);
+        if self.flagged == 0 {
+            s.push_str(", all pass QC");
+        } else {
+            let detail: Vec<String> = self
+                .per_flag
+                .iter()
+                .map(|(f, n)| format!("{f} {n}"))
+                .collect();
+            s.push_str(&format!(
+                ", {} flagged ({})",
+                self.flagged,
+                detail.join(", ")
+            ));
+        }
+        if let Some((d, md)) = self.worst_model_difference {
+            s.push_str(&format!(
+                "; paper-eq10 azimuth differs from the exact solve by up to {:.4}° (MD {md})",
+                d.to_degrees()
+            ));
+        }
+        s
+    }
+}

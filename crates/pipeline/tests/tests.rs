@@ -1,0 +1,4 @@
+//! One test binary for the pipeline crate.
+
+mod calibrate;
+mod process;
