@@ -1,7 +1,7 @@
 //! Regression check of a result against a golden table, row by row (matched by MD),
 //! within position and angle tolerances: what `boresight check` reports. Pure: no I/O.
 
-use crate::table::Table;
+use crate::table::{Table, Values};
 
 /// Columns compared as positions (tolerance --tol-pos).
 const POSITIONS: [&str; 4] = ["tvd", "north", "east", "vsec"];
@@ -83,15 +83,36 @@ pub fn compare(
         .chain(ANGLES.iter().map(|(c, wrap)| (*c, tol_angle, *wrap)))
         .filter(|(c, _, _)| out.column(c).is_some() && golden.column(c).is_some())
         .collect();
-    let values: Vec<(Vec<f64>, Vec<f64>)> = columns
-        .iter()
-        .map(|(c, _, _)| {
-            (
-                numbers(out, c).unwrap_or_default(),
-                numbers(golden, c).unwrap_or_default(),
-            )
-        })
-        .collect();
+    // A compared column must be numbers in both files: text in one is an error that names
+    // it, never a column dropped or an index past the end.
+    let numeric = |t: &Table, c: &str, which: &str| -> Result<Vec<f64>, String> {
+        match t.column(c) {
+            Some(Values::Str(cells)) => {
+                let (row, cell) = cells
+                    .iter()
+                    .enumerate()
+                    .find(|(_, v)| !v.is_empty() && v.parse::<f64>().is_err())
+                    .map_or((0, ""), |(r, v)| (r, v.as_str()));
+                Err(format!(
+                    "{which} column '{c}' is not numeric (row {}: '{cell}')",
+                    row + 1
+                ))
+            }
+            Some(v) => Ok(v.as_f64().unwrap_or_default()),
+            None => Ok(Vec::new()),
+        }
+    };
+    let mut values: Vec<(Vec<f64>, Vec<f64>)> = Vec::with_capacity(columns.len());
+    for (c, _, _) in &columns {
+        let (a, b) = (
+            numeric(out, c, "the result's")?,
+            numeric(golden, c, "the golden file's")?,
+        );
+        if a.len() != out_md.len() || b.len() != gold_md.len() {
+            return Err(format!("column '{c}' is shorter than md"));
+        }
+        values.push((a, b));
+    }
     let golden_inc = numbers(golden, "inc");
     let qc = match (out.column("qc"), golden.column("qc")) {
         (Some(a), Some(b)) => Some((a.as_strings(), b.as_strings())),
@@ -220,4 +241,36 @@ pub fn report(cmp: &Comparison, out: &str, golden: &str, show: usize) -> String 
         }
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn table(columns: Vec<(&str, Values)>) -> Table {
+        let mut t = Table::default();
+        for (name, v) in columns {
+            t.push(name, v);
+        }
+        t
+    }
+
+    #[test]
+    fn text_in_a_numeric_column_is_named_not_indexed_past() {
+        let out = table(vec![
+            ("md", Values::F64(vec![0.0, 10.0])),
+            ("tvd", Values::F64(vec![0.0, 10.0])),
+        ]);
+        let golden = table(vec![
+            ("md", Values::F64(vec![0.0, 10.0])),
+            ("tvd", Values::Str(vec!["0".into(), "n/a".into()])),
+        ]);
+        let e = compare(&out, &golden, 0.01, 0.01, 0.5).expect_err("text");
+        assert_eq!(
+            e,
+            "the golden file's column 'tvd' is not numeric (row 2: 'n/a')"
+        );
+        let same = compare(&out, &out, 0.01, 0.01, 0.5).expect("numbers"); // ok: test
+        assert!(same.differences.iter().all(|d| !d.is_failure()));
+    }
 }

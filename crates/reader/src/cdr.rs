@@ -27,8 +27,15 @@ impl<'a> Cdr<'a> {
             ))
         })?;
         let little = match (header[0], header[1]) {
-            (0x00, 0x01) | (0x00, 0x03) => true,
-            (0x00, 0x00) | (0x00, 0x02) => false,
+            (0x00, 0x01) => true,
+            (0x00, 0x00) => false,
+            // Parameter lists (PL_CDR BE/LE): members come as id-length pairs, not in the
+            // fixed layout read here. Refused rather than misread.
+            (0x00, b @ (0x02 | 0x03)) => {
+                return Err(CdrError(format!(
+                    "PL_CDR encapsulation 00 {b:02x} (parameter list): only plain CDR (00 00, 00 01) is read"
+                )));
+            }
             (a, b) => {
                 return Err(CdrError(format!(
                     "unknown CDR encapsulation {a:02x} {b:02x}"
@@ -220,6 +227,21 @@ mod tests {
         assert_eq!(float64(&be), Ok(1234.5));
         assert!(float64(&le[..7]).is_err());
         assert!(float64(&[7, 7, 0, 0]).is_err());
+    }
+
+    /// Parameter-list encapsulations are refused, not decoded as plain CDR.
+    #[test]
+    fn pl_cdr_is_refused() {
+        for kind in [2u8, 3] {
+            let mut p = vec![0, kind, 0, 0];
+            p.extend_from_slice(&1234.5f64.to_le_bytes());
+            let e = float64(&p).expect_err("PL_CDR");
+            assert!(
+                e.0.starts_with(&format!("PL_CDR encapsulation 00 0{kind}")),
+                "{}",
+                e.0
+            );
+        }
     }
 
     #[test]

@@ -542,21 +542,23 @@ impl McapLog<'_> {
     ) -> Result<(), ReadError> {
         match r.op {
             OP_MESSAGE => {
-                let (Some(id), Some(log_time)) = (u16_at(r.body, 0), u64_at(r.body, 6)) else {
+                // Channel id (2 bytes), sequence (4), log time (8), publish time (8), data.
+                let (Some(id), Some(log_time), Some(data)) =
+                    (u16_at(r.body, 0), u64_at(r.body, 6), r.body.get(22..))
+                else {
                     return Err(self.mcap_error(r.offset, "message record shorter than its header"));
                 };
                 let t_ns = i64::try_from(log_time).unwrap_or(i64::MAX);
                 let stats = pass.stats.entry(id).or_default();
                 stats.add(t_ns);
                 if let Some(w) = channels.wanted(id) {
-                    let reading = decode(w, t_ns, &r.body[22..], self.opts).map_err(|message| {
-                        ReadError::Message {
+                    let reading =
+                        decode(w, t_ns, data, self.opts).map_err(|message| ReadError::Message {
                             path: self.path.to_path_buf(),
                             topic: w.topic.clone(),
                             offset: r.offset as u64,
                             message,
-                        }
-                    })?;
+                        })?;
                     on_reading(w, reading)?;
                 }
             }

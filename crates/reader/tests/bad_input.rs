@@ -184,3 +184,35 @@ proptest! {
         let _ = read(&p, &ReadOptions { skip_corrupt: true, ..ReadOptions::default() });
     }
 }
+
+/// A chunkless MCAP (no CRC to catch it) whose first message record is cut to 16 bytes:
+/// longer than the channel id and log time, shorter than the 22 bytes of a message's fixed
+/// fields. An error naming the record's offset, not a slice past the end.
+#[test]
+fn a_message_shorter_than_its_fixed_fields_is_an_error() {
+    let options = McapOptions {
+        chunk_size: None,
+        compression: "",
+        summary: false,
+    };
+    let mut bytes = write_log(&samples(50), LogFormat::McapJson, &options, 5);
+    let mut pos = 8; // after the magic
+    let message = loop {
+        let op = bytes[pos];
+        let len = u64::from_le_bytes(bytes[pos + 1..pos + 9].try_into().expect("8 bytes"));
+        if op == 0x05 {
+            break pos;
+        }
+        pos += 9 + usize::try_from(len).expect("length");
+    };
+    bytes[message + 1..message + 9].copy_from_slice(&16u64.to_le_bytes());
+    let log = boresight_reader::Log::from_bytes("short.mcap", bytes).expect("an MCAP");
+    let e = log
+        .read(&ReadOptions::default(), &mut |_| {})
+        .expect_err("short message");
+    let text = e.to_string();
+    assert!(
+        text.starts_with(&format!("short.mcap: byte {message}:")) && text.contains("shorter"),
+        "{text}"
+    );
+}

@@ -145,6 +145,25 @@ fn spinner() -> ProgressBar {
     progress
 }
 
+/// The names of the logs' outputs in the `-o` folder: each log's file stem, made unique in
+/// input order when two logs share one (`run`, `run-2`, `run-3`, ...), so that no output
+/// overwrites another.
+fn unique_stems(logs: &[PathBuf]) -> Vec<String> {
+    let mut taken = std::collections::HashSet::new();
+    logs.iter()
+        .map(|path| {
+            let base = stem(path);
+            let mut name = base.clone();
+            let mut k = 1;
+            while !taken.insert(name.clone()) {
+                k += 1;
+                name = format!("{base}-{k}");
+            }
+            name
+        })
+        .collect()
+}
+
 fn one_line(e: &anyhow::Error) -> String {
     format!("{e:#}").replace('\n', " ")
 }
@@ -173,7 +192,8 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let mut failed = 0;
     let mut flagged = false;
     let mut traces = Vec::new();
-    for (path, result) in results {
+    let stems = unique_stems(&args.logs);
+    for ((path, result), name) in results.into_iter().zip(&stems) {
         let p = match result {
             Ok(p) => p,
             Err(e) if !several => return Err(e),
@@ -194,7 +214,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         flagged |= p.flagged();
         let out = if several {
             args.output
-                .join(format!("{}.{}", stem(&path), args.format.extension()))
+                .join(format!("{name}.{}", args.format.extension()))
         } else {
             args.output.clone()
         };
@@ -206,13 +226,12 @@ pub fn run(args: &Args) -> Result<Outcome> {
         let mut table = process_table(&p, settings.units);
         table.metadata = metadata(args, &settings, &path, &p);
         if args.plot.is_some() {
-            traces.push(Trace::from_table(&stem(&path), &table)?);
+            traces.push(Trace::from_table(name, &table)?);
         }
         if let Some(stations_out) = &args.stations_out {
             let target = if several {
                 stations_out.with_file_name(format!(
-                    "{}.{}",
-                    stem(&path),
+                    "{name}.{}",
                     stations_out
                         .extension()
                         .and_then(|e| e.to_str())
@@ -221,7 +240,15 @@ pub fn run(args: &Args) -> Result<Outcome> {
             } else {
                 stations_out.clone()
             };
-            write_table(stations_table(&p.stations), &target, args.precision)?;
+            // A failed write fails this log alone.
+            if let Err(e) = write_table(stations_table(&p.stations), &target, args.precision) {
+                if !several {
+                    return Err(e.into());
+                }
+                failed += 1;
+                eprintln!("boresight: error: {}", one_line(&e.into()));
+                continue;
+            }
         }
         if let Err(e) = write_table(table, &out, args.precision) {
             failed += 1;
@@ -251,4 +278,27 @@ pub fn run(args: &Args) -> Result<Outcome> {
     } else {
         Outcome::Success
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn logs_sharing_a_stem_get_names_of_their_own() {
+        let logs: Vec<PathBuf> = [
+            "a/run.mcap",
+            "b/run.mcap",
+            "run.csv",
+            "c/other.mcap",
+            "run-2.csv",
+        ]
+        .iter()
+        .map(PathBuf::from)
+        .collect();
+        assert_eq!(
+            unique_stems(&logs),
+            vec!["run", "run-2", "run-3", "other", "run-2-2"]
+        );
+    }
 }
