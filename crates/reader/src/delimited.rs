@@ -84,11 +84,12 @@ pub fn separator_of(header: &[u8]) -> u8 {
 /// Returns the bytes consumed, terminator included.
 fn read_quoted(input: &[u8], separator: u8, decoded: &mut Vec<u8>, ends: &mut Vec<usize>) -> usize {
     let mut reader = csv_core::ReaderBuilder::new().delimiter(separator).build();
-    // Never more than the input: the decoded cells are no longer than the record.
+    // Buffers grow with the longest record seen (doubling when csv-core asks), never with
+    // the rest of the text: a file of many quoted records stays linear.
     decoded.clear();
-    decoded.resize(input.len().max(1), 0);
+    decoded.resize(decoded.capacity().max(256), 0);
     ends.clear();
-    ends.resize(input.len() + 1, 0);
+    ends.resize(ends.capacity().max(32), 0);
     let (mut consumed, mut written, mut cells) = (0, 0, 0);
     loop {
         let rest = &input[consumed..];
@@ -107,7 +108,6 @@ fn read_quoted(input: &[u8], separator: u8, decoded: &mut Vec<u8>, ends: &mut Ve
                 }
             }
             csv_core::ReadRecordResult::InputEmpty => {}
-            // Both buffers hold at least the whole input: cannot fill, but stay safe.
             csv_core::ReadRecordResult::OutputFull => decoded.resize(decoded.len() * 2, 0),
             csv_core::ReadRecordResult::OutputEndsFull => ends.resize(ends.len() * 2, 0),
         }
@@ -650,6 +650,14 @@ mod tests {
         let d = table(text.as_bytes());
         assert_eq!(d.names(), strings(&["md", "name", "x"]).as_slice());
         assert_eq!(d.line_of_row(2), Some(5));
+        // A cell longer than the first buffer, and many quoted records.
+        let long = "x".repeat(5000);
+        let text = format!("a,b\n\"{long}\",1\n") + &"\"q\",2\n".repeat(10_000);
+        let got = rows(&text).expect("quoted"); // ok: test
+        assert_eq!(
+            (got.len(), got[0].1[0].len(), got[10_000].0),
+            (10_001, 5000, 10_002)
+        );
         // An unterminated quote ends with the text, without a hang.
         assert_eq!(rows("a,b\n1,\"open\n").expect("ok").len(), 1); // ok: test
     }
