@@ -48,6 +48,20 @@ fn bad_inputs_name_the_fault() {
         &["trajectory", &garbage],
         &["garbage.csv", "line 3", "inc", "x1"],
     );
+    let xml = write(
+        d,
+        "bad.xml",
+        "<trajectorys>\n <trajectory>\n  <trajectoryStation>\n   <md uom=\"m\">10</md>\n   <incl uom=\"dega\">n/a</incl>\n",
+    );
+    fails(
+        &["trajectory", &xml],
+        &["bad.xml", "line 5", "<incl>", "n/a"],
+    );
+    let cut = write(d, "cut.xml", "<trajectorys>\n <trajectory>\n");
+    fails(
+        &["trajectory", &cut],
+        &["cut.xml", "ends inside an element"],
+    );
     let missing = write(d, "missing.csv", "md,inclination\n0,0\n");
     fails(&["trajectory", &missing], &["missing.csv", "azi"]);
     let inc = write(d, "inc.csv", "md,inc,azi\n0,0,0\n10,190,0\n");

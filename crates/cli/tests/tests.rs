@@ -2,6 +2,7 @@
 
 mod calibrate;
 mod errors;
+mod fuzz_regressions;
 mod plot;
 mod process;
 mod solve;

@@ -203,3 +203,68 @@ fn check_exits_1_on_a_half_metre_difference_and_0_on_equal_files() {
         .assert()
         .code(1);
 }
+
+#[test]
+fn witsml_and_las_carry_the_trajectory_and_witsml_reads_back() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let listing = fixture("reference/wellpathpy_well-9H_full.csv");
+    let args = ["--units", "ft", "--vs-azimuth", "177.43"];
+    let csv = run(&[&listing, args[0], args[1], args[2], args[3]]);
+    for ext in ["xml", "las"] {
+        let out = dir.path().join(format!("t.{ext}"));
+        boresight()
+            .args(["trajectory", &listing])
+            .args(args)
+            .arg("-o")
+            .arg(&out)
+            .assert()
+            .success();
+        let text = std::fs::read_to_string(&out).expect("written");
+        if ext == "xml" {
+            assert!(text.contains(
+                r#"<trajectorys xmlns="http://www.witsml.org/schemas/1series" version="1.4.1.1">"#
+            ));
+            assert!(text.contains(r#"<dls uom="dega/100ft">"#));
+            assert!(text.contains(r#"<md uom="ft">"#));
+        } else {
+            assert!(text.starts_with("~Version Information\n VERS."));
+            assert!(text.contains(" STRT.F"));
+            assert!(text.contains(" DLS.DEG/100F"));
+            // The data lines: the CSV's numbers, shortest round-trip text, MD first.
+            let data: Vec<Vec<f64>> = text
+                .lines()
+                .skip_while(|l| !l.starts_with("~ASCII"))
+                .skip(1)
+                .map(|l| l.split(' ').map(|c| c.parse().expect("number")).collect())
+                .collect();
+            assert_eq!(data.len(), csv.rows.len());
+            for (k, name) in csv.header.iter().enumerate() {
+                let col: Vec<f64> = data.iter().map(|r| r[k]).collect();
+                assert_eq!(col, csv.col(name), "{name}");
+            }
+        }
+    }
+    // The WITSML file as a survey: the same trajectory, within the 1e-9 of recomputing
+    // positions from the degrees (the stations' md, inc and azi are bit for bit).
+    let xml = dir.path().join("t.xml").display().to_string();
+    let back = run(&[&xml, args[0], args[1], args[2], args[3]]);
+    assert_eq!(back.header, csv.header);
+    for name in ["md", "inc", "azi"] {
+        assert_eq!(back.col(name), csv.col(name), "{name}");
+    }
+    for name in ["tvd", "north", "east", "dls", "vsec"] {
+        for (a, b) in back.col(name).iter().zip(csv.col(name)) {
+            assert!((a - b).abs() <= 1e-9, "{name}: {a} {b}");
+        }
+    }
+    // Read with the default units (m), a feet document is converted and says so.
+    let out = boresight()
+        .args(["trajectory", &xml, "-o", "-"])
+        .assert()
+        .success();
+    let stderr = String::from_utf8_lossy(&out.get_output().stderr);
+    assert!(stderr.contains("depths in ft, converted to m"), "{stderr}");
+    let metres = Csv::parse(&String::from_utf8_lossy(&out.get_output().stdout));
+    let (m, ft) = (metres.col("md"), csv.col("md"));
+    assert!((m[10] - ft[10] * 0.3048).abs() < 1e-9);
+}

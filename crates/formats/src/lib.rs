@@ -13,14 +13,43 @@ pub mod check;
 mod error;
 pub mod inspect;
 mod output;
+#[cfg(feature = "parquet")]
 mod parquet;
+#[cfg(feature = "parquet")]
+mod parquet_table;
+#[cfg(not(feature = "parquet"))]
+mod parquet_table {
+    //! Without the `parquet` feature a Parquet file is refused, saying why.
+    use std::path::Path;
+
+    use crate::error::{FormatError, Result};
+    use crate::table::Table;
+
+    const NONE: &str = "this build of boresight has no Parquet support (feature `parquet`)";
+
+    pub(crate) fn write_table(
+        _: Table,
+        _: &mut (dyn std::io::Write + Send),
+        path: &Path,
+    ) -> Result<()> {
+        Err(FormatError::invalid(path, NONE))
+    }
+
+    pub(crate) fn read_table(path: &Path, _: Vec<u8>) -> Result<Table> {
+        Err(FormatError::invalid(path, NONE))
+    }
+}
+mod las;
 mod readings;
 pub mod render;
 mod survey;
 mod table;
+mod witsml;
 
 pub use error::{FormatError, Result};
+pub use las::write_las;
 pub use output::{persist, temp_beside, write_bytes, write_table};
 pub use readings::{read_station_readings, station_readings};
-pub use survey::{RowSource, SurveyColumns, read_survey};
-pub use table::{Format, Table, Values, csv_table, read_table};
+pub use survey::{RowSource, SurveyColumns, read_survey, survey_from_bytes};
+pub use table::{Format, Table, Values, csv_table, read_table, table_from_bytes};
+pub use witsml::{witsml_table, write_witsml};

@@ -6,8 +6,8 @@ use std::path::Path;
 
 use boresight_pipeline::{Processed, SolvedReading, SolvedStation};
 use boresight_sim::SurveyRun;
-use boresight_solver::Solver;
 use boresight_solver::forward::Attitude;
+use boresight_solver::{QcLimits, Solver};
 use boresight_survey::{AngleUnit, Columns, Point, TieIn, Trajectory};
 use boresight_types::Units;
 use rayon::prelude::*;
@@ -69,14 +69,28 @@ pub fn station_rows(t: Trajectory, units: Units) -> Table {
     table
 }
 
-/// The metadata of a trajectory: tool, input, units, method, VS azimuth, tie-in, DLS course.
+/// What the rows of a trajectory are, for formats that type their stations (WITSML's
+/// `typeTrajStation`): how many tie-in rows come first, and the kind of the others.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RowKinds {
+    pub tie_in_rows: usize,
+    /// A WITSML `TrajStationType` (`magnetic multi-shot` for a probe's stations,
+    /// `unknown` for a station list of unknown origin or interpolated rows).
+    pub station_type: &'static str,
+}
+
+/// The metadata of a trajectory: tool, input, units, method, VS azimuth, tie-in, DLS
+/// course, and what its rows are.
 pub fn trajectory_metadata(
     t: &Trajectory,
     units: Units,
     tie_in: &TieIn,
     input: &str,
+    rows: RowKinds,
 ) -> Vec<(String, String)> {
     vec![
+        ("tie_in_rows".into(), rows.tie_in_rows.to_string()),
+        ("station_type".into(), rows.station_type.into()),
         ("tool".into(), tool()),
         ("input".into(), input.into()),
         ("units".into(), units.name().into()),
@@ -107,6 +121,19 @@ pub fn trajectory_metadata(
 /// `boresight <version>`.
 pub fn tool() -> String {
     format!("boresight {}", env!("CARGO_PKG_VERSION"))
+}
+
+/// The reference field QC checked against (`ref_gravity_g`, `ref_b_total_nt`,
+/// `ref_dip_deg`), for the metadata and WITSML's `...FieldReference` elements.
+pub fn reference_metadata(limits: &QcLimits) -> Vec<(String, String)> {
+    let mut m = vec![("ref_gravity_g".to_string(), limits.gravity.to_string())];
+    if let Some(b) = limits.b_total {
+        m.push(("ref_b_total_nt".into(), b.to_string()));
+    }
+    if let Some(dip) = limits.dip {
+        m.push(("ref_dip_deg".into(), dip.to_degrees().to_string()));
+    }
+    m
 }
 
 /// The settings of a solve: model, declination, grid convergence, calibration file.
@@ -141,6 +168,15 @@ fn padded(offset: usize, values: impl Iterator<Item = Option<f64>>) -> Values {
 pub fn process_table(p: &Processed, units: Units) -> Table {
     let mut table = trajectory_table(&p.trajectory.points(), units);
     let offset = p.tie_in_rows();
+    // The raw sensor means, for WITSML's rawData (g and nT, as the log gave them).
+    for (name, k) in [("gx", 0), ("gy", 1), ("gz", 2)] {
+        let v = padded(offset, p.stations.iter().map(|x| Some(x.raw.accel[k])));
+        table.extra.push((name.into(), v));
+    }
+    for (name, k) in [("bx", 0), ("by", 1), ("bz", 2)] {
+        let v = padded(offset, p.stations.iter().map(|x| Some(x.raw.mag[k])));
+        table.extra.push((name.into(), v));
+    }
     let col = |f: &dyn Fn(&SolvedStation) -> Option<f64>| padded(offset, p.stations.iter().map(f));
     table.push(
         "toolface",

@@ -8,9 +8,10 @@
 use std::path::{Path, PathBuf};
 
 use boresight_reader::delimited::Delimited;
+use boresight_types::Units;
 
 use crate::error::{FormatError, Result};
-use crate::table::{Format, Values, read_table};
+use crate::table::{Format, Table, Values, read_table, table_from_bytes};
 
 /// The three columns, in degrees and the file's length unit.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -20,6 +21,10 @@ pub struct SurveyColumns {
     pub azi: Vec<f64>,
     /// Where the rows came from, to name a row's line in an error.
     pub rows: RowSource,
+    /// The length unit the file declares (WITSML's `uom`, the `units` metadata of a
+    /// Parquet file this tool wrote); `None` for CSV and JSON, whose numbers are taken to
+    /// be in the run's `--units`.
+    pub units: Option<Units>,
 }
 
 /// How row numbers map to lines of the file, worked out only when an error needs it
@@ -124,23 +129,36 @@ fn find_columns(path: &Path, names: &[String]) -> Result<[usize; 3]> {
     Ok(found)
 }
 
+/// Reads a survey: CSV, JSON (a list of records) or Parquet, by extension.
 pub fn read_survey(path: &Path) -> Result<SurveyColumns> {
-    match Format::from_path(path).map_err(|_| {
-        FormatError::invalid(
-            path,
-            "unknown survey format (a .csv, .parquet or .json file)",
-        )
-    })? {
+    match survey_format(path)? {
         Format::Csv => {
             let map = boresight_reader::map_file_populated(path)?;
             parse_csv(path, map.as_deref().unwrap_or(&[]))
         }
-        _ => read_via_table(path),
+        _ => from_table(path, read_table(path)?),
     }
 }
 
-fn read_via_table(path: &Path) -> Result<SurveyColumns> {
-    let table = read_table(path)?;
+/// The survey held in `bytes`, in the format that `path`'s extension names (`path` names
+/// it in errors). No I/O: what the fuzz targets call.
+pub fn survey_from_bytes(path: &Path, bytes: Vec<u8>) -> Result<SurveyColumns> {
+    match survey_format(path)? {
+        Format::Csv => parse_csv(path, &bytes),
+        _ => from_table(path, table_from_bytes(path, bytes)?),
+    }
+}
+
+fn survey_format(path: &Path) -> Result<Format> {
+    Format::from_path(path).map_err(|_| {
+        FormatError::invalid(
+            path,
+            "unknown survey format (a .csv, .parquet, .json or .xml (WITSML) file)",
+        )
+    })
+}
+
+fn from_table(path: &Path, table: Table) -> Result<SurveyColumns> {
     let names: Vec<String> = table.columns.iter().map(|(n, _)| n.clone()).collect();
     let idx = find_columns(path, &names)?;
     let column = |k: usize| -> Result<Vec<f64>> {
@@ -158,11 +176,17 @@ fn read_via_table(path: &Path) -> Result<SurveyColumns> {
         }
         Ok(v)
     };
+    let units = match table.meta("units") {
+        Some("m") => Some(Units::M),
+        Some("ft") => Some(Units::Ft),
+        _ => None,
+    };
     Ok(SurveyColumns {
         md: column(0)?,
         inc: column(1)?,
         azi: column(2)?,
         rows: RowSource::Records,
+        units,
     })
 }
 
@@ -179,6 +203,7 @@ fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
         inc,
         azi,
         rows: RowSource::Csv(path.to_path_buf()),
+        units: None,
     })
 }
 
@@ -233,6 +258,7 @@ mod tests {
             inc: vec![0.0, 5.5],
             azi: vec![0.0, 45.25],
             rows: RowSource::Csv("s.csv".into()),
+            units: None,
         };
         for text in [
             "\u{feff}MD,Incl,Azim\r\n0,0,0\r\n100,5.5,45.25\r\n",

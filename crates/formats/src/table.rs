@@ -5,11 +5,6 @@ use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
 
-use polars::prelude::{
-    Column, DataFrame, DataType, Float64Chunked, IntoColumn, KeyValueMetadata, ParquetCompression,
-    ParquetReader, ParquetWriter, PlSmallStr, SerReader,
-};
-
 use boresight_reader::delimited::Delimited;
 
 use crate::error::{FormatError, Result};
@@ -52,6 +47,17 @@ impl Values {
         (0..self.len()).map(|i| self.text(i, None)).collect()
     }
 
+    /// The number at row `i`, if there is a finite one (text columns have none).
+    pub fn number(&self, i: usize) -> Option<f64> {
+        let v = match self {
+            Values::F64(v) => v.get(i).copied(),
+            Values::OptF64(v) => v.get(i).copied().flatten(),
+            Values::U32(v) => v.get(i).map(|x| f64::from(*x)),
+            Values::Str(_) => None,
+        };
+        v.filter(|x| x.is_finite())
+    }
+
     /// The value of row `i` as CSV text: shortest round-trip form, or `precision` decimals.
     fn text(&self, i: usize, precision: Option<usize>) -> String {
         let number = |x: f64| match precision {
@@ -79,6 +85,10 @@ impl Values {
 pub struct Table {
     pub columns: Vec<(String, Values)>,
     pub metadata: Vec<(String, String)>,
+    /// Columns that only a format with a place for them writes (WITSML's `rawData`: the
+    /// raw sensor means `gx .. bz` of `process`); not columns of the CSV, JSON or Parquet
+    /// contract.
+    pub extra: Vec<(String, Values)>,
 }
 
 /// Output formats, from the file's extension.
@@ -87,6 +97,10 @@ pub enum Format {
     Csv,
     Json,
     Parquet,
+    /// WITSML 1.4.1.1 (`.xml`): a `trajectorys` document.
+    Witsml,
+    /// LAS 2.0 (`.las`), written only.
+    Las,
 }
 
 impl Format {
@@ -100,9 +114,11 @@ impl Format {
             Some("csv") => Ok(Format::Csv),
             Some("json") => Ok(Format::Json),
             Some("parquet") | Some("pq") => Ok(Format::Parquet),
+            Some("xml") => Ok(Format::Witsml),
+            Some("las") => Ok(Format::Las),
             _ => Err(FormatError::invalid(
                 path,
-                "unknown output format (use a .csv, .json or .parquet file name, or - for CSV on standard output)",
+                "unknown output format (use a .csv, .json, .parquet, .xml (WITSML) or .las file name, or - for CSV on standard output)",
             )),
         }
     }
@@ -115,6 +131,14 @@ impl Table {
 
     pub fn rows(&self) -> usize {
         self.columns.first().map_or(0, |(_, v)| v.len())
+    }
+
+    /// The metadata value of `key`.
+    pub fn meta(&self, key: &str) -> Option<&str> {
+        self.metadata
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v.as_str())
     }
 
     pub fn column(&self, name: &str) -> Option<&Values> {
@@ -183,56 +207,6 @@ impl Table {
         out.write_all(if self.rows() == 0 { b"]\n" } else { b"\n]\n" })?;
         Ok(())
     }
-
-    /// Parquet: f64, u32 and utf8 columns, the metadata as file key-value metadata. The f64
-    /// vectors become polars' buffers as they are (no copy).
-    pub fn into_parquet(self, out: &mut std::fs::File, path: &Path) -> Result<()> {
-        let failed =
-            |e: &dyn std::fmt::Display| FormatError::invalid(path, format!("writing parquet: {e}"));
-        // Page headers and the footer go out in small pieces: buffer them.
-        let mut buffered = std::io::BufWriter::with_capacity(1 << 20, out);
-        if self
-            .columns
-            .iter()
-            .all(|(_, v)| matches!(v, Values::F64(_)))
-        {
-            let columns: Vec<(String, Vec<f64>)> = self
-                .columns
-                .into_iter()
-                .filter_map(|(name, values)| match values {
-                    Values::F64(v) => Some((name, v)),
-                    _ => None,
-                })
-                .collect();
-            crate::parquet::write_f64_columns(&columns, &self.metadata, &mut buffered)
-                .map_err(|e| failed(&e))?;
-            buffered.flush().map_err(|e| failed(&e))?;
-            return Ok(());
-        }
-        let rows = self.rows();
-        let columns: Vec<Column> = self
-            .columns
-            .into_iter()
-            .map(|(name, values)| {
-                let name = PlSmallStr::from(name.as_str());
-                match values {
-                    Values::F64(v) => Float64Chunked::from_vec(name, v).into_column(),
-                    Values::OptF64(v) => Column::new(name, v),
-                    Values::U32(v) => Column::new(name, v),
-                    Values::Str(v) => Column::new(name, v),
-                }
-            })
-            .collect();
-        let mut df = DataFrame::new(rows, columns).map_err(|e| failed(&e))?;
-        let metadata = KeyValueMetadata::from_static(self.metadata);
-        ParquetWriter::new(&mut buffered)
-            .with_compression(ParquetCompression::Snappy)
-            .with_key_value_metadata(Some(metadata))
-            .finish(&mut df)
-            .map_err(|e| failed(&e))?;
-        buffered.flush().map_err(|e| failed(&e))?;
-        Ok(())
-    }
 }
 
 fn push_csv_text(line: &mut String, text: &str) {
@@ -253,23 +227,37 @@ fn json_string(s: &str) -> String {
 /// Parquet, by extension. CSV columns that all parse as numbers (empty = missing) are
 /// numbers, the others text.
 pub fn read_table(path: &Path) -> Result<Table> {
-    let format = Format::from_path(path).map_err(|_| {
-        FormatError::invalid(
-            path,
-            "cannot read: unknown format (a .csv, .json or .parquet file)",
-        )
-    })?;
-    match format {
-        Format::Csv => read_csv_table(path),
-        Format::Json => read_json_table(path),
-        Format::Parquet => read_parquet_table(path),
-    }
+    let format = table_format(path)?;
+    let bytes = std::fs::read(path).map_err(|e| FormatError::io(path, e))?;
+    parse_table(path, format, bytes)
 }
 
-/// A CSV table through the project's one delimited-text reader.
-fn read_csv_table(path: &Path) -> Result<Table> {
-    let bytes = std::fs::read(path).map_err(|e| FormatError::io(path, e))?;
-    csv_table(path, &bytes)
+/// The table held in `bytes`, in the format that `path`'s extension names (`path` names
+/// it in errors). No I/O: what the fuzz targets call.
+pub fn table_from_bytes(path: &Path, bytes: Vec<u8>) -> Result<Table> {
+    parse_table(path, table_format(path)?, bytes)
+}
+
+fn table_format(path: &Path) -> Result<Format> {
+    Format::from_path(path).map_err(|_| {
+        FormatError::invalid(
+            path,
+            "cannot read: unknown format (a .csv, .json, .parquet or .xml (WITSML) file)",
+        )
+    })
+}
+
+fn parse_table(path: &Path, format: Format, bytes: Vec<u8>) -> Result<Table> {
+    match format {
+        Format::Csv => csv_table(path, &bytes),
+        Format::Json => json_table(path, &bytes),
+        Format::Parquet => crate::parquet_table::read_table(path, bytes),
+        Format::Witsml => crate::witsml::witsml_table(path, &bytes),
+        Format::Las => Err(FormatError::invalid(
+            path,
+            "LAS files are written, not read (a .csv, .json, .parquet or .xml (WITSML) file)",
+        )),
+    }
 }
 
 /// The cells of a CSV text, each column typed as numbers when every cell reads as one.
@@ -312,9 +300,9 @@ pub fn csv_table(path: &Path, bytes: &[u8]) -> Result<Table> {
     Ok(table)
 }
 
-fn read_json_table(path: &Path) -> Result<Table> {
-    let text = std::fs::read_to_string(path).map_err(|e| FormatError::io(path, e))?;
-    let records: Vec<serde_json::Map<String, serde_json::Value>> = serde_json::from_str(&text)
+/// A JSON table: a list of records, one object per row.
+fn json_table(path: &Path, bytes: &[u8]) -> Result<Table> {
+    let records: Vec<serde_json::Map<String, serde_json::Value>> = serde_json::from_slice(bytes)
         .map_err(|e| {
             FormatError::invalid(
                 path,
@@ -341,49 +329,6 @@ fn read_json_table(path: &Path) -> Result<Table> {
             )
         };
         table.push(name, values);
-    }
-    Ok(table)
-}
-
-fn read_parquet_table(path: &Path) -> Result<Table> {
-    let file = std::fs::File::open(path).map_err(|e| FormatError::io(path, e))?;
-    let mut reader = ParquetReader::new(file);
-    let metadata = reader
-        .get_metadata()
-        .map(|m| {
-            m.key_value_metadata()
-                .iter()
-                .flatten()
-                .map(|kv| (kv.key.clone(), kv.value.clone().unwrap_or_default()))
-                .collect::<Vec<_>>()
-        })
-        .unwrap_or_default();
-    let df = reader
-        .finish()
-        .map_err(|e| FormatError::invalid(path, format!("not a readable parquet file: {e}")))?;
-    let mut table = Table {
-        metadata,
-        ..Table::default()
-    };
-    for column in df.columns() {
-        let name = column.name().to_string();
-        let bad = |e: polars::prelude::PolarsError| {
-            FormatError::invalid(path, format!("column {name}: {e}"))
-        };
-        let values = if column.dtype().is_primitive_numeric() {
-            let c = column.cast(&DataType::Float64).map_err(bad)?;
-            Values::OptF64(c.f64().map_err(bad)?.iter().collect())
-        } else {
-            let c = column.cast(&DataType::String).map_err(bad)?;
-            Values::Str(
-                c.str()
-                    .map_err(bad)?
-                    .iter()
-                    .map(|s| s.unwrap_or("").to_string())
-                    .collect(),
-            )
-        };
-        table.push(&name, values);
     }
     Ok(table)
 }

@@ -18,6 +18,7 @@ pub mod delimited;
 mod error;
 mod json;
 mod mcap_log;
+mod mcap_records;
 
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};

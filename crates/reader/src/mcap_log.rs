@@ -11,6 +11,7 @@ use std::path::Path;
 use rayon::prelude::*;
 
 use crate::assemble::Reading;
+use crate::mcap_records::{self, ChunkIndex, Summary};
 use crate::{ChannelStats, ReadError, ReadOptions, cdr, json};
 
 const MAGIC: &[u8] = mcap::MAGIC;
@@ -323,6 +324,10 @@ fn chunk_head(body: &[u8]) -> Option<ChunkHead<'_>> {
     })
 }
 
+/// The most one chunk may decompress to. Recorders write chunks of about 1 MiB (the
+/// mcap crate's and ROS 2's defaults are 768 KiB to 4 MiB).
+const MAX_CHUNK: u64 = 256 << 20;
+
 /// What one pass over a file or chunk found.
 #[derive(Debug, Default)]
 pub(crate) struct Pass {
@@ -362,7 +367,7 @@ impl McapLog<'_> {
                 path: self.path.to_path_buf(),
             });
         }
-        if let Ok(Some(summary)) = mcap::Summary::read(self.bytes)
+        if let Some(summary) = mcap_records::summary(self.bytes)
             && !summary.chunk_indexes.is_empty()
             && self.chunks_are_sound(&summary)
         {
@@ -388,7 +393,7 @@ impl McapLog<'_> {
     }
 
     /// Every chunk index points inside the file (else the summary is not trusted).
-    fn chunks_are_sound(&self, summary: &mcap::Summary) -> bool {
+    fn chunks_are_sound(&self, summary: &Summary<'_>) -> bool {
         summary.chunk_indexes.iter().all(|c| {
             (c.chunk_start_offset as usize)
                 .checked_add(c.chunk_length as usize)
@@ -398,31 +403,28 @@ impl McapLog<'_> {
 
     fn read_indexed(
         &self,
-        summary: &mcap::Summary,
+        summary: &Summary<'_>,
         sink: &mut dyn FnMut(&[Reading]),
     ) -> Result<(Vec<ChannelInfo>, Pass), ReadError> {
         let mut channels = Channels::default();
-        let mut ids: Vec<&u16> = summary.schemas.keys().collect();
-        ids.sort();
-        for id in ids {
-            let s = &summary.schemas[id];
-            channels.add_schema(*id, s.name.clone(), s.encoding.clone(), s.data.to_vec());
+        let mut schemas: Vec<_> = summary.schemas.iter().collect();
+        schemas.sort_by_key(|s| s.id);
+        for s in schemas {
+            channels.add_schema(s.id, s.name.into(), s.encoding.into(), s.data.to_vec());
         }
-        let mut ids: Vec<&u16> = summary.channels.keys().collect();
-        ids.sort();
-        for id in ids {
-            let c = &summary.channels[id];
-            let schema_id = c.schema.as_ref().map_or(0, |s| s.id);
+        let mut declared: Vec<_> = summary.channels.iter().collect();
+        declared.sort_by_key(|c| c.id);
+        for c in declared {
             channels.add_channel(
                 self.path,
-                *id,
-                schema_id,
-                c.topic.clone(),
-                c.message_encoding.clone(),
+                c.id,
+                c.schema_id,
+                c.topic.into(),
+                c.message_encoding.into(),
                 self.opts,
             )?;
         }
-        let mut chunks: Vec<&mcap::records::ChunkIndex> = summary.chunk_indexes.iter().collect();
+        let mut chunks: Vec<&ChunkIndex> = summary.chunk_indexes.iter().collect();
         chunks.sort_by_key(|c| (c.message_start_time, c.chunk_start_offset));
         let mut total = Pass::default();
         let mut released = 0;
@@ -566,23 +568,20 @@ impl McapLog<'_> {
                 let Some(channels) = channels.channels() else {
                     return Ok(());
                 };
-                let parsed = mcap::parse_record(r.op, r.body)
-                    .map_err(|e| self.mcap_error(r.offset, format!("bad record: {e}")))?;
-                match parsed {
-                    mcap::records::Record::Schema { header, data } => {
-                        channels.add_schema(header.id, header.name, header.encoding, data.to_vec());
-                    }
-                    mcap::records::Record::Channel(c) => {
-                        channels.add_channel(
-                            self.path,
-                            c.id,
-                            c.schema_id,
-                            c.topic,
-                            c.message_encoding,
-                            self.opts,
-                        )?;
-                    }
-                    _ => {}
+                let bad = |m: &str| self.mcap_error(r.offset, format!("bad record: {m}"));
+                if r.op == OP_SCHEMA {
+                    let s = mcap_records::schema(r.body).map_err(bad)?;
+                    channels.add_schema(s.id, s.name.into(), s.encoding.into(), s.data.to_vec());
+                } else {
+                    let c = mcap_records::channel(r.body).map_err(bad)?;
+                    channels.add_channel(
+                        self.path,
+                        c.id,
+                        c.schema_id,
+                        c.topic.into(),
+                        c.message_encoding.into(),
+                        self.opts,
+                    )?;
                 }
             }
             OP_HEADER => {}
@@ -607,14 +606,33 @@ impl McapLog<'_> {
             return Err(self.mcap_error(r.offset, "chunk record too short for its header"));
         };
         let cut = !head.complete || pass.cut.is_some();
+        // The header's uncompressed size is a claim, not a fact: a chunk may decompress to
+        // at most that (one byte more shows a lie), and no chunk to more than MAX_CHUNK.
+        // Room is reserved for what the compressed bytes can plausibly hold, not for the
+        // claim, so that a forged size costs nothing until data backs it.
+        if !head.compression.is_empty() && head.uncompressed_size > MAX_CHUNK {
+            return self.corrupt(
+                r.offset,
+                format!(
+                    "chunk claims {} bytes uncompressed, more than the {} MiB boresight decompresses in one chunk",
+                    head.uncompressed_size,
+                    MAX_CHUNK >> 20
+                ),
+                pass,
+            );
+        }
+        let limit = head.uncompressed_size.saturating_add(1);
+        let room = head
+            .uncompressed_size
+            .min(head.records.len() as u64 * 16 + 4096) as usize;
         let mut owned = Vec::new();
         let data: &[u8] = match head.compression {
             "" => head.records,
             "zstd" => {
-                let mut decoder = zstd::stream::read::Decoder::with_buffer(head.records)
+                let decoder = zstd::stream::read::Decoder::with_buffer(head.records)
                     .map_err(|e| self.mcap_error(r.offset, format!("zstd: {e}")))?;
-                owned.reserve(head.uncompressed_size.min(1 << 30) as usize);
-                let result = decoder.read_to_end(&mut owned);
+                owned.reserve(room);
+                let result = decoder.take(limit).read_to_end(&mut owned);
                 if let Err(e) = result
                     && !cut
                 {
@@ -623,8 +641,9 @@ impl McapLog<'_> {
                 &owned
             }
             "lz4" => {
-                let result =
-                    lz4::Decoder::new(head.records).and_then(|mut d| d.read_to_end(&mut owned));
+                owned.reserve(room);
+                let result = lz4::Decoder::new(head.records)
+                    .and_then(|d| d.take(limit).read_to_end(&mut owned));
                 if let Err(e) = result
                     && !cut
                 {

@@ -8,7 +8,8 @@ use std::time::Duration;
 
 use anyhow::{Result, anyhow, bail};
 use boresight_formats::render::{
-    process_table, stations_table, trajectory_metadata, trajectory_summary,
+    RowKinds, process_table, reference_metadata, stations_table, trajectory_metadata,
+    trajectory_summary,
 };
 use boresight_formats::{Format, write_bytes, write_table};
 use boresight_pipeline::{Log, Processed, Settings, StationMode, Units, process_log, summarize};
@@ -25,6 +26,10 @@ pub enum FormatArg {
     Csv,
     Json,
     Parquet,
+    /// WITSML 1.4.1.1.
+    Xml,
+    /// LAS 2.0.
+    Las,
 }
 
 impl FormatArg {
@@ -33,6 +38,8 @@ impl FormatArg {
             FormatArg::Csv => "csv",
             FormatArg::Json => "json",
             FormatArg::Parquet => "parquet",
+            FormatArg::Xml => "xml",
+            FormatArg::Las => "las",
         }
     }
 }
@@ -42,7 +49,8 @@ pub struct Args {
     /// Raw probe logs: MCAP (JSON or ROS 2) or CSV.
     #[arg(value_name = "LOG", required = true)]
     pub logs: Vec<PathBuf>,
-    /// Output file (.csv, .json, .parquet, - for CSV on stdout); a folder with several logs.
+    /// Output file (.csv, .json, .parquet, .xml for WITSML 1.4.1.1, .las for LAS 2.0, - for
+    /// CSV on stdout); a folder with several logs.
     #[arg(short, long, value_name = "OUT")]
     pub output: PathBuf,
     /// Extension of the files written in the -o folder (several logs).
@@ -98,13 +106,19 @@ fn metadata(
     input: &Path,
     p: &Processed,
 ) -> Vec<(String, String)> {
+    let rows = RowKinds {
+        tie_in_rows: p.tie_in_rows(),
+        station_type: "magnetic multi-shot",
+    };
     let mut m = trajectory_metadata(
         &p.trajectory,
         settings.units,
         &settings.tie_in,
         &input.display().to_string(),
+        rows,
     );
     m.extend(args.sensor.metadata(&settings.solver));
+    m.extend(reference_metadata(&settings.limits));
     m.push((
         "stations".into(),
         match settings.mode {

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::{Result, anyhow, bail};
 use boresight_formats::render::{
-    station_rows, trajectory_metadata, trajectory_summary, trajectory_table,
+    RowKinds, station_rows, trajectory_metadata, trajectory_summary, trajectory_table,
 };
 use boresight_formats::{SurveyColumns, read_survey, write_table};
 use boresight_pipeline::Units;
@@ -26,10 +26,11 @@ fn parse_mds(text: &str) -> Result<MdList, String> {
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Station list: CSV, Parquet or JSON with md, inc, azi (aliases accepted).
+    /// Station list: CSV, Parquet, JSON or WITSML 1.4.1.1 with md, inc, azi (aliases accepted).
     #[arg(value_name = "SURVEY")]
     pub survey: PathBuf,
-    /// Output: .csv, .json or .parquet; - for CSV on standard output.
+    /// Output: .csv, .json, .parquet, .xml (WITSML 1.4.1.1) or .las (LAS 2.0); - for CSV on
+    /// standard output.
     #[arg(short, long, value_name = "OUT")]
     pub output: PathBuf,
     #[command(flatten)]
@@ -79,9 +80,25 @@ pub fn run(args: &Args) -> Result<Outcome> {
         bail!("{source}: no stations");
     }
     let units: Units = args.survey_args.units.into();
+    if let Some(declared) = survey.units.filter(|u| *u != units) {
+        // A file that says its length unit is converted to the run's.
+        let factor = units.per_metre() / declared.per_metre();
+        survey.md.iter_mut().for_each(|md| *md *= factor);
+        eprintln!(
+            "{source}: depths in {}, converted to {} (--units)",
+            declared.name(),
+            units.name()
+        );
+    }
     let tie_in = args.survey_args.tie_in.unwrap_or_default();
+    let stations = survey.md.len();
     let t = compute(&mut survey, &source, &tie_in, &args.survey_args)?;
-    let metadata = trajectory_metadata(&t, units, &tie_in, &source);
+    let interpolated = args.at.is_some() || args.step.is_some();
+    let rows = RowKinds {
+        tie_in_rows: if interpolated { 0 } else { t.len() - stations },
+        station_type: "unknown",
+    };
+    let metadata = trajectory_metadata(&t, units, &tie_in, &source, rows);
     let summary = trajectory_summary(&t, units);
     let mut table = match (&args.at, args.step) {
         (Some(mds), _) => {
