@@ -33,6 +33,11 @@ run clearance fixtures/golden/clearance-reference.csv --tol-pos 0.05 -- \
 # Station readings of a tilted-fluxgate probe made by an independent implementation.
 run solve-tilted fixtures/solve/truth.csv --tol-angle 1e-9 -- \
   solve fixtures/solve/stations.csv --calibration fixtures/solve/probe.toml --declination 3.5
+# Multi-station analysis on readings of a probe in a magnetised drill string, made by an
+# independent implementation: the truth within 0.05° above 5° inclination.
+run msa fixtures/msa/truth.csv --tol-angle 0.05 --min-inc-azi 5 -- \
+  solve fixtures/msa/stations.csv --calibration fixtures/solve/probe.toml --declination 3.5 \
+  --ref-b-total 50000 --ref-dip 65 --msa
 # The bundled demo logs of a tilted misaligned probe, in every format: against the truth
 # they were simulated from (the acceptance tolerances of process: 0.5 m, 0.03°), and
 # against the tool's own earlier output (regression: 1e-9).

@@ -209,6 +209,10 @@ pub struct QcArgs {
     /// Below this inclination (degrees) azimuth and toolface are flagged LOWINC.
     #[arg(long, value_name = "DEG", value_parser = finite, default_value = "0.5")]
     pub low_inc: f64,
+    /// Within this angle (degrees) of horizontal magnetic east-west a station is flagged EW
+    /// (weak geometry; left out of --msa's fit).
+    #[arg(long, value_name = "DEG", value_parser = positive, default_value = "15")]
+    pub ew_angle: f64,
     /// Exit with status 3 when any station is flagged.
     #[arg(long)]
     pub strict: bool,
@@ -229,6 +233,7 @@ impl QcArgs {
             tol_b_total: self.tol_b,
             tol_dip: self.tol_dip.to_radians(),
             low_inclination: self.low_inc.to_radians(),
+            east_west: self.ew_angle.to_radians(),
         })
     }
 }

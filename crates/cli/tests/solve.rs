@@ -51,11 +51,15 @@ fn exact_solve_recovers_the_attitudes_of_a_tilted_misaligned_probe() {
     }
     assert_eq!(got.col("md"), truth.col("md"));
     assert_eq!(got.col("temp")[1], 40.9);
-    assert!(
-        got.text("qc").iter().all(String::is_empty),
-        "{:?}",
-        got.text("qc")
-    );
+    // Every station passes but those whose axis lies within 15° of horizontal magnetic
+    // east-west (`EW`: 1 - sin²I·sin²Am < sin²15°), the last seven of this well.
+    let (inc, azi_mag) = (truth.col("inc"), truth.col("azi_mag"));
+    for (k, flags) in got.text("qc").iter().enumerate() {
+        let s = inc[k].to_radians().sin() * azi_mag[k].to_radians().sin();
+        let ew = 1.0 - s * s < 15f64.to_radians().sin().powi(2);
+        assert_eq!(flags, if ew { "EW" } else { "" }, "station {k}");
+    }
+    assert_eq!(got.text("qc").iter().filter(|f| *f == "EW").count(), 7);
 }
 
 #[test]
@@ -110,7 +114,10 @@ fn qc_flags_and_strict() {
     let csv = Csv::parse(&String::from_utf8_lossy(&out.get_output().stdout));
     let qc = csv.text("qc");
     assert_eq!(qc[0], "B;DIP;LOWINC");
-    assert!(qc[1..].iter().all(|q| q == "B;DIP"), "{qc:?}");
+    assert!(
+        qc[1..].iter().all(|q| q == "B;DIP" || q == "B;DIP;EW"),
+        "{qc:?}"
+    );
     boresight()
         .args([
             "solve",

@@ -3,6 +3,7 @@
 mod calibrate;
 mod errors;
 mod fuzz_regressions;
+mod msa;
 mod plot;
 mod process;
 mod solve;

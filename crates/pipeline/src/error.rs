@@ -2,6 +2,7 @@ use std::path::PathBuf;
 
 use boresight_reader::ReadError;
 use boresight_solver::calibrate::CalibrationError;
+use boresight_solver::msa::MsaError;
 use boresight_survey::SurveyError;
 
 /// What stops a pipeline run, naming the log (and the station) at fault.
@@ -17,6 +18,8 @@ pub enum PipelineError {
     DuplicateMd { path: PathBuf, md: f64, t_s: f64 },
     #[error("{}: {source}", path.display())]
     Survey { path: PathBuf, source: SurveyError },
+    #[error("{}: --msa: {source}", path.display())]
+    Msa { path: PathBuf, source: MsaError },
     #[error("{}: {source}", path.display())]
     Calibration {
         path: PathBuf,

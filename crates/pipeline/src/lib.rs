@@ -39,7 +39,7 @@ pub use calibrate::{CalibrationRun, calibrate_log};
 pub use error::PipelineError;
 pub use inspect::{Inspection, SampleSpan, inspect_log};
 pub use process::{
-    Processed, Settings, SolvedStation, StationMode, detect_stations, find_stations, process_log,
-    solve_and_survey,
+    Processed, Settings, SolvedStation, StationMode, Surveyed, detect_stations, find_stations,
+    process_log, solve_and_survey,
 };
 pub use solve::{QcSummary, SolvedReading, StationReading, solve_readings, summarize};

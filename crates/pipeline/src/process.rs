@@ -3,6 +3,7 @@
 use std::path::Path;
 
 use boresight_reader::{Log, ReadOptions, ReadReport};
+use boresight_solver::msa::{self, MsaFit, MsaSettings, MsaStation};
 use boresight_solver::{QcFlag, QcFlags, QcLimits, Solver, StationSolution};
 use boresight_stations::{DepthBinner, RawStation, StationConfig, StationFinder, StillDetector};
 use boresight_survey::{Method, Station, TieIn, Trajectory};
@@ -32,6 +33,9 @@ pub struct Settings {
     pub vs_azimuth: Option<f64>,
     pub units: Units,
     pub method: Method,
+    /// Correct the field by multi-station analysis (domain.md §12) against the reference
+    /// of `limits`.
+    pub msa: bool,
 }
 
 impl Settings {
@@ -48,6 +52,7 @@ impl Settings {
             vs_azimuth: None,
             units: Units::M,
             method: Method::MinimumCurvature,
+            msa: false,
         }
     }
 }
@@ -57,7 +62,10 @@ impl Settings {
 pub struct SolvedStation {
     pub raw: RawStation,
     pub flags: QcFlags,
+    /// The solution of the corrected field when multi-station analysis is on.
     pub solution: StationSolution,
+    /// The solution before the multi-station correction (`azi_raw`), when it is on.
+    pub uncorrected: Option<StationSolution>,
 }
 
 /// A processed log. The trajectory is in the settings' units; its first row is the tie-in
@@ -67,6 +75,8 @@ pub struct Processed {
     pub stations: Vec<SolvedStation>,
     pub trajectory: Trajectory,
     pub report: ReadReport,
+    /// The multi-station fit, when `Settings::msa` asked for one.
+    pub msa: Option<MsaFit>,
 }
 
 impl Processed {
@@ -118,13 +128,23 @@ pub fn detect_stations(
     })
 }
 
-/// Solves the stations (ordered by MD: a run out of the hole surveys upward), flags them,
-/// and computes the trajectory in the settings' units. `path` names the log in errors.
+/// The stations of a run, solved and flagged, and their trajectory.
+#[derive(Debug)]
+pub struct Surveyed {
+    pub stations: Vec<SolvedStation>,
+    pub trajectory: Trajectory,
+    pub msa: Option<MsaFit>,
+}
+
+/// Solves the stations (ordered by MD: a run out of the hole surveys upward), corrects
+/// their field by multi-station analysis when asked (domain.md §12: one fit over the run,
+/// applied to every station, flagged ones too), flags them, and computes the trajectory
+/// in the settings' units. `path` names the log in errors.
 pub fn solve_and_survey(
     path: &Path,
     mut raw: Vec<RawStation>,
     settings: &Settings,
-) -> Result<(Vec<SolvedStation>, Trajectory), PipelineError> {
+) -> Result<Surveyed, PipelineError> {
     let path_buf = || path.to_path_buf();
     if raw.is_empty() {
         return Err(PipelineError::NoStations { path: path_buf() });
@@ -134,11 +154,39 @@ pub fn solve_and_survey(
     }
     let md_of = |s: &RawStation| s.md.unwrap_or(f64::NAN);
     raw.sort_by(|a, b| md_of(a).total_cmp(&md_of(b)));
+    let body: Vec<MsaStation> = raw
+        .iter()
+        .map(|s| {
+            let (g, m) = settings.solver.body_vectors(&s.accel, &s.mag);
+            MsaStation {
+                g,
+                m,
+                skip: s.truncated,
+            }
+        })
+        .collect();
+    let msa = if settings.msa {
+        let fitted = MsaSettings::from_limits(&settings.limits)
+            .and_then(|set| msa::fit(&body, &set))
+            .map_err(|source| PipelineError::Msa {
+                path: path_buf(),
+                source,
+            })?;
+        Some(fitted)
+    } else {
+        None
+    };
     let scale = settings.units.per_metre();
     let mut solved = Vec::with_capacity(raw.len());
     let mut survey = Vec::with_capacity(raw.len());
-    for s in raw {
-        let sol = settings.solver.solve(&s.accel, &s.mag);
+    for (s, b) in raw.into_iter().zip(body) {
+        let uncorrected = settings.solver.solve_body(&b.g, &b.m);
+        let sol = match &msa {
+            Some(fit) => settings
+                .solver
+                .solve_body(&b.g, &fit.correction.apply(&b.m)),
+            None => uncorrected,
+        };
         let mut flags = settings.limits.check(&sol.angles);
         if s.noisy {
             flags.insert(QcFlag::Noisy);
@@ -165,6 +213,7 @@ pub fn solve_and_survey(
             raw: s,
             flags,
             solution: sol,
+            uncorrected: msa.is_some().then_some(uncorrected),
         });
     }
     let mut t =
@@ -175,7 +224,11 @@ pub fn solve_and_survey(
             }
         })?;
     t.set_vs_azimuth(settings.vs_azimuth);
-    Ok((solved, t))
+    Ok(Surveyed {
+        stations: solved,
+        trajectory: t,
+        msa,
+    })
 }
 
 /// One log through the whole pipeline.
@@ -185,10 +238,11 @@ pub fn process_log(
     progress: &mut dyn FnMut(u64),
 ) -> Result<Processed, PipelineError> {
     let (raw, report) = detect_stations(log, settings, progress)?;
-    let (stations, trajectory) = solve_and_survey(log.path(), raw, settings)?;
+    let surveyed = solve_and_survey(log.path(), raw, settings)?;
     Ok(Processed {
-        stations,
-        trajectory,
+        stations: surveyed.stations,
+        trajectory: surveyed.trajectory,
         report,
+        msa: surveyed.msa,
     })
 }

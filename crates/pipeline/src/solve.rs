@@ -1,5 +1,6 @@
 //! Station readings already averaged (md, accelerometers, fluxgates) to angles and QC.
 
+use boresight_solver::msa::{self, MsaError, MsaFit, MsaSettings, MsaStation};
 use boresight_solver::{QcFlag, QcFlags, QcLimits, SolveModel, Solver, StationSolution, Vector3};
 
 /// One station's averaged raw readings, as `boresight solve` reads them.
@@ -17,8 +18,11 @@ pub struct StationReading {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolvedReading {
     pub reading: StationReading,
+    /// The solution of the corrected field when multi-station analysis is on.
     pub solution: StationSolution,
     pub flags: QcFlags,
+    /// The solution before the multi-station correction, when it is on.
+    pub uncorrected: Option<StationSolution>,
 }
 
 /// What a run found, for the summary line.
@@ -32,17 +36,36 @@ pub struct QcSummary {
     pub worst_model_difference: Option<(f64, f64)>,
 }
 
-/// Solves every reading and counts the flags.
+/// Solves every reading and counts the flags; with `msa`, corrects the field by one
+/// multi-station fit over all the readings first (domain.md §12).
 pub fn solve_readings(
     readings: &[StationReading],
     solver: &Solver,
     limits: &QcLimits,
-) -> (Vec<SolvedReading>, QcSummary) {
+    msa: bool,
+) -> Result<(Vec<SolvedReading>, QcSummary, Option<MsaFit>), MsaError> {
+    let body: Vec<MsaStation> = readings
+        .iter()
+        .map(|r| {
+            let (g, m) = solver.body_vectors(&r.accel, &r.mag);
+            MsaStation { g, m, skip: false }
+        })
+        .collect();
+    let fit = if msa {
+        Some(msa::fit(&body, &MsaSettings::from_limits(limits)?)?)
+    } else {
+        None
+    };
     let mut worst: Option<(f64, f64)> = None;
     let solved: Vec<SolvedReading> = readings
         .iter()
-        .map(|r| {
-            let solution = solver.solve(&r.accel, &r.mag);
+        .zip(&body)
+        .map(|(r, b)| {
+            let uncorrected = solver.solve_body(&b.g, &b.m);
+            let solution = match &fit {
+                Some(f) => solver.solve_body(&b.g, &f.correction.apply(&b.m)),
+                None => uncorrected,
+            };
             if solver.model() != SolveModel::Exact {
                 let d = solver.azimuth_error_vs_exact(&r.accel, &r.mag).abs();
                 if worst.is_none_or(|(w, _)| d > w) {
@@ -53,11 +76,12 @@ pub fn solve_readings(
                 reading: *r,
                 solution,
                 flags: limits.check(&solution.angles),
+                uncorrected: fit.is_some().then_some(uncorrected),
             }
         })
         .collect();
     let flags: Vec<QcFlags> = solved.iter().map(|s| s.flags).collect();
-    (solved, summarize(&flags, worst))
+    Ok((solved, summarize(&flags, worst), fit))
 }
 
 /// The flag counts of a run.

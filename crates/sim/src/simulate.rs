@@ -81,6 +81,9 @@ pub struct RunShape {
     pub temp_gradient: f64,
     /// Log clock at the start, ns.
     pub t0_ns: i64,
+    /// A field that moves with the tool (a magnetised drill string), body frame x, y, z
+    /// (z along the axis), nT: added to the Earth's before the fluxgates see it.
+    pub interference: Vector3<f64>,
 }
 
 impl Default for RunShape {
@@ -99,6 +102,7 @@ impl Default for RunShape {
             surface_temp: 20.0,
             temp_gradient: 0.03,
             t0_ns: 1_765_000_000_000_000_000,
+            interference: Vector3::zeros(),
         }
     }
 }
@@ -144,7 +148,7 @@ pub fn simulate_run(
             toolface,
         };
         let (g, m) = ideal_body_vectors(&att, field);
-        let (mut rg, mut rm) = probe.raw_from_true(&g, &m);
+        let (mut rg, mut rm) = probe.raw_from_true(&g, &(m + shape.interference));
         rg += rng.noise3(shape.noise_accel);
         rm += rng.noise3(shape.noise_mag);
         if moving {

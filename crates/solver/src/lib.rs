@@ -20,6 +20,7 @@ pub mod calibrate;
 mod calibration_file;
 mod error;
 pub mod forward;
+pub mod msa;
 mod north;
 mod qc;
 pub mod rotation;

@@ -21,16 +21,21 @@ pub enum QcFlag {
     Noisy = 16,
     /// The log was cut inside this station.
     Truncated = 32,
+    /// Weak geometry: the tool axis within [`QcLimits::east_west`] of horizontal magnetic
+    /// east-west, where an axial field error turns into azimuth fastest and multi-station
+    /// analysis cannot see it (domain.md §12).
+    EastWest = 64,
 }
 
 impl QcFlag {
-    pub const ALL: [QcFlag; 6] = [
+    pub const ALL: [QcFlag; 7] = [
         QcFlag::Gravity,
         QcFlag::Field,
         QcFlag::Dip,
         QcFlag::LowInclination,
         QcFlag::Noisy,
         QcFlag::Truncated,
+        QcFlag::EastWest,
     ];
 
     /// The name in the `qc` column (interface.md).
@@ -42,6 +47,7 @@ impl QcFlag {
             QcFlag::LowInclination => "LOWINC",
             QcFlag::Noisy => "NOISY",
             QcFlag::Truncated => "TRUNCATED",
+            QcFlag::EastWest => "EW",
         }
     }
 
@@ -110,6 +116,9 @@ pub struct QcLimits {
     pub tol_dip: f64,
     /// Below this inclination the azimuth is not trusted (`LOWINC`).
     pub low_inclination: f64,
+    /// Within this angle of horizontal magnetic east-west the geometry is weak (`EW`): the
+    /// OWSG axial-correction codes leave out 15° around it.
+    pub east_west: f64,
 }
 
 impl Default for QcLimits {
@@ -123,6 +132,7 @@ impl Default for QcLimits {
             tol_b_total: 300.0,
             tol_dip: 0.25f64.to_radians(),
             low_inclination: 0.5f64.to_radians(),
+            east_west: 15f64.to_radians(),
         }
     }
 }
@@ -148,8 +158,20 @@ impl QcLimits {
         if angles.inclination.is_nan() || angles.inclination < self.low_inclination {
             flags.insert(QcFlag::LowInclination);
         }
+        if near_east_west(angles.inclination, angles.azimuth_mag, self.east_west) {
+            flags.insert(QcFlag::EastWest);
+        }
         flags
     }
+}
+
+/// Whether the tool axis (inclination, magnetic azimuth) lies within `limit` of horizontal
+/// magnetic east-west: `1 - sin²I·sin²Am` is the squared sine of the angle between the two
+/// (domain.md §12), and an axial field error moves the azimuth by `1/(that sine)` times more
+/// than it moves B_total.
+pub fn near_east_west(inclination: f64, azimuth_mag: f64, limit: f64) -> bool {
+    let s = inclination.sin() * azimuth_mag.sin();
+    1.0 - s * s < limit.sin().powi(2)
 }
 
 #[cfg(test)]
@@ -181,6 +203,16 @@ mod tests {
         );
         let f = limits.check(&angles(0.3, 1.004, 49_600.0, 69.7));
         assert_eq!(f.to_string(), "G;B;DIP;LOWINC");
+        // Horizontal, heading magnetic east (and 10° off it): weak geometry.
+        let mut east = angles(90.0, 1.0, 50_000.0, 70.0);
+        east.azimuth_mag = 100f64.to_radians();
+        assert_eq!(limits.check(&east).to_string(), "EW");
+        east.azimuth_mag = 250f64.to_radians();
+        assert_eq!(limits.check(&east).to_string(), "EW");
+        // 60° inclination heading due east: 30° from the east-west line.
+        east.inclination = 60f64.to_radians();
+        east.azimuth_mag = 90f64.to_radians();
+        assert!(limits.check(&east).is_empty());
         assert_eq!(QcFlags::parse("G;B;DIP;LOWINC"), Ok(f));
         let nan = limits.check(&angles(f64::NAN, f64::NAN, f64::NAN, f64::NAN));
         assert_eq!(nan.to_string(), "G;B;DIP;LOWINC");

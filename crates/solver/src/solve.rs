@@ -171,7 +171,14 @@ impl Solver {
     #[inline]
     pub fn solve(&self, accel: &Vector3<f64>, mag: &Vector3<f64>) -> StationSolution {
         let (g, m) = self.body_vectors(accel, mag);
-        let angles = angles_from_body(&g, &m);
+        self.solve_body(&g, &m)
+    }
+
+    /// Solves one station from its body vectors (after the sensor model, and after any
+    /// multi-station correction of the field).
+    #[inline]
+    pub fn solve_body(&self, g: &Vector3<f64>, m: &Vector3<f64>) -> StationSolution {
+        let angles = angles_from_body(g, m);
         StationSolution {
             azimuth: self.north.azimuth_from_magnetic(angles.azimuth_mag),
             angles,

@@ -8,8 +8,8 @@ use std::time::Duration;
 
 use anyhow::{Result, anyhow, bail};
 use boresight_formats::render::{
-    RowKinds, process_table, reference_metadata, stations_table, trajectory_metadata,
-    trajectory_summary,
+    RowKinds, msa_metadata, msa_report, process_table, reference_metadata, stations_table,
+    trajectory_metadata, trajectory_summary,
 };
 use boresight_formats::{Format, write_bytes, write_table};
 use boresight_pipeline::{Log, Processed, Settings, StationMode, Units, process_log, summarize};
@@ -78,6 +78,12 @@ pub struct Args {
     /// Decimals in CSV and JSON (default: the shortest form that reads back exactly).
     #[arg(long, value_name = "N")]
     pub precision: Option<usize>,
+    /// Correct the azimuths for drill-string magnetisation by multi-station analysis
+    /// against the reference field (--ref-b-total/--ref-dip or --site/--date): the axial
+    /// term, and cross-axial biases and scales where the toolfaces determine them. Adds
+    /// azi_raw (the uncorrected azimuth).
+    #[arg(long)]
+    pub msa: bool,
 }
 
 /// The pipeline's settings from the options (degrees to radians here, at the edge).
@@ -97,6 +103,7 @@ fn settings(args: &Args) -> Result<Settings> {
         vs_azimuth: args.survey.vs_azimuth.map(f64::to_radians),
         units: args.survey.units.into(),
         method: args.survey.method.into(),
+        msa: args.msa,
     })
 }
 
@@ -119,6 +126,7 @@ fn metadata(
     );
     m.extend(args.sensor.metadata(&settings.solver));
     m.extend(reference_metadata(&settings.limits));
+    m.extend(msa_metadata(p.msa.as_ref()));
     m.push((
         "stations".into(),
         match settings.mode {
@@ -237,6 +245,11 @@ pub fn run(args: &Args) -> Result<Outcome> {
             path.display(),
             summary(&p, settings.units)
         );
+        if let Some(fit) = &p.msa {
+            let offset = p.tie_in_rows();
+            let mds: Vec<f64> = p.trajectory.stations().md()[offset..].to_vec();
+            eprint!("{}", msa_report(fit, &mds, Some(settings.units)));
+        }
         let mut table = process_table(&p, settings.units);
         table.metadata = metadata(args, &settings, &path, &p);
         if args.plot.is_some() {

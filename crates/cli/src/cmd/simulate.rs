@@ -28,6 +28,34 @@ pub enum LogFormatArg {
     Ros2,
 }
 
+/// `--interference AXIAL[,X,Y]` (nT, body frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Interference {
+    pub axial: f64,
+    pub x: f64,
+    pub y: f64,
+}
+
+fn parse_interference(text: &str) -> Result<Interference, String> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(crate::args::finite)
+        .collect::<Result<_, _>>()?;
+    match v.as_slice() {
+        [axial] => Ok(Interference {
+            axial: *axial,
+            x: 0.0,
+            y: 0.0,
+        }),
+        [axial, x, y] => Ok(Interference {
+            axial: *axial,
+            x: *x,
+            y: *y,
+        }),
+        _ => Err("AXIAL or AXIAL,X,Y (nT)".into()),
+    }
+}
+
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Well plan: CSV (or Parquet) of md, inc, azi (true north), metres. Default: a demo
@@ -76,6 +104,10 @@ pub struct Args {
     /// A stand run for calibration instead: this many still orientations, no depth.
     #[arg(long, value_name = "N")]
     pub stand: Option<usize>,
+    /// A field that moves with the tool (a magnetised drill string), nT in the body frame:
+    /// along the axis, and optionally cross-axial x and y.
+    #[arg(long, value_name = "AXIAL[,X,Y]", value_parser = parse_interference, allow_hyphen_values = true)]
+    pub interference: Option<Interference>,
     /// Seed of the noise and toolfaces.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -189,6 +221,11 @@ pub fn run(args: &Args) -> Result<Outcome> {
             noise_mag: args.noise_nt,
             vibration: args.vibration_g,
             toolface_rate: args.toolface_rate.to_radians(),
+            interference: args
+                .interference
+                .map_or_else(boresight_solver::Vector3::zeros, |i| {
+                    boresight_solver::Vector3::new(i.x, i.y, i.axial)
+                }),
             ..RunShape::default()
         };
         let run = survey_run(

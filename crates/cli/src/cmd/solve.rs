@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
-use boresight_formats::render::{solve_table, tool};
+use boresight_formats::render::{msa_metadata, msa_report, solve_table, tool};
 use boresight_formats::{read_station_readings, write_table};
 use boresight_pipeline::solve_readings;
 use boresight_solver::Solver;
@@ -16,7 +16,8 @@ pub struct Args {
     /// Station readings: CSV with md, gx, gy, gz (g), bx, by, bz (nT), optional temp_c.
     #[arg(value_name = "RAW")]
     pub raw: PathBuf,
-    /// Output: .csv, .json or .parquet; - for CSV on standard output.
+    /// Output: .csv, .json, .parquet, .xml (WITSML 1.4.1.1) or .las (LAS 2.0); - for CSV on
+    /// standard output.
     #[arg(short, long, value_name = "OUT")]
     pub output: PathBuf,
     #[command(flatten)]
@@ -28,6 +29,10 @@ pub struct Args {
     /// Decimals in CSV and JSON (default: the shortest form that reads back exactly).
     #[arg(long, value_name = "N")]
     pub precision: Option<usize>,
+    /// Correct the field by multi-station analysis over all the readings (as `process
+    /// --msa`); adds azi_raw.
+    #[arg(long)]
+    pub msa: bool,
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
@@ -43,13 +48,19 @@ pub fn run(args: &Args) -> Result<Outcome> {
             }
         })?;
     let readings = read_station_readings(&args.raw, args.sensor.accel_unit.to_g())?;
-    let (solved, summary) = solve_readings(&readings, &solver, &limits);
+    let (solved, summary, fit) = solve_readings(&readings, &solver, &limits, args.msa)
+        .map_err(|e| anyhow::anyhow!("{}: --msa: {e}", args.raw.display()))?;
     let mut table = solve_table(&solved);
     table.metadata = vec![
         ("tool".into(), tool()),
         ("input".into(), args.raw.display().to_string()),
     ];
     table.metadata.extend(args.sensor.metadata(&solver));
+    table.metadata.extend(msa_metadata(fit.as_ref()));
+    if let Some(fit) = &fit {
+        let mds: Vec<f64> = readings.iter().map(|r| r.md).collect();
+        eprint!("{}", msa_report(fit, &mds, None));
+    }
     write_table(table, &args.output, args.precision)?;
     eprintln!("solve: {}", summary.line());
     Ok(if args.qc.strict && summary.flagged > 0 {
