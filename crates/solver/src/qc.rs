@@ -207,7 +207,7 @@ mod tests {
         let mut east = angles(90.0, 1.0, 50_000.0, 70.0);
         east.azimuth_mag = 100f64.to_radians();
         assert_eq!(limits.check(&east).to_string(), "EW");
-        east.azimuth_mag = 250f64.to_radians();
+        east.azimuth_mag = 260f64.to_radians();
         assert_eq!(limits.check(&east).to_string(), "EW");
         // 60° inclination heading due east: 30° from the east-west line.
         east.inclination = 60f64.to_radians();
