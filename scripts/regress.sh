@@ -51,4 +51,22 @@ for log in demo.csv demo_json.mcap demo_ros2.mcap; do
       --ref-b-total 50000 --ref-dip 65
   done
 done
+# Continuous logs of a tool that moves, spins and shakes (domain.md §7a): the Rust
+# simulator's against its truth at the bins' centres (the acceptance bounds of continuous
+# mode: 1.5 m, 0.3° of azimuth above 10°; the rest tighter in the tests, which also hold the
+# independent Python log to its truth) and both against the tool's own earlier output (1e-9).
+for log in demo_continuous.mcap continuous_py.csv; do
+  name=${log%.*}
+  goldens=("fixtures/golden/${name}.csv")
+  [ "$name" = demo_continuous ] && goldens+=("fixtures/logs/${name}.truth.csv")
+  for golden in "${goldens[@]}"; do
+    case $golden in
+      *truth*) tol=(--tol-pos 1.5 --tol-angle 0.3 --min-inc-azi 10) ;;
+      *) tol=(--tol-pos 1e-9 --tol-angle 1e-9) ;;
+    esac
+    run "process-$name" "$golden" "${tol[@]}" -- \
+      process "fixtures/logs/$log" --calibration fixtures/solve/probe.toml --declination 3.5 \
+      --ref-b-total 50000 --ref-dip 65 --stations every:10
+  done
+done
 exit $fail

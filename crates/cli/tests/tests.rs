@@ -1,6 +1,7 @@
 //! The CLI, end to end, through the built binary (assert_cmd).
 
 mod calibrate;
+mod continuous;
 mod errors;
 mod fuzz_regressions;
 mod msa;

@@ -5,7 +5,7 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use boresight_pipeline::{Processed, SolvedReading, SolvedStation};
+use boresight_pipeline::{NoiseFloor, Processed, SolvedReading, SolvedStation};
 use boresight_sim::SurveyRun;
 use boresight_solver::forward::Attitude;
 use boresight_solver::msa::{Exclusion, MsaFit};
@@ -198,6 +198,26 @@ pub fn process_table(p: &Processed, units: Units) -> Table {
     let mut qc = vec![String::new(); offset];
     qc.extend(p.stations.iter().map(|x| x.flags.to_string()));
     table.push("qc", Values::Str(qc));
+    if p.stations.iter().any(|x| x.raw.floor.is_some()) {
+        // Stations estimated sample by sample (domain.md §7a): samples left out, and the
+        // noise floor (1σ/√n) of inclination, azimuth and dip, degrees.
+        let mut rejected = vec![0u32; offset];
+        rejected.extend(p.stations.iter().map(|x| x.raw.rejected));
+        table.push("rejected", Values::U32(rejected));
+        for (name, f) in [
+            (
+                "inc_floor",
+                (|n: &NoiseFloor| n.inclination) as fn(&NoiseFloor) -> f64,
+            ),
+            ("azi_floor", |n| n.azimuth),
+            ("dip_floor", |n| n.dip),
+        ] {
+            table.push(
+                name,
+                col(&|x| x.raw.floor.as_ref().map(|n| f(n).to_degrees())),
+            );
+        }
+    }
     if p.msa.is_some() {
         // The azimuth before the multi-station correction (interface.md, `--msa`).
         table.push(
@@ -402,6 +422,41 @@ pub fn survey_truth_table(run: &SurveyRun, dip_deg: f64, b_total: f64) -> Table 
     truth.push("b_total", col(&|_| b_total));
     truth.push("temp", col(&|s| s.temp));
     truth
+}
+
+/// The truth of a simulated continuous run: the plan the probe followed at its first MD and
+/// the centres of depth bins of `every` m, in `process`'s columns (no toolface: the tool
+/// spins; no DLS: the plan's curvature at a point is not the dog-leg between bins).
+pub fn plan_truth_table(
+    run: &SurveyRun,
+    every: f64,
+    dip_deg: f64,
+    b_total: f64,
+) -> Result<Table, boresight_survey::SurveyError> {
+    let (first, last) = match (run.plan.point(0), run.plan.last()) {
+        (Some(a), Some(b)) => (a.md, b.md),
+        _ => (0.0, 0.0),
+    };
+    // The tie-in (the first MD) and the bins' centres.
+    let mut mds = vec![first];
+    let mut k = (first / every).floor();
+    while (k + 1.0) * every <= last + 1e-9 {
+        let md = (k + 0.5) * every;
+        if md > first {
+            mds.push(md);
+        }
+        k += 1.0;
+    }
+    let points = run.plan.at_mds(&mds)?;
+    let mut truth = trajectory_table(&points, Units::M);
+    // The plan's own curvature at a point is not the dog-leg between bins: left out.
+    truth.columns.retain(|(name, _)| name != "dls");
+    // The tie-in row measured nothing (as `process` writes it).
+    let measured = |v: f64| padded(1, (1..points.len()).map(|_| Some(v)));
+    truth.push("dip", measured(dip_deg));
+    truth.push("g_total", measured(1.0));
+    truth.push("b_total", measured(b_total));
+    Ok(truth)
 }
 
 /// The truth of a simulated stand run: the attitude of each orientation.

@@ -31,9 +31,10 @@ mod error;
 mod inspect;
 mod process;
 mod solve;
+mod window;
 
 pub use boresight_reader::{Log, ReadError, ReadOptions, ReadReport};
-pub use boresight_stations::{RawStation, StationConfig};
+pub use boresight_stations::{NoiseFloor, RawStation, StationConfig};
 pub use boresight_types::{Sample, Units};
 pub use calibrate::{CalibrationRun, calibrate_log};
 pub use error::PipelineError;

@@ -5,7 +5,11 @@ use std::path::Path;
 use boresight_reader::{Log, ReadOptions, ReadReport};
 use boresight_solver::msa::{self, MsaFit, MsaSettings, MsaStation};
 use boresight_solver::{QcFlag, QcFlags, QcLimits, Solver, StationSolution};
-use boresight_stations::{DepthBinner, RawStation, StationConfig, StationFinder, StillDetector};
+use boresight_stations::{
+    DepthBinner, RawStation, StationConfig, StationFinder, StillDetector, WindowEstimator,
+};
+
+use crate::window::ToolfaceFree;
 use boresight_survey::{Method, Station, TieIn, Trajectory};
 use boresight_types::{Sample, Units};
 
@@ -115,9 +119,17 @@ pub fn detect_stations(
     settings: &Settings,
     progress: &mut dyn FnMut(u64),
 ) -> Result<(Vec<RawStation>, ReadReport), PipelineError> {
+    // Stations that do not depend on toolface (domain.md §7a): every depth bin, and a still
+    // in which the tool turned.
+    let estimator: std::sync::Arc<dyn WindowEstimator> =
+        std::sync::Arc::new(ToolfaceFree::new(settings.solver.clone()));
     let finder = match settings.mode {
-        StationMode::Stops => StationFinder::Stills(StillDetector::new(settings.detect)),
-        StationMode::Every(bin) => StationFinder::DepthBins(DepthBinner::new(bin, settings.detect)),
+        StationMode::Stops => {
+            StationFinder::Stills(StillDetector::with_estimator(settings.detect, estimator))
+        }
+        StationMode::Every(bin) => {
+            StationFinder::DepthBins(DepthBinner::with_estimator(bin, settings.detect, estimator))
+        }
     };
     let mut count = 0u64;
     find_stations(log, &settings.read, finder, &mut |_| {
@@ -193,6 +205,9 @@ pub fn solve_and_survey(
         }
         if s.truncated {
             flags.insert(QcFlag::Truncated);
+        }
+        if s.moving {
+            flags.insert(QcFlag::Moving);
         }
         let md = md_of(&s) * scale;
         if let Some(last) = survey.last().map(|p: &Station| p.md)

@@ -44,6 +44,9 @@ pub struct SurveyRun {
     pub truths: Vec<TruthStation>,
     /// The true stations by minimum curvature from the origin: what `process` should find.
     pub trajectory: Trajectory,
+    /// The plan the probe followed (minimum curvature between its stations): the truth of
+    /// a continuous log at any MD.
+    pub plan: Trajectory,
 }
 
 /// Runs the probe along `plan` (minimum curvature between its stations, from its first),
@@ -101,7 +104,16 @@ pub fn survey_run(
             azi: s.azimuth,
         })
         .collect();
-    let trajectory = Trajectory::compute(&stations, &TieIn::default(), Method::MinimumCurvature)
-        .map_err(SimError::Truth)?;
-    Ok(SurveyRun { truths, trajectory })
+    // A continuous run (no stops) has no station truth: the plan is its truth.
+    let trajectory = if stations.is_empty() {
+        t.clone()
+    } else {
+        Trajectory::compute(&stations, &TieIn::default(), Method::MinimumCurvature)
+            .map_err(SimError::Truth)?
+    };
+    Ok(SurveyRun {
+        truths,
+        trajectory,
+        plan: t,
+    })
 }

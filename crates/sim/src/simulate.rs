@@ -74,6 +74,8 @@ pub struct RunShape {
     pub noise_mag: f64,
     /// Extra accelerometer scatter while moving (vibration), 1σ in g.
     pub vibration: f64,
+    /// Extra fluxgate scatter while moving, 1σ in nT.
+    pub noise_mag_moving: f64,
     /// Toolface turn rate while moving, rad/s.
     pub toolface_rate: f64,
     /// Temperature at surface and gradient (°C, °C per m of MD).
@@ -98,6 +100,7 @@ impl Default for RunShape {
             noise_accel: 2e-4,
             noise_mag: 5.0,
             vibration: 2e-3,
+            noise_mag_moving: 0.0,
             toolface_rate: 0.2,
             surface_temp: 20.0,
             temp_gradient: 0.03,
@@ -153,6 +156,7 @@ pub fn simulate_run(
         rm += rng.noise3(shape.noise_mag);
         if moving {
             rg += rng.noise3(shape.vibration);
+            rm += rng.noise3(shape.noise_mag_moving);
         }
         emit(Sample {
             t_ns: shape.t0_ns + (t * 1e9).round() as i64,

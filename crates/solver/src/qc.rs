@@ -25,10 +25,13 @@ pub enum QcFlag {
     /// east-west, where an axial field error turns into azimuth fastest and multi-station
     /// analysis cannot see it (domain.md §12).
     EastWest = 64,
+    /// A continuous-mode station whose bin lost more than 30% of its samples to
+    /// accelerations beyond the noise.
+    Moving = 128,
 }
 
 impl QcFlag {
-    pub const ALL: [QcFlag; 7] = [
+    pub const ALL: [QcFlag; 8] = [
         QcFlag::Gravity,
         QcFlag::Field,
         QcFlag::Dip,
@@ -36,6 +39,7 @@ impl QcFlag {
         QcFlag::Noisy,
         QcFlag::Truncated,
         QcFlag::EastWest,
+        QcFlag::Moving,
     ];
 
     /// The name in the `qc` column (interface.md).
@@ -48,6 +52,7 @@ impl QcFlag {
             QcFlag::Noisy => "NOISY",
             QcFlag::Truncated => "TRUNCATED",
             QcFlag::EastWest => "EW",
+            QcFlag::Moving => "MOVING",
         }
     }
 

@@ -58,13 +58,57 @@ pub struct RawStation {
     pub noisy: bool,
     /// The log was cut inside this station.
     pub truncated: bool,
+    /// Samples of the window left out (accelerations, spikes) by a toolface-free estimate.
+    pub rejected: u32,
+    /// A moving window that lost too many samples to accelerations (`MOVING`).
+    pub moving: bool,
+    /// The noise floor of the estimate, when it was made sample by sample (domain.md §7a).
+    pub floor: Option<NoiseFloor>,
+}
+
+/// The 1σ uncertainty of a window's estimate from its own scatter (σ/√n), radians.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NoiseFloor {
+    pub inclination: f64,
+    pub azimuth: f64,
+    pub dip: f64,
+}
+
+/// Turns the samples of a window (a still, or a depth bin) into a station. The plain
+/// robust mean ([`PlainMean`]) is this crate's; an estimator that does not depend on
+/// toolface needs the sensor model and lives with it (the pipeline's).
+pub trait WindowEstimator: Send + Sync + std::fmt::Debug {
+    /// `moving`: the window is a depth bin of a moving tool, not a still.
+    fn estimate(
+        &self,
+        samples: &[Sample],
+        config: &StationConfig,
+        truncated: bool,
+        moving: bool,
+    ) -> Option<RawStation>;
+}
+
+/// The robust mean of each raw component ([`average`]).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct PlainMean;
+
+impl WindowEstimator for PlainMean {
+    fn estimate(
+        &self,
+        samples: &[Sample],
+        config: &StationConfig,
+        truncated: bool,
+        _moving: bool,
+    ) -> Option<RawStation> {
+        average(samples, config, truncated)
+    }
 }
 
 /// Mean of the values within 3 scaled MADs of the median, and their standard deviation:
 /// a robust mean that shrugs off a few jolts. Summed as deviations from the median, so
 /// that a constant reading averages to itself exactly. When more than half the values
 /// equal the median (MAD = 0) the scale falls back to the mean absolute deviation.
-fn robust_mean(values: &mut [f64]) -> (f64, f64) {
+pub fn robust_mean(values: &mut [f64]) -> (f64, f64) {
     let n = values.len();
     if n == 0 {
         return (f64::NAN, f64::NAN);
@@ -133,6 +177,9 @@ pub fn average(samples: &[Sample], config: &StationConfig, truncated: bool) -> O
         temp: temp.map(|t| t.0),
         noisy: accel_std.max() > config.noisy_accel || mag_std.max() > config.noisy_mag,
         truncated,
+        rejected: 0,
+        moving: false,
+        floor: None,
     })
 }
 
@@ -140,6 +187,7 @@ pub fn average(samples: &[Sample], config: &StationConfig, truncated: bool) -> O
 #[derive(Debug)]
 pub struct StillDetector {
     config: StationConfig,
+    estimator: std::sync::Arc<dyn WindowEstimator>,
     run: Vec<Sample>,
     /// The reference the run is compared with: the mean of its first samples.
     reference: Option<(Vector3<f64>, Vector3<f64>, Option<f64>)>,
@@ -153,8 +201,16 @@ pub const MISFITS_TO_END: usize = 3;
 
 impl StillDetector {
     pub fn new(config: StationConfig) -> Self {
+        Self::with_estimator(config, std::sync::Arc::new(PlainMean))
+    }
+
+    pub fn with_estimator(
+        config: StationConfig,
+        estimator: std::sync::Arc<dyn WindowEstimator>,
+    ) -> Self {
         Self {
             config,
+            estimator,
             run: Vec::new(),
             reference: None,
             misfits: Vec::new(),
@@ -242,7 +298,7 @@ impl StillDetector {
         }
         let lo = run.partition_point(|s| s.t_ns < from);
         let hi = run.partition_point(|s| s.t_ns <= to);
-        if let Some(station) = average(&run[lo..hi], c, truncated) {
+        if let Some(station) = self.estimator.estimate(&run[lo..hi], c, truncated, false) {
             emit(station);
         }
     }
@@ -253,15 +309,25 @@ impl StillDetector {
 pub struct DepthBinner {
     bin: f64,
     config: StationConfig,
+    estimator: std::sync::Arc<dyn WindowEstimator>,
     current: Option<i64>,
     samples: Vec<Sample>,
 }
 
 impl DepthBinner {
     pub fn new(bin: f64, config: StationConfig) -> Self {
+        Self::with_estimator(bin, config, std::sync::Arc::new(PlainMean))
+    }
+
+    pub fn with_estimator(
+        bin: f64,
+        config: StationConfig,
+        estimator: std::sync::Arc<dyn WindowEstimator>,
+    ) -> Self {
         Self {
             bin,
             config,
+            estimator,
             current: None,
             samples: Vec::new(),
         }
@@ -287,7 +353,9 @@ impl DepthBinner {
         let samples = std::mem::take(&mut self.samples);
         self.current = None;
         if samples.len() >= 3
-            && let Some(station) = average(&samples, &self.config, truncated)
+            && let Some(station) = self
+                .estimator
+                .estimate(&samples, &self.config, truncated, true)
         {
             emit(station);
         }

@@ -6,6 +6,7 @@ use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, anyhow, bail};
+use boresight_formats::render::plan_truth_table;
 use boresight_formats::render::{stand_truth_table, survey_truth_table};
 use boresight_formats::{persist, read_survey, temp_beside, write_table};
 use boresight_pipeline::Sample;
@@ -104,6 +105,13 @@ pub struct Args {
     /// A stand run for calibration instead: this many still orientations, no depth.
     #[arg(long, value_name = "N")]
     pub stand: Option<usize>,
+    /// Extra fluxgate noise while the tool moves, 1σ nT.
+    #[arg(long, value_name = "NT", value_parser = finite, default_value = "0")]
+    pub moving_noise_nt: f64,
+    /// Write the truth every M of MD (at the centres of `process --stations every:M`'s
+    /// bins, from the plan the probe followed) instead of at the stops: for continuous logs.
+    #[arg(long, value_name = "M", value_parser = positive)]
+    pub truth_every: Option<f64>,
     /// A field that moves with the tool (a magnetised drill string), nT in the body frame:
     /// along the axis, and optionally cross-axial x and y.
     #[arg(long, value_name = "AXIAL[,X,Y]", value_parser = parse_interference, allow_hyphen_values = true)]
@@ -220,6 +228,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
             noise_accel: args.noise_g,
             noise_mag: args.noise_nt,
             vibration: args.vibration_g,
+            noise_mag_moving: args.moving_noise_nt,
             toolface_rate: args.toolface_rate.to_radians(),
             interference: args
                 .interference
@@ -238,7 +247,10 @@ pub fn run(args: &Args) -> Result<Outcome> {
             args.seed,
             &mut emit,
         )?;
-        survey_truth_table(&run, args.dip, args.b_total)
+        match args.truth_every {
+            Some(every) => plan_truth_table(&run, every, args.dip, args.b_total)?,
+            None => survey_truth_table(&run, args.dip, args.b_total),
+        }
     };
     if let Some(e) = write_error {
         bail!("{}: {e}", args.output.display());
