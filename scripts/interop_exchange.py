@@ -71,6 +71,22 @@ print(json.dumps(out))
 """ % ([p[0] for p in PAIRS],)
 
 
+COV = r"""
+import sys
+kind, path = sys.argv[1], sys.argv[2]
+if kind == "read":
+    from komle.bindings.v1411.read import witsml
+else:
+    from komle.bindings.v1411.write import witsml
+doc = witsml.CreateFromDocument(open(path).read())
+s = doc.trajectory[0].trajectoryStation[1]
+c = s.matrixCov
+assert c is not None and float(c.varianceNN.value()) == 1.5 and str(c.varianceNN.uom) == "ft2"
+assert float(s.magTotalFieldReference.value()) == 50000.0
+print(f"varianceNN {float(c.varianceNN.value())} {c.varianceNN.uom}, {len(doc.trajectory[0].trajectoryStation)} stations")
+"""
+
+
 def read_csv(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
@@ -168,6 +184,18 @@ def main():
                 failures += 1
             print(f"{name}: trajectory read back from WITSML: {len(back)} rows, "
                   f"largest difference {worst:.3g}")
+        # A document with a covariance (what an error model adds: matrixCov from the nn ...
+        # columns), the reference field, rawData and QC comments: the fuzz seed written by
+        # the tool's own writer, through both bindings.
+        seed = ROOT / "fuzz/seeds/witsml/process-ft.xml"
+        for kind in ("read", "write"):
+            check = subprocess.run([sys.executable, "-c", COV, kind, str(seed)],
+                                   capture_output=True, text=True)
+            if check.returncode != 0:
+                print(f"matrixCov document ({kind} bindings): {check.stderr.strip()[-400:]}")
+                failures += 1
+            else:
+                print(f"matrixCov document parsed by komle-plus {kind} bindings: {check.stdout.strip()}")
     if failures:
         print(f"interop: {failures} differences")
         sys.exit(1)

@@ -630,6 +630,32 @@ mod tests {
     }
 
     #[test]
+    fn covariance_columns_become_matrix_cov_and_read_back() {
+        let mut t = table("ft");
+        let cov = [
+            ("nn", 1.25),
+            ("ee", 2.5),
+            ("vv", 0.125),
+            ("ne", -0.5),
+            ("nv", 0.0625),
+            ("ev", -0.03125),
+        ];
+        for (name, v) in cov {
+            t.push(name, Values::F64(vec![v, 2.0 * v, 3.0 * v]));
+        }
+        let xml = write(&t);
+        assert!(
+            xml.contains(r#"<varianceNN uom="ft2">2.5</varianceNN>"#),
+            "{xml}"
+        );
+        assert!(xml.contains(r#"<varianceNE uom="ft2">-1.0</varianceNE>"#));
+        let back = witsml_table(Path::new("run.xml"), xml.as_bytes()).expect("read"); // ok: test
+        for (name, _) in cov {
+            assert_eq!(back.column(name), t.column(name), "{name}");
+        }
+    }
+
+    #[test]
     fn uoms_are_converted_to_the_unit_of_md() {
         let xml = br#"<?xml version="1.0"?>
 <trajectorys xmlns="http://www.witsml.org/schemas/1series" version="1.4.1.1">
