@@ -14,6 +14,7 @@
 
 use std::f64::consts::PI;
 
+use boresight_solver::angle::wrap_pi;
 use boresight_solver::{SolveModel, Solver, Vector3, angles_from_body};
 use boresight_stations::{
     NoiseFloor, RawStation, StationConfig, WindowEstimator, average, robust_mean,
@@ -44,10 +45,6 @@ impl ToolfaceFree {
 
 fn rotate_z(v: &Vector3<f64>, c: f64, s: f64) -> Vector3<f64> {
     Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z)
-}
-
-fn wrap_pi(a: f64) -> f64 {
-    (a + PI).rem_euclid(2.0 * PI) - PI
 }
 
 /// Which values lie within `k` standard deviations (at least `floor`) of `centre`. The
