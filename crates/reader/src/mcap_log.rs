@@ -11,17 +11,13 @@ use std::path::Path;
 use rayon::prelude::*;
 
 use crate::assemble::Reading;
-use crate::mcap_records::{self, ChunkIndex, Summary};
+use crate::mcap_records::{
+    self, ChunkIndex, OP_CHANNEL, OP_CHUNK, OP_DATA_END, OP_FOOTER, OP_HEADER, OP_MESSAGE,
+    OP_SCHEMA, Summary,
+};
 use crate::{ChannelStats, ReadError, ReadOptions, cdr, json};
 
 const MAGIC: &[u8] = mcap::MAGIC;
-const OP_HEADER: u8 = 0x01;
-const OP_FOOTER: u8 = 0x02;
-const OP_SCHEMA: u8 = 0x03;
-const OP_CHANNEL: u8 = 0x04;
-const OP_MESSAGE: u8 = 0x05;
-const OP_CHUNK: u8 = 0x06;
-const OP_DATA_END: u8 = 0x0F;
 
 pub use boresight_types::STANDARD_GRAVITY;
 

@@ -41,10 +41,15 @@ pub(crate) struct Summary<'a> {
     pub chunk_indexes: Vec<ChunkIndex>,
 }
 
-const OP_FOOTER: u8 = 0x02;
-const OP_SCHEMA: u8 = 0x03;
-const OP_CHANNEL: u8 = 0x04;
-const OP_CHUNK_INDEX: u8 = 0x08;
+/// Record opcodes of the MCAP specification.
+pub(crate) const OP_HEADER: u8 = 0x01;
+pub(crate) const OP_FOOTER: u8 = 0x02;
+pub(crate) const OP_SCHEMA: u8 = 0x03;
+pub(crate) const OP_CHANNEL: u8 = 0x04;
+pub(crate) const OP_MESSAGE: u8 = 0x05;
+pub(crate) const OP_CHUNK: u8 = 0x06;
+pub(crate) const OP_CHUNK_INDEX: u8 = 0x08;
+pub(crate) const OP_DATA_END: u8 = 0x0F;
 const MAGIC_LEN: usize = 8;
 /// opcode (1) + length (8) + summary_start (8) + summary_offset_start (8) + crc (4).
 const FOOTER_LEN: usize = 29;
