@@ -184,9 +184,11 @@ pub fn write_witsml(table: &Table, out: &mut dyn Write, path: &Path) -> std::io:
         ),
     ];
     let msa = table.meta("msa").is_some_and(|v| v != "off");
+    // Every covariance column there is (a document read with only some of them writes
+    // back the same ones).
     let has_cov = ["nn", "ne", "nv", "ee", "ev", "vv"]
         .iter()
-        .all(|c| table.column(c).is_some());
+        .any(|c| table.column(c).is_some());
     let raw = [
         ("gravAxialRaw", "gz", "gn"),
         ("gravTran1Raw", "gx", "gn"),
@@ -653,6 +655,20 @@ mod tests {
         for (name, _) in cov {
             assert_eq!(back.column(name), t.column(name), "{name}");
         }
+    }
+
+    #[test]
+    fn a_document_with_part_of_a_covariance_writes_back_the_same_part() {
+        // Found by the `witsml` fuzz target (fuzz/regressions/witsml/partial-covariance.xml):
+        // the writer wrote matrixCov only when all six terms were there.
+        let bytes = include_bytes!("../../../fuzz/regressions/witsml/partial-covariance.xml");
+        let p = Path::new("x.xml");
+        let t = witsml_table(p, bytes).expect("read"); // ok: test
+        assert!(t.column("nn").is_some() && t.column("ee").is_none());
+        let mut out = Vec::new();
+        write_witsml(&t, &mut out, p).expect("write"); // ok: test
+        let again = witsml_table(p, &out).expect("read again"); // ok: test
+        assert_eq!(again.columns, t.columns);
     }
 
     #[test]
