@@ -3,12 +3,13 @@
 use std::path::Path;
 
 use boresight_reader::{Log, ReadOptions, ReadReport};
-use boresight_solver::msa::{self, MsaFit, MsaSettings, MsaStation};
+use boresight_solver::msa::{MsaFit, MsaStation};
 use boresight_solver::{QcFlag, QcFlags, QcLimits, Solver, StationSolution};
 use boresight_stations::{
     DepthBinner, RawStation, StationConfig, StationFinder, StillDetector, WindowEstimator,
 };
 
+use crate::solve::solve_bodies;
 use crate::window::ToolfaceFree;
 use boresight_survey::{Method, Station, TieIn, Trajectory};
 use boresight_types::{Sample, Units};
@@ -177,28 +178,15 @@ pub fn solve_and_survey(
             }
         })
         .collect();
-    let msa = if settings.msa {
-        let fitted = MsaSettings::from_limits(&settings.limits)
-            .and_then(|set| msa::fit(&body, &set))
-            .map_err(|source| PipelineError::Msa {
-                path: path_buf(),
-                source,
-            })?;
-        Some(fitted)
-    } else {
-        None
-    };
+    let (msa, solutions) = solve_bodies(&body, &settings.solver, &settings.limits, settings.msa)
+        .map_err(|source| PipelineError::Msa {
+            path: path_buf(),
+            source,
+        })?;
     let scale = settings.units.per_metre();
     let mut solved = Vec::with_capacity(raw.len());
     let mut survey = Vec::with_capacity(raw.len());
-    for (s, b) in raw.into_iter().zip(body) {
-        let uncorrected = settings.solver.solve_body(&b.g, &b.m);
-        let sol = match &msa {
-            Some(fit) => settings
-                .solver
-                .solve_body(&b.g, &fit.correction.apply(&b.m)),
-            None => uncorrected,
-        };
+    for (s, (sol, uncorrected)) in raw.into_iter().zip(solutions) {
         let mut flags = settings.limits.check(&sol.angles);
         if s.noisy {
             flags.insert(QcFlag::Noisy);
@@ -228,7 +216,7 @@ pub fn solve_and_survey(
             raw: s,
             flags,
             solution: sol,
-            uncorrected: msa.is_some().then_some(uncorrected),
+            uncorrected,
         });
     }
     let mut t =

@@ -51,21 +51,12 @@ pub fn solve_readings(
             MsaStation { g, m, skip: false }
         })
         .collect();
-    let fit = if msa {
-        Some(msa::fit(&body, &MsaSettings::from_limits(limits)?)?)
-    } else {
-        None
-    };
+    let (fit, solutions) = solve_bodies(&body, solver, limits, msa)?;
     let mut worst: Option<(f64, f64)> = None;
     let solved: Vec<SolvedReading> = readings
         .iter()
-        .zip(&body)
-        .map(|(r, b)| {
-            let uncorrected = solver.solve_body(&b.g, &b.m);
-            let solution = match &fit {
-                Some(f) => solver.solve_body(&b.g, &f.correction.apply(&b.m)),
-                None => uncorrected,
-            };
+        .zip(solutions)
+        .map(|(r, (solution, uncorrected))| {
             if solver.model() != SolveModel::Exact {
                 let d = solver.azimuth_error_vs_exact(&r.accel, &r.mag).abs();
                 if worst.is_none_or(|(w, _)| d > w) {
@@ -76,12 +67,45 @@ pub fn solve_readings(
                 reading: *r,
                 solution,
                 flags: limits.check(&solution.angles),
-                uncorrected: fit.is_some().then_some(uncorrected),
+                uncorrected,
             }
         })
         .collect();
     let flags: Vec<QcFlags> = solved.iter().map(|s| s.flags).collect();
     Ok((solved, summarize(&flags, worst), fit))
+}
+
+/// A station's solution, and the one before the multi-station correction when there is one.
+pub(crate) type Solutions = (StationSolution, Option<StationSolution>);
+
+/// Solves stations from their body vectors; with `msa`, fits one multi-station correction
+/// over them first (domain.md §12) and solves the corrected field, keeping the uncorrected
+/// solution beside it. Shared by `solve_readings` and `process`'s `solve_and_survey`.
+pub(crate) fn solve_bodies(
+    body: &[MsaStation],
+    solver: &Solver,
+    limits: &QcLimits,
+    msa: bool,
+) -> Result<(Option<MsaFit>, Vec<Solutions>), MsaError> {
+    let fit = if msa {
+        Some(msa::fit(body, &MsaSettings::from_limits(limits)?)?)
+    } else {
+        None
+    };
+    let solutions = body
+        .iter()
+        .map(|b| {
+            let uncorrected = solver.solve_body(&b.g, &b.m);
+            match &fit {
+                Some(f) => (
+                    solver.solve_body(&b.g, &f.correction.apply(&b.m)),
+                    Some(uncorrected),
+                ),
+                None => (uncorrected, None),
+            }
+        })
+        .collect();
+    Ok((fit, solutions))
 }
 
 /// The flag counts of a run.
