@@ -132,11 +132,11 @@ impl WindowEstimator for ToolfaceFree {
         // The noise floor: the scatter of the samples' own angles, over √n.
         let mean_angles = angles_from_body(&g_mean, &m_mean);
         let n = turned.len() as f64;
+        // Each sample solved once; its three angles read from that.
+        let angles: Vec<boresight_solver::BodyAngles> =
+            turned.iter().map(|(g, m)| angles_from_body(g, m)).collect();
         let spread = |f: &dyn Fn(&boresight_solver::BodyAngles) -> f64| {
-            let mut v: Vec<f64> = turned
-                .iter()
-                .map(|(g, m)| f(&angles_from_body(g, m)))
-                .collect();
+            let mut v: Vec<f64> = angles.iter().map(f).collect();
             robust_mean(&mut v).1 / n.sqrt()
         };
         let floor = NoiseFloor {
