@@ -1,0 +1,18 @@
+//! Position uncertainty by the ISCWSA error models (domain.md §10).
+//!
+//! The models are the industry's own JSON exchange files (iscwsa/error-models): a library
+//! of terms with their weighting functions as formula strings, and models (the OWSG tool
+//! codes) that pick terms and give their magnitudes. [`ErrorModel`] reads and checks one,
+//! refusing by name anything it cannot evaluate; [`propagate`] evaluates it along a survey.
+//! No I/O beyond reading a model file, no terminal, no table library.
+
+mod bundled_files;
+mod engine;
+mod error;
+pub mod expr;
+pub mod files;
+mod model;
+
+pub use engine::{Covariance, Field, SixTerms, Survey, propagate};
+pub use error::{ModelError, UncertaintyError};
+pub use model::{ErrorModel, Propagation, RunVar, StationVar, Term, Var, Weights, bundled_names};

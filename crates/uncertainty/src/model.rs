@@ -1,0 +1,625 @@
+//! An error model read and checked: every term the model picks, resolved in its library,
+//! with its magnitude in SI units (radians for angles) and its weighting function parsed
+//! (domain.md §10). Anything the engine cannot evaluate is refused here, by name, before a
+//! single station is touched.
+
+use std::path::{Path, PathBuf};
+
+use sha2::{Digest, Sha256};
+
+use crate::ModelError;
+use crate::bundled_files::{LIBRARIES, MODELS};
+use crate::expr::{self, Expr};
+use crate::files::{LibraryFile, LibraryRef, ModelFile, WeightingFunctionFile};
+
+/// How the errors of one source at different stations relate (domain.md §10).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Propagation {
+    /// Independent from station to station.
+    Random,
+    /// The same error at every station of the survey leg.
+    Systematic,
+    /// The same at every station of the well.
+    Well,
+    /// The same in every well.
+    Global,
+}
+
+impl Propagation {
+    fn parse(text: &str) -> Option<Self> {
+        Some(match text.to_ascii_lowercase().as_str() {
+            "random" => Propagation::Random,
+            "systematic" => Propagation::Systematic,
+            "well" | "per well" => Propagation::Well,
+            "global" => Propagation::Global,
+            _ => return None,
+        })
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Propagation::Random => "random",
+            Propagation::Systematic => "systematic",
+            Propagation::Well => "well",
+            Propagation::Global => "global",
+        }
+    }
+}
+
+/// A name in a formula that takes its value per station.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum StationVar {
+    /// Inclination (rad).
+    Inc,
+    /// True azimuth (rad).
+    AzT,
+    /// Magnetic azimuth: true minus declination (rad).
+    AzM,
+    /// The azimuth of the survey's own north reference, the one north and east are
+    /// reckoned in (the singular forms' `Az`).
+    Az,
+    /// Measured depth (m).
+    Md,
+    /// True vertical depth (m).
+    Tvd,
+    /// The previous station's MD (m).
+    MdPrev,
+    /// The previous station's inclination (rad).
+    IncPrev,
+    /// The previous station's true azimuth, turned by whole turns to within half a turn of
+    /// this station's, so that `AzT - AzPrev` is the change of azimuth (the libraries'
+    /// "Az difference < 180 deg").
+    AzPrev,
+}
+
+/// A name in a formula that holds one value for the run (the reference field).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum RunVar {
+    /// Magnetic dip (rad).
+    Dip,
+    /// Gravity (m/s²).
+    GField,
+    /// Total magnetic field (nT).
+    BField,
+    /// Latitude (rad).
+    Lat,
+    /// Earth's rotation rate (rad/h, the unit of the gyro terms' magnitudes).
+    EarthRate,
+}
+
+/// What a name in a formula is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Var {
+    Station(StationVar),
+    Run(RunVar),
+}
+
+/// The three weights of a term (domain.md §10: ∂D, ∂I, ∂A per unit error) and, for a term
+/// singular at vertical, the north/east/vertical forms that replace the inclination and
+/// azimuth parts there.
+#[derive(Debug, Clone)]
+pub struct Weights {
+    pub depth: Expr<Var>,
+    pub inclination: Expr<Var>,
+    pub azimuth: Expr<Var>,
+    pub singular: Option<[Expr<Var>; 3]>,
+}
+
+/// One error source of a model, ready to evaluate.
+#[derive(Debug, Clone)]
+pub struct Term {
+    /// The library's code: `DRFR`, `ABXY-TI1S`, ...
+    pub name: String,
+    pub description: String,
+    pub propagation: Propagation,
+    /// 1σ in SI units: radians for `deg`, rad·nT for `deg.nT`, else the library's unit.
+    pub magnitude: f64,
+    /// The magnitude as the model file gives it, and its unit.
+    pub magnitude_as_given: f64,
+    pub unit: String,
+    pub weights: Weights,
+    /// The formula texts (depth, inclination, azimuth), for messages.
+    pub formulas: [String; 3],
+    /// XCLA/XCLH: the weights act on the survey leg's position directly (a tangential
+    /// step), not through the leg derivatives of two legs.
+    pub position_direct: bool,
+}
+
+/// A model read, resolved against its library and checked.
+#[derive(Debug, Clone)]
+pub struct ErrorModel {
+    /// `generic_iscwsa:A001Mc`, ...
+    pub id: String,
+    pub short_name: String,
+    pub long_name: String,
+    pub revision: String,
+    /// The `hash_value` the file declares (SHA-256 of its canonical JSON), when it has one.
+    pub declared_hash: Option<String>,
+    /// SHA-256 of the file's bytes: names exactly the file that was used.
+    pub file_sha256: String,
+    /// The library the terms came from (`iscwsa:rev5`).
+    pub library: String,
+    /// Where the model came from: `bundled` or the path given.
+    pub origin: String,
+    pub terms: Vec<Term>,
+    /// The model is of ISCWSA Rev 5 or later, whose surveys from the surface carry the
+    /// slot allowance (Definition §4.7.1.1): from its `framework`.
+    pub surface_allowance: bool,
+}
+
+/// Library capabilities the engine evaluates (a term's `requires`).
+const SUPPORTED_CAPABILITIES: &[&str] = &["xcl_position_direct"];
+
+impl ErrorModel {
+    /// A model bundled with the tool, by id (`A001Mc`, `generic_iscwsa:A001Mc`) or short
+    /// name (`MWD+SRGM`, any case), or `iscwsa-mwd-rev4`.
+    pub fn bundled(name: &str) -> Result<Self, ModelError> {
+        let wanted = name.trim();
+        let found = MODELS.iter().find(|(stem, text)| {
+            stem.eq_ignore_ascii_case(wanted)
+                || serde_json::from_str::<ModelFile>(text).is_ok_and(|m| {
+                    m.metadata.model_id.eq_ignore_ascii_case(wanted)
+                        || m.metadata.short_name.eq_ignore_ascii_case(wanted)
+                })
+        });
+        let Some((stem, text)) = found else {
+            return Err(ModelError::UnknownModel {
+                name: wanted.to_string(),
+                known: bundled_names().iter().map(|(id, _)| id.clone()).collect(),
+            });
+        };
+        Self::from_json(text, &format!("bundled:{stem}"), "bundled", None)
+    }
+
+    /// A model file by path; its libraries are the bundled ones, or found in the ISCWSA
+    /// repository layout above the file (`library/<namespace>/<name>.json`).
+    pub fn from_path(path: &Path) -> Result<Self, ModelError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| ModelError::Read {
+            file: file.clone(),
+            message: e.to_string(),
+        })?;
+        Self::from_json(&text, &file, &file, path.parent())
+    }
+
+    /// A name (bundled) or a path: a name that is a file on disk, or ends in `.json`, is a
+    /// path.
+    pub fn find(name_or_path: &str) -> Result<Self, ModelError> {
+        let path = Path::new(name_or_path);
+        if path.is_file() || name_or_path.ends_with(".json") {
+            Self::from_path(path)
+        } else {
+            Self::bundled(name_or_path)
+        }
+    }
+
+    /// A model from its JSON text. `file` names it in messages; `near` is the folder to
+    /// look for libraries in when they are not bundled.
+    pub fn from_json(
+        text: &str,
+        file: &str,
+        origin: &str,
+        near: Option<&Path>,
+    ) -> Result<Self, ModelError> {
+        let model: ModelFile = serde_json::from_str(text).map_err(|e| ModelError::Json {
+            file: file.to_string(),
+            message: e.to_string(),
+        })?;
+        let libraries = model
+            .libraries
+            .iter()
+            .map(|r| load_library(r, file, near))
+            .collect::<Result<Vec<_>, _>>()?;
+        let Some(first) = libraries.first() else {
+            return Err(ModelError::Json {
+                file: file.to_string(),
+                message: "the model names no library".into(),
+            });
+        };
+        let library_id = first.library_id.clone();
+        let mut terms = Vec::with_capacity(model.terms.len());
+        for picked in &model.terms {
+            let library = match &picked.library {
+                Some(id) => libraries
+                    .iter()
+                    .find(|l| &l.library_id == id)
+                    .ok_or_else(|| ModelError::UnknownLibrary {
+                        file: file.to_string(),
+                        id: id.clone(),
+                    })?,
+                None => first,
+            };
+            terms.push(resolve_term(
+                file,
+                library,
+                &picked.term,
+                picked.magnitude,
+                &model,
+            )?);
+        }
+        if model.gyro.is_some() {
+            return Err(ModelError::Unsupported {
+                file: file.to_string(),
+                term: model.metadata.model_id.clone(),
+                what: "a gyro section (survey modes and running speeds)".into(),
+            });
+        }
+        let file_sha256 = Sha256::digest(text.as_bytes())
+            .iter()
+            .map(|b| format!("{b:02x}"))
+            .collect();
+        Ok(Self {
+            id: model.metadata.model_id.clone(),
+            short_name: model.metadata.short_name.clone(),
+            long_name: model.metadata.long_name.clone(),
+            revision: model.metadata.revision.clone(),
+            declared_hash: model.hash_value.clone(),
+            file_sha256,
+            library: library_id,
+            origin: origin.to_string(),
+            terms,
+            surface_allowance: framework_revision(&model.metadata.framework)
+                .is_some_and(|r| r >= 5.0),
+        })
+    }
+
+    /// The names of the run values the model's formulas use (so a caller can say which
+    /// reference it lacks).
+    pub fn run_vars(&self) -> Vec<RunVar> {
+        let mut leaves = Vec::new();
+        for t in &self.terms {
+            let w = &t.weights;
+            w.depth.leaves(&mut leaves);
+            w.inclination.leaves(&mut leaves);
+            w.azimuth.leaves(&mut leaves);
+            if let Some(s) = &w.singular {
+                s.iter().for_each(|e| e.leaves(&mut leaves));
+            }
+        }
+        let mut out: Vec<RunVar> = leaves
+            .into_iter()
+            .filter_map(|v| match v {
+                Var::Run(r) => Some(r),
+                Var::Station(_) => None,
+            })
+            .collect();
+        out.dedup();
+        let mut unique = Vec::new();
+        for r in out {
+            if !unique.contains(&r) {
+                unique.push(r);
+            }
+        }
+        unique
+    }
+}
+
+/// The revision in a framework name such as `ISCWSA Rev5`.
+fn framework_revision(framework: &str) -> Option<f64> {
+    let lower = framework.to_ascii_lowercase();
+    let rest = lower.strip_prefix("iscwsa")?.trim_start();
+    let number = rest.strip_prefix("rev")?.trim_start();
+    let end = number
+        .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .unwrap_or(number.len());
+    number[..end].parse().ok()
+}
+
+/// Every bundled model: (id, short name).
+pub fn bundled_names() -> Vec<(String, String)> {
+    MODELS
+        .iter()
+        .filter_map(|(stem, text)| {
+            let m: ModelFile = serde_json::from_str(text).ok()?;
+            let id = match m.metadata.model_id.split_once(':') {
+                Some((_, id)) => id.to_string(),
+                None => stem.to_string(),
+            };
+            Some((id, m.metadata.short_name))
+        })
+        .collect()
+}
+
+fn load_library(
+    reference: &LibraryRef,
+    file: &str,
+    near: Option<&Path>,
+) -> Result<LibraryFile, ModelError> {
+    let text: String = match LIBRARIES.iter().find(|(id, _)| *id == reference.id) {
+        Some((_, text)) => (*text).to_string(),
+        None => {
+            let path = near
+                .and_then(|dir| library_beside(dir, &reference.id))
+                .ok_or_else(|| ModelError::UnknownLibrary {
+                    file: file.to_string(),
+                    id: reference.id.clone(),
+                })?;
+            std::fs::read_to_string(&path).map_err(|e| ModelError::Read {
+                file: path.display().to_string(),
+                message: e.to_string(),
+            })?
+        }
+    };
+    let library: LibraryFile = serde_json::from_str(&text).map_err(|e| ModelError::Json {
+        file: format!("library {}", reference.id),
+        message: e.to_string(),
+    })?;
+    if let (Some(want), Some(have)) = (&reference.hash_value, &library.hash_value)
+        && want != have
+    {
+        return Err(ModelError::LibraryMismatch {
+            file: file.to_string(),
+            id: reference.id.clone(),
+            wanted: want.clone(),
+            found: have.clone(),
+        });
+    }
+    Ok(library)
+}
+
+/// `library/<namespace>/<name>.json` in `dir` or a folder above it.
+fn library_beside(dir: &Path, id: &str) -> Option<PathBuf> {
+    let (namespace, name) = id.split_once(':')?;
+    if namespace.contains(['/', '\\', '.']) || name.contains(['/', '\\']) || name.starts_with('.') {
+        return None;
+    }
+    dir.ancestors()
+        .map(|d| {
+            d.join("library")
+                .join(namespace)
+                .join(format!("{name}.json"))
+        })
+        .find(|p| p.is_file())
+}
+
+fn resolve_term(
+    file: &str,
+    library: &LibraryFile,
+    name: &str,
+    magnitude: f64,
+    model: &ModelFile,
+) -> Result<Term, ModelError> {
+    let unknown = || ModelError::UnknownTerm {
+        file: file.to_string(),
+        term: name.to_string(),
+        library: library.library_id.clone(),
+    };
+    let def = library.terms.get(name).ok_or_else(unknown)?;
+    for capability in &def.requires {
+        if !SUPPORTED_CAPABILITIES.contains(&capability.as_str()) {
+            return Err(ModelError::Unsupported {
+                file: file.to_string(),
+                term: name.to_string(),
+                what: format!("library capability '{capability}'"),
+            });
+        }
+    }
+    let propagation =
+        Propagation::parse(&def.propagation).ok_or_else(|| ModelError::Unsupported {
+            file: file.to_string(),
+            term: name.to_string(),
+            what: format!("propagation '{}'", def.propagation),
+        })?;
+    if !(magnitude.is_finite() && magnitude >= 0.0) {
+        return Err(ModelError::Magnitude {
+            file: file.to_string(),
+            term: name.to_string(),
+            value: magnitude,
+        });
+    }
+    let scale = unit_to_si(&def.units).ok_or_else(|| ModelError::Unsupported {
+        file: file.to_string(),
+        term: name.to_string(),
+        what: format!("magnitude unit '{}'", def.units),
+    })?;
+    let wf: &WeightingFunctionFile = library
+        .weighting_functions
+        .get(&def.weighting_function)
+        .ok_or_else(|| ModelError::UnknownWeightingFunction {
+            file: file.to_string(),
+            term: name.to_string(),
+            function: def.weighting_function.clone(),
+        })?;
+    let position_direct = def.requires.iter().any(|r| r == "xcl_position_direct");
+    let parse = |field: &str, formula: &str| -> Result<Expr<Var>, ModelError> {
+        expr::parse(formula, &mut |n| resolve_name(n, model))
+            .map(|e| e.map_leaves(&mut |l: &Expr<Var>| l.clone()).folded())
+            .map_err(|e| ModelError::Formula {
+                file: file.to_string(),
+                term: name.to_string(),
+                field: field.to_string(),
+                formula: formula.to_string(),
+                message: e.to_string(),
+            })
+    };
+    let depth = parse("depth", &wf.depth)?;
+    let inclination = parse("inclination", &wf.inclination)?;
+    let azimuth = parse("azimuth", &wf.azimuth)?;
+    let singular = match (
+        &wf.singularity_north,
+        &wf.singularity_east,
+        &wf.singularity_vertical,
+    ) {
+        (None, None, None) => None,
+        (n, e, v) => {
+            let or_zero = |s: &Option<String>| s.clone().unwrap_or_else(|| "0".into());
+            Some([
+                parse("singularity_north", &or_zero(n))?,
+                parse("singularity_east", &or_zero(e))?,
+                parse("singularity_vertical", &or_zero(v))?,
+            ])
+        }
+    };
+    Ok(Term {
+        name: name.to_string(),
+        description: def.description.clone(),
+        propagation,
+        magnitude: magnitude * scale,
+        magnitude_as_given: magnitude,
+        unit: def.units.clone(),
+        weights: Weights {
+            depth,
+            inclination,
+            azimuth,
+            singular,
+        },
+        formulas: [wf.depth.clone(), wf.inclination.clone(), wf.azimuth.clone()],
+        position_direct,
+    })
+}
+
+/// Factor from a term's magnitude unit to the SI unit the formulas work in.
+fn unit_to_si(unit: &str) -> Option<f64> {
+    Some(match unit {
+        "deg" | "deg.nT" => std::f64::consts::PI / 180.0,
+        "-" | "m" | "1/m" | "nT" | "m/s2" => 1.0,
+        _ => return None,
+    })
+}
+
+/// A name of a formula: a station value, a run value, a constant, or a model parameter
+/// (converted to the unit the formulas assume: radians per metre for a tortuosity).
+fn resolve_name(name: &str, model: &ModelFile) -> Result<Expr<Var>, String> {
+    use StationVar as S;
+    let station = |v| Ok(Expr::Leaf(Var::Station(v)));
+    let run = |v| Ok(Expr::Leaf(Var::Run(v)));
+    match name {
+        "Inc" => station(S::Inc),
+        "AzT" => station(S::AzT),
+        "AzM" => station(S::AzM),
+        "Az" => station(S::Az),
+        "MD" => station(S::Md),
+        "TVD" => station(S::Tvd),
+        "MDPrev" => station(S::MdPrev),
+        "IncPrev" => station(S::IncPrev),
+        "AzPrev" => station(S::AzPrev),
+        "Dip" => run(RunVar::Dip),
+        "GField" => run(RunVar::GField),
+        "BField" => run(RunVar::BField),
+        "Lat" => run(RunVar::Lat),
+        "EarthRate" => run(RunVar::EarthRate),
+        "Pi" => Ok(Expr::Num(std::f64::consts::PI)),
+        "RAD" => Ok(Expr::Num(std::f64::consts::PI / 180.0)),
+        "TF" => Err("variable 'TF' (toolface) is not known from a survey listing".into()),
+        _ => match model.parameters.get(name) {
+            Some(p) => {
+                let value = p
+                    .value
+                    .as_f64()
+                    .ok_or_else(|| format!("parameter '{name}' is not a number ({})", p.value))?;
+                let unit = p.unit.as_deref().unwrap_or("-");
+                let scale = parameter_to_si(unit)
+                    .ok_or_else(|| format!("parameter '{name}': unit '{unit}' is not known"))?;
+                Ok(Expr::Num(value * scale))
+            }
+            None => Err(format!(
+                "unknown variable '{name}' (not a station or field value, and not a parameter of the model)"
+            )),
+        },
+    }
+}
+
+/// Factor from a model parameter's unit to the one the formulas use ("Formula for MD in
+/// metres": a tortuosity in rad/m).
+fn parameter_to_si(unit: &str) -> Option<f64> {
+    let rad = std::f64::consts::PI / 180.0;
+    Some(match unit {
+        "-" | "m" | "rad/m" => 1.0,
+        "deg" => rad,
+        "deg/100ft" => rad / (100.0 * boresight_types::M_PER_FT),
+        "deg/30m" => rad / 30.0,
+        "ft" => boresight_types::M_PER_FT,
+        _ => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_bundled_model_reads_or_is_refused_by_name() {
+        for (id, short) in bundled_names() {
+            match ErrorModel::bundled(&id) {
+                Ok(m) => {
+                    assert!(!m.terms.is_empty() || id == "A030Ua", "{id}");
+                    assert_eq!(ErrorModel::bundled(&short).unwrap().id, m.id);
+                }
+                Err(e) => {
+                    let text = e.to_string();
+                    // Gyro tools, and the two inclination-only codes, whose XCL terms
+                    // need a tortuosity the model does not give.
+                    assert!(
+                        text.contains("gyro") || text.contains("'XCLTortuosity'"),
+                        "{id}: {text}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a001mc_terms_and_units() {
+        let m = ErrorModel::bundled("A001Mc").unwrap();
+        assert_eq!(m.id, "generic_iscwsa:A001Mc");
+        assert_eq!(m.terms.len(), 35);
+        let dec = m.terms.iter().find(|t| t.name == "DEC-OH").unwrap();
+        assert!((dec.magnitude - 0.21f64.to_radians()).abs() < 1e-18);
+        assert_eq!(dec.propagation, Propagation::Global);
+        let xcla = m.terms.iter().find(|t| t.name == "XCLA").unwrap();
+        assert!(xcla.position_direct);
+        assert_eq!(
+            m.declared_hash.as_deref(),
+            Some("47d555e11f9860bbae67e282f4bb20a08b1f95a121653345f58633fe3d655e06")
+        );
+    }
+
+    #[test]
+    fn refusals_name_the_term_and_formula() {
+        let base = |terms: &str, params: &str| {
+            format!(
+                r#"{{"metadata":{{"model_id":"t:x"}},"libraries":[{{"id":"iscwsa:rev5"}}],
+                "parameters":{{{params}}},"terms":[{terms}]}}"#
+            )
+        };
+        let e = ErrorModel::from_json(
+            &base(r#"{"term":"NOPE","magnitude":1}"#, ""),
+            "m.json",
+            "",
+            None,
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("NOPE"), "{e}");
+        let e = ErrorModel::from_json(
+            &base(r#"{"term":"GXY-B1R","magnitude":1}"#, ""),
+            "m.json",
+            "",
+            None,
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("gyro_modes"), "{e}");
+        // XCLA without the tortuosity parameter: the formula names what it lacks.
+        let e = ErrorModel::from_json(
+            &base(r#"{"term":"XCLA","magnitude":1}"#, ""),
+            "m.json",
+            "",
+            None,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("XCLTortuosity") && e.contains("Max(Sin(Abs"),
+            "{e}"
+        );
+        let e = ErrorModel::from_json("{", "bad.json", "", None)
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("bad.json"), "{e}");
+        // Rev 0 terms use the toolface.
+        let rev0 = r#"{"metadata":{"model_id":"t:x"},"libraries":[{"id":"iscwsa:rev0"}],"terms":[{"term":"ABX","magnitude":1}]}"#;
+        let e = ErrorModel::from_json(rev0, "r.json", "", None)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("r.json") && e.contains("ABX"), "{e}");
+    }
+}
