@@ -1,3 +1,4 @@
 //! The engine against the published ISCWSA material (domain.md §10).
 
+mod clearance_sigmas;
 mod workbooks;
