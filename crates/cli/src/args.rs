@@ -4,7 +4,9 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
-use boresight_pipeline::{StationConfig, StationMode, Units};
+use boresight_pipeline::{
+    ErrorModel, Field, RunVar, StationConfig, StationMode, UncertaintySettings, Units,
+};
 use boresight_solver::{NorthReference, ProbeModel, QcLimits, SiteField, SolveModel, wmm_field};
 use boresight_survey::{Method, TieIn};
 use clap::ValueEnum;
@@ -402,6 +404,101 @@ pub struct SurveyArgs {
     /// How the path between stations is modelled.
     #[arg(long, value_enum, default_value_t = MethodArg::MinimumCurvature)]
     pub method: MethodArg,
+}
+
+/// The reference field for `trajectory`'s error model (`process` has it from its QC
+/// options).
+#[derive(Debug, Clone, clap::Args)]
+pub struct FieldArgs {
+    /// Reference gravity in g, for the error model.
+    #[arg(long, value_name = "G", value_parser = positive, default_value = "1.0")]
+    pub ref_gravity: f64,
+    /// Reference total field in nT, for the error model (default: WMM at --site).
+    #[arg(long, value_name = "NT", value_parser = positive)]
+    pub ref_b_total: Option<f64>,
+    /// Reference dip in degrees, for the error model (default: WMM at --site).
+    #[arg(long, value_name = "DEG", value_parser = finite, allow_hyphen_values = true)]
+    pub ref_dip: Option<f64>,
+}
+
+/// Position uncertainty by an ISCWSA error model (interface.md, "Position uncertainty").
+#[derive(Debug, Clone, clap::Args)]
+pub struct ErrorModelArgs {
+    /// ISCWSA error model: a bundled OWSG tool code by id or short name (A001Mc, MWD+SRGM,
+    /// ...), iscwsa-mwd-rev4, or a model file in the ISCWSA JSON format. Adds the
+    /// covariance columns nn..la, sigma_h/l/a and the horizontal ellipse.
+    #[arg(long, value_name = "NAME|FILE.json")]
+    pub error_model: Option<String>,
+    /// The ellipse columns at K σ.
+    #[arg(long, value_name = "K", value_parser = positive, default_value = "1")]
+    pub sigma: f64,
+    /// Also write every error source's covariance at every station (md, source, nn..ev;
+    /// format from the extension).
+    #[arg(long, value_name = "FILE", requires = "error_model")]
+    pub error_sources: Option<PathBuf>,
+    /// Gravity in m/s² for the error model (instead of --ref-gravity in g).
+    #[arg(long, value_name = "MPS2", value_parser = positive)]
+    pub gravity_mps2: Option<f64>,
+    /// Latitude in degrees, for terms that use it (default: --site's).
+    #[arg(long, value_name = "DEG", value_parser = finite, allow_hyphen_values = true)]
+    pub latitude: Option<f64>,
+}
+
+impl ErrorModelArgs {
+    /// The model and its field, when one was asked for: refused, naming what is missing,
+    /// when the model's formulas need a reference the options do not give.
+    pub fn settings(
+        &self,
+        north: &NorthArgs,
+        site: Option<&SiteField>,
+        b_total: Option<f64>,
+        dip_deg: Option<f64>,
+        gravity_g: f64,
+    ) -> Result<Option<UncertaintySettings>> {
+        let Some(name) = &self.error_model else {
+            return Ok(None);
+        };
+        let model = ErrorModel::find(name)?;
+        let uses = model.run_vars();
+        let b_total = b_total.or(site.map(|s| s.b_total));
+        let dip = dip_deg.map(f64::to_radians).or(site.map(|s| s.dip));
+        let needs_field = uses.contains(&RunVar::BField) || uses.contains(&RunVar::Dip);
+        let (b_total, dip) = match (b_total, dip) {
+            (Some(b), Some(d)) => (b, d),
+            _ if needs_field => bail!(
+                "--error-model {name}: the model's terms use the magnetic field; give \
+                 --ref-b-total and --ref-dip, or --site and --date"
+            ),
+            _ => (0.0, 0.0),
+        };
+        if model.uses_magnetic_azimuth() && north.declination.is_none() && site.is_none() {
+            bail!(
+                "--error-model {name}: the model's terms use the magnetic azimuth; give \
+                 --declination (0 if the survey is magnetic), or --site and --date"
+            );
+        }
+        let reference = north.north(site);
+        let latitude = self
+            .latitude
+            .or(north.site.map(|s| s.latitude))
+            .map(f64::to_radians);
+        let field = Field {
+            gravity: self
+                .gravity_mps2
+                .unwrap_or(gravity_g * boresight_pipeline::STANDARD_GRAVITY),
+            b_total,
+            dip,
+            declination: reference.declination,
+            convergence: reference.grid_convergence,
+            latitude,
+            ..Field::default()
+        };
+        Ok(Some(UncertaintySettings {
+            model,
+            field,
+            per_source: self.error_sources.is_some(),
+        }))
+    }
 }
 
 /// The file stem of a log, for names made from it.

@@ -9,4 +9,5 @@ mod plot;
 mod process;
 mod solve;
 mod trajectory;
+mod uncertainty;
 mod util;

@@ -20,6 +20,8 @@ pub enum PipelineError {
     Survey { path: PathBuf, source: SurveyError },
     #[error("{}: --msa: {source}", path.display())]
     Msa { path: PathBuf, source: MsaError },
+    #[error("--error-model: {0}")]
+    Uncertainty(boresight_uncertainty::UncertaintyError),
     #[error("{}: {source}", path.display())]
     Calibration {
         path: PathBuf,

@@ -2,11 +2,12 @@
 //!
 //! ```text
 //! log bytes --reader--> samples --stations--> raw stations --solver--> angles, QC
-//!           --survey--> trajectory
+//!           --survey--> trajectory --uncertainty--> covariances
 //! ```
 //!
 //! [`process_log`] runs the whole of it on a probe log, [`solve_readings`] solves station
-//! readings already averaged, [`calibrate_log`] fits a sensor model to a stand run, and
+//! readings already averaged, [`position_uncertainty`] evaluates an ISCWSA error model along
+//! a trajectory, [`calibrate_log`] fits a sensor model to a stand run, and
 //! [`inspect_log`] says what a log holds. The `boresight` binary is a thin wrapper of these;
 //! any program can call them the same way. Nothing here knows a terminal, a command line
 //! or an output format (those are the binary's and `boresight-formats`').
@@ -31,11 +32,15 @@ mod error;
 mod inspect;
 mod process;
 mod solve;
+mod uncertainty;
 mod window;
 
 pub use boresight_reader::{Log, ReadError, ReadOptions, ReadReport};
 pub use boresight_stations::{NoiseFloor, RawStation, StationConfig};
-pub use boresight_types::{Sample, Units};
+pub use boresight_types::{STANDARD_GRAVITY, Sample, Units};
+pub use boresight_uncertainty::{
+    Covariance, ErrorModel, Field, ModelError, RunVar, UncertaintyError, bundled_names,
+};
 pub use calibrate::{CalibrationRun, calibrate_log};
 pub use error::PipelineError;
 pub use inspect::{Inspection, SampleSpan, inspect_log};
@@ -44,3 +49,6 @@ pub use process::{
     process_log, solve_and_survey,
 };
 pub use solve::{QcSummary, SolvedReading, StationReading, solve_readings, summarize};
+pub use uncertainty::{
+    PositionUncertainty, SourceShare, UncertaintySettings, position_uncertainty,
+};

@@ -263,6 +263,17 @@ impl ErrorModel {
         })
     }
 
+    /// Whether a formula uses the magnetic azimuth (so the declination matters).
+    pub fn uses_magnetic_azimuth(&self) -> bool {
+        let mut leaves = Vec::new();
+        for t in &self.terms {
+            t.weights.depth.leaves(&mut leaves);
+            t.weights.inclination.leaves(&mut leaves);
+            t.weights.azimuth.leaves(&mut leaves);
+        }
+        leaves.contains(&Var::Station(StationVar::AzM))
+    }
+
     /// The names of the run values the model's formulas use (so a caller can say which
     /// reference it lacks).
     pub fn run_vars(&self) -> Vec<RunVar> {

@@ -19,9 +19,19 @@ pub(crate) struct Well {
 }
 
 pub(crate) fn well(name: &str) -> Well {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/clearance").join(name);
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures/clearance")
+        .join(name);
     let text = std::fs::read_to_string(path).unwrap();
-    let mut w = Well { md: vec![], inc: vec![], azi: vec![], tvd: vec![], north: vec![], east: vec![], sigma: vec![] };
+    let mut w = Well {
+        md: vec![],
+        inc: vec![],
+        azi: vec![],
+        tvd: vec![],
+        north: vec![],
+        east: vec![],
+        sigma: vec![],
+    };
     for line in text.lines().filter(|l| !l.starts_with('#')).skip(1) {
         let v: Vec<f64> = line.split(',').map(|x| x.trim().parse().unwrap()).collect();
         w.md.push(v[0]);
@@ -36,7 +46,13 @@ pub(crate) fn well(name: &str) -> Well {
 }
 
 pub(crate) fn standard_set_field() -> Field {
-    Field { gravity: 9.80665, b_total: 50_000.0, dip: 70f64.to_radians(), declination: 0.0, ..Field::default() }
+    Field {
+        gravity: 9.80665,
+        b_total: 50_000.0,
+        dip: 70f64.to_radians(),
+        declination: 0.0,
+        ..Field::default()
+    }
 }
 
 #[test]
@@ -47,10 +63,23 @@ fn rev4_sigmas_of_every_standard_set_well() {
     let mut worst_rel = 0.0f64;
     let mut strict = 0;
     let mut rows = 0;
-    for name in ["reference_well.csv", "offset_01_well.csv", "offset_02_well.csv", "offset_03_well.csv",
-        "offset_04_well.csv", "offset_05_well.csv", "offset_06_well.csv", "offset_10_well.csv"] {
+    for name in [
+        "reference_well.csv",
+        "offset_01_well.csv",
+        "offset_02_well.csv",
+        "offset_03_well.csv",
+        "offset_04_well.csv",
+        "offset_05_well.csv",
+        "offset_06_well.csv",
+        "offset_10_well.csv",
+    ] {
         let w = well(name);
-        let survey = Survey { md: &w.md, inc: &w.inc, azi: &w.azi, tvd: &w.tvd };
+        let survey = Survey {
+            md: &w.md,
+            inc: &w.inc,
+            azi: &w.azi,
+            tvd: &w.tvd,
+        };
         let cov = propagate(&model, &standard_set_field(), &survey, None).unwrap();
         let mut bad = Vec::new();
         for (k, c) in cov.iter().enumerate() {
@@ -61,15 +90,23 @@ fn rev4_sigmas_of_every_standard_set_well() {
                 let d = (got - want).abs();
                 worst = worst.max(d);
                 worst_rel = worst_rel.max(d / want.max(0.3));
-                if d > 0.5e-4 + 1e-4 * want { strict += 1; }
+                if d > 0.5e-4 + 1e-4 * want {
+                    strict += 1;
+                }
                 // The standard's own agreement: 0.01 m where σ is above 0.3 m.
                 if want > 0.3 && d > 0.01 {
-                    bad.push(format!("{name} md {} {}: {got} vs {want}", w.md[k], ["H", "L", "A"][i]));
+                    bad.push(format!(
+                        "{name} md {} {}: {got} vs {want}",
+                        w.md[k],
+                        ["H", "L", "A"][i]
+                    ));
                 }
             }
             rows += 1;
         }
         assert!(bad.is_empty(), "{}", bad.join("\n"));
     }
-    eprintln!("rev4: {rows} stations, worst |Δσ| {worst:e} m, worst relative {worst_rel:e}; {strict} σ outside the 4-decimal print");
+    eprintln!(
+        "rev4: {rows} stations, worst |Δσ| {worst:e} m, worst relative {worst_rel:e}; {strict} σ outside the 4-decimal print"
+    );
 }

@@ -8,17 +8,22 @@ use std::time::Duration;
 
 use anyhow::{Result, anyhow, bail};
 use boresight_formats::render::{
-    RowKinds, msa_metadata, msa_report, process_table, reference_metadata, stations_table,
-    trajectory_metadata, trajectory_summary,
+    RowKinds, error_sources_table, msa_metadata, msa_report, process_table, reference_metadata,
+    stations_table, trajectory_metadata, trajectory_summary, uncertainty_columns,
+    uncertainty_metadata,
 };
 use boresight_formats::{Format, write_bytes, write_table};
-use boresight_pipeline::{Log, Processed, Settings, StationMode, Units, process_log, summarize};
+use boresight_pipeline::{
+    Log, Processed, Settings, StationMode, Units, position_uncertainty, process_log, summarize,
+};
 use boresight_solver::{QcFlags, Solver};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
 use crate::Outcome;
-use crate::args::{DetectArgs, LogArgs, NorthArgs, QcArgs, SensorArgs, SurveyArgs, stem};
+use crate::args::{
+    DetectArgs, ErrorModelArgs, LogArgs, NorthArgs, QcArgs, SensorArgs, SurveyArgs, stem,
+};
 use crate::plot::{Bands, Trace};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -84,6 +89,8 @@ pub struct Args {
     /// azi_raw (the uncorrected azimuth).
     #[arg(long)]
     pub msa: bool,
+    #[command(flatten)]
+    pub error_model: ErrorModelArgs,
 }
 
 /// The pipeline's settings from the options (degrees to radians here, at the edge).
@@ -190,8 +197,29 @@ fn one_line(e: &anyhow::Error) -> String {
     format!("{e:#}").replace('\n', " ")
 }
 
+/// A file written beside each log's output (`--stations-out`, `--error-sources`): the
+/// path given, or with several logs, the log's name with that path's extension.
+fn side_file(given: &Path, name: &str, several: bool) -> PathBuf {
+    if several {
+        given.with_file_name(format!(
+            "{name}.{}",
+            given.extension().and_then(|e| e.to_str()).unwrap_or("csv")
+        ))
+    } else {
+        given.to_path_buf()
+    }
+}
+
 pub fn run(args: &Args) -> Result<Outcome> {
     let settings = settings(args)?;
+    let site = args.north.site_field()?;
+    let uncertainty = args.error_model.settings(
+        &args.north,
+        site.as_ref(),
+        args.qc.ref_b_total,
+        args.qc.ref_dip,
+        args.qc.ref_gravity,
+    )?;
     let several = args.logs.len() > 1;
     if several {
         std::fs::create_dir_all(&args.output)
@@ -252,21 +280,27 @@ pub fn run(args: &Args) -> Result<Outcome> {
         }
         let mut table = process_table(&p, settings.units);
         table.metadata = metadata(args, &settings, &path, &p);
+        if let Some(u) = &uncertainty {
+            let covariance = position_uncertainty(&p.trajectory, settings.units, u)
+                .map_err(|e| anyhow!("{}: {e}", path.display()))?;
+            if let Some(sources) = &args.error_model.error_sources {
+                let target = side_file(sources, name, several);
+                let sources = error_sources_table(&p.trajectory, &covariance, &u.model);
+                write_table(sources, &target, args.precision)?;
+            }
+            let columns = uncertainty_columns(&p.trajectory, &covariance, args.error_model.sigma);
+            table.columns.extend(columns.columns);
+            table.metadata.extend(uncertainty_metadata(
+                &u.model,
+                &u.field,
+                args.error_model.sigma,
+            ));
+        }
         if args.plot.is_some() {
             traces.push(Trace::from_table(name, &table)?);
         }
         if let Some(stations_out) = &args.stations_out {
-            let target = if several {
-                stations_out.with_file_name(format!(
-                    "{name}.{}",
-                    stations_out
-                        .extension()
-                        .and_then(|e| e.to_str())
-                        .unwrap_or("csv")
-                ))
-            } else {
-                stations_out.clone()
-            };
+            let target = side_file(stations_out, name, several);
             // A failed write fails this log alone.
             if let Err(e) = write_table(stations_table(&p.stations), &target, args.precision) {
                 if !several {

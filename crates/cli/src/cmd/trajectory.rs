@@ -4,14 +4,15 @@ use std::path::PathBuf;
 
 use anyhow::{Result, anyhow, bail};
 use boresight_formats::render::{
-    RowKinds, station_rows, trajectory_metadata, trajectory_summary, trajectory_table,
+    RowKinds, error_sources_table, station_rows, trajectory_metadata, trajectory_summary,
+    trajectory_table, uncertainty_columns, uncertainty_metadata,
 };
 use boresight_formats::{SurveyColumns, read_survey, write_table};
-use boresight_pipeline::Units;
+use boresight_pipeline::{Units, position_uncertainty};
 use boresight_survey::{Stations, SurveyError, TieIn, Trajectory};
 
 use crate::Outcome;
-use crate::args::{SurveyArgs, finite, positive};
+use crate::args::{ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, finite, positive};
 
 /// A comma-separated list of MDs (one clap value, not several).
 #[derive(Debug, Clone, PartialEq)]
@@ -44,6 +45,12 @@ pub struct Args {
     /// Decimals in CSV and JSON (default: the shortest form that reads back exactly).
     #[arg(long, value_name = "N")]
     pub precision: Option<usize>,
+    #[command(flatten)]
+    pub error_model: ErrorModelArgs,
+    #[command(flatten)]
+    pub field: FieldArgs,
+    #[command(flatten)]
+    pub north: NorthArgs,
 }
 
 /// Computes the trajectory, naming the file's line when a station is at fault. The
@@ -98,8 +105,39 @@ pub fn run(args: &Args) -> Result<Outcome> {
         tie_in_rows: if interpolated { 0 } else { t.len() - stations },
         station_type: "unknown",
     };
-    let metadata = trajectory_metadata(&t, units, &tie_in, &source, rows);
+    let mut metadata = trajectory_metadata(&t, units, &tie_in, &source, rows);
     let summary = trajectory_summary(&t, units);
+    let site = args.north.site_field()?;
+    let uncertainty = args.error_model.settings(
+        &args.north,
+        site.as_ref(),
+        args.field.ref_b_total,
+        args.field.ref_dip,
+        args.field.ref_gravity,
+    )?;
+    let mut covariance_columns = None;
+    if let Some(settings) = &uncertainty {
+        if interpolated {
+            bail!(
+                "--error-model gives the covariance at the stations; --at and --step rows \
+                 are not stations (not supported together yet)"
+            );
+        }
+        let u = position_uncertainty(&t, units, settings)?;
+        if let Some(path) = &args.error_model.error_sources {
+            write_table(
+                error_sources_table(&t, &u, &settings.model),
+                path,
+                args.precision,
+            )?;
+        }
+        covariance_columns = Some(uncertainty_columns(&t, &u, args.error_model.sigma));
+        metadata.extend(uncertainty_metadata(
+            &settings.model,
+            &settings.field,
+            args.error_model.sigma,
+        ));
+    }
     let mut table = match (&args.at, args.step) {
         (Some(mds), _) => {
             trajectory_table(&t.at_mds(&mds.0).map_err(|e| anyhow!("--at: {e}"))?, units)
@@ -110,6 +148,9 @@ pub fn run(args: &Args) -> Result<Outcome> {
         ),
         (None, None) => station_rows(t, units),
     };
+    if let Some(extra) = covariance_columns {
+        table.columns.extend(extra.columns);
+    }
     table.metadata = metadata;
     write_table(table, &args.output, args.precision)?;
     eprintln!("trajectory: {summary}");

@@ -1,0 +1,285 @@
+//! `--error-model` (interface.md, "Position uncertainty") end to end: the ISCWSA workbook
+//! #3 through `trajectory` in metres and in feet, per-source covariances that add up to the
+//! total, the Parquet metadata, `process` with a model, and the refusals (exit 2 naming the
+//! file, the term and the formula).
+
+use std::path::Path;
+
+use crate::util::{Csv, boresight, fixture};
+
+/// The ISCWSA workbook #3 listing (Rev 5.1, A001Mc): md, inc, azi and the covariances.
+fn workbook_3() -> (String, Csv) {
+    let text =
+        std::fs::read_to_string(fixture("reference/iscwsa3_mwd_rev5_wellpath_cov.csv")).unwrap();
+    let body: String = text.lines().skip(1).collect::<Vec<_>>().join("\n");
+    (body.clone(), Csv::parse(&body))
+}
+
+/// Its field: lat -40, G 9.80665, B 61000 nT, dip -70°, declination 13°.
+const FIELD_3: [&str; 6] = [
+    "--ref-b-total",
+    "61000",
+    "--ref-dip",
+    "-70",
+    "--declination",
+    "13",
+];
+
+const COV: [&str; 12] = [
+    "nn", "ee", "vv", "ne", "nv", "ev", "hh", "ll", "aa", "hl", "ha", "la",
+];
+
+fn survey_file(dir: &Path, listing: &Csv, md_scale: f64) -> String {
+    let md = listing.col("md");
+    let inc = listing.col("inc_deg");
+    let azi = listing.col("azi_true_deg");
+    let mut text = String::from("md,inc,azi\n");
+    for k in 0..md.len() {
+        text += &format!("{},{},{}\n", md[k] * md_scale, inc[k], azi[k]);
+    }
+    let path = dir.join("survey.csv");
+    std::fs::write(&path, text).unwrap();
+    path.display().to_string()
+}
+
+/// ISCWSA conformance: 5e-5 m² absolute or 1e-4 relative.
+fn assert_conforms(got: &Csv, listing: &Csv, area: f64) {
+    let mut checked = 0;
+    for (i, name) in COV.iter().enumerate() {
+        let have = got.col(name);
+        let want = listing.col(&name.to_uppercase());
+        assert_eq!(have.len(), want.len());
+        for k in 0..want.len() {
+            let h = have[k] * area;
+            let d = (h - want[k]).abs();
+            assert!(
+                d <= 5e-5 || d <= 1e-4 * want[k].abs(),
+                "row {k} {name} ({i}): {h} vs {}",
+                want[k]
+            );
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 12 * 142);
+}
+
+#[test]
+fn workbook_3_through_trajectory_in_metres_and_feet() {
+    let dir = tempfile::tempdir().unwrap();
+    let (_, listing) = workbook_3();
+    let survey = survey_file(dir.path(), &listing, 1.0);
+    let out = dir.path().join("out.csv");
+    boresight()
+        .args(["trajectory", &survey, "-o"])
+        .arg(&out)
+        .args(["--error-model", "A001Mc"])
+        .args(FIELD_3)
+        .assert()
+        .success();
+    let got = Csv::read(&out);
+    assert_conforms(&got, &listing, 1.0);
+    // sigma and the ellipse follow from the covariance.
+    let (hh, sh) = (got.col("hh"), got.col("sigma_h"));
+    let (major, minor) = (got.col("ellipse_major"), got.col("ellipse_minor"));
+    let (nn, ee) = (got.col("nn"), got.col("ee"));
+    for k in 0..hh.len() {
+        assert!((sh[k] * sh[k] - hh[k]).abs() <= 1e-12 * hh[k].max(1.0));
+        let trace = major[k] * major[k] + minor[k] * minor[k];
+        assert!(
+            (trace - (nn[k] + ee[k])).abs() <= 1e-9 * trace.max(1.0),
+            "row {k}"
+        );
+    }
+
+    // The same well in feet: covariances in ft², the same in m² (the engine works in m).
+    let feet = dir.path().join("feet");
+    std::fs::create_dir(&feet).unwrap();
+    let survey_ft = survey_file(&feet, &listing, 1.0 / 0.3048);
+    let out_ft = feet.join("out.csv");
+    boresight()
+        .args(["trajectory", &survey_ft, "--units", "ft", "-o"])
+        .arg(&out_ft)
+        .args(["--error-model", "MWD+SRGM", "--sigma", "2"])
+        .args(FIELD_3)
+        .assert()
+        .success();
+    let got_ft = Csv::read(&out_ft);
+    assert_conforms(&got_ft, &listing, 0.3048 * 0.3048);
+    let (m1, m2) = (got.col("ellipse_major"), got_ft.col("ellipse_major"));
+    for k in 0..m1.len() {
+        // 2σ in ft against 1σ in m.
+        assert!((m2[k] * 0.3048 - 2.0 * m1[k]).abs() <= 1e-9 * m1[k].max(1.0));
+    }
+}
+
+#[test]
+fn per_source_covariances_add_up_to_the_total() {
+    let dir = tempfile::tempdir().unwrap();
+    let (_, listing) = workbook_3();
+    let survey = survey_file(dir.path(), &listing, 1.0);
+    let out = dir.path().join("out.csv");
+    let sources = dir.path().join("sources.csv");
+    boresight()
+        .args(["trajectory", &survey, "-o"])
+        .arg(&out)
+        .args(["--error-model", "A001Mc", "--error-sources"])
+        .arg(&sources)
+        .args(FIELD_3)
+        .assert()
+        .success();
+    let total = Csv::read(&out);
+    let per = Csv::read(&sources);
+    let names = per.text("source");
+    assert_eq!(
+        names.len(),
+        141 * 35,
+        "every station below the tie-in, every term"
+    );
+    assert!(names.contains(&"XCLA".to_string()) && names.contains(&"DEC-OH".to_string()));
+    let md = per.col("md");
+    let tmd = total.col("md");
+    for name in ["nn", "ee", "vv", "ne", "nv", "ev"] {
+        let values = per.col(name);
+        let want = total.col(name);
+        for (k, m) in tmd.iter().enumerate().skip(1) {
+            let sum: f64 = md
+                .iter()
+                .zip(&values)
+                .filter(|(x, _)| *x == m)
+                .map(|(_, v)| v)
+                .sum();
+            assert!(
+                (sum - want[k]).abs() <= 1e-9 * want[k].abs().max(1.0),
+                "{name} at {m}"
+            );
+        }
+    }
+}
+
+#[test]
+fn parquet_names_the_model_and_process_takes_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run.parquet");
+    boresight()
+        .args(["process", &fixture("logs/demo_ros2.mcap")])
+        .args(["--calibration", &fixture("solve/probe.toml")])
+        .args([
+            "--declination",
+            "3.5",
+            "--ref-b-total",
+            "48000",
+            "--ref-dip",
+            "67",
+        ])
+        .args(["--error-model", "A001Mc", "-o"])
+        .arg(&out)
+        .assert()
+        .success();
+    let csv = dir.path().join("run.csv");
+    boresight()
+        .args(["process", &fixture("logs/demo_ros2.mcap")])
+        .args(["--calibration", &fixture("solve/probe.toml")])
+        .args([
+            "--declination",
+            "3.5",
+            "--ref-b-total",
+            "48000",
+            "--ref-dip",
+            "67",
+        ])
+        .args(["--error-model", "A001Mc", "-o"])
+        .arg(&csv)
+        .assert()
+        .success();
+    let table = Csv::read(&csv);
+    let sigma_l = table.col("sigma_l");
+    assert_eq!(sigma_l[0], 0.0, "the tie-in is exact");
+    assert!(
+        sigma_l.windows(2).all(|w| w[1] >= w[0]),
+        "lateral σ grows with depth"
+    );
+    // Metadata through the Parquet reader the `check` command uses.
+    let bytes = std::fs::read(&out).unwrap();
+    let text = String::from_utf8_lossy(&bytes);
+    for needle in [
+        "generic_iscwsa:A001Mc",
+        "error_model_revision",
+        "47d555e11f9860bbae67e282f4bb20a08b1f95a121653345f58633fe3d655e06",
+        "error_model_file_sha256",
+    ] {
+        assert!(text.contains(needle), "{needle}");
+    }
+}
+
+/// A model file, and the library beside it in the ISCWSA repository layout.
+fn model_with_library(dir: &Path, formula: &str) -> String {
+    std::fs::create_dir_all(dir.join("library/test")).unwrap();
+    let library = format!(
+        r#"{{"library_id":"test:lib","weighting_functions":{{"W":{{"depth":"0","inclination":"{formula}","azimuth":"0"}}}},
+        "terms":{{"T1":{{"units":"deg","propagation":"Systematic","weighting_function":"W"}}}}}}"#
+    );
+    std::fs::write(dir.join("library/test/lib.json"), library).unwrap();
+    let model = r#"{"metadata":{"model_id":"test:m"},"libraries":[{"id":"test:lib"}],"terms":[{"term":"T1","magnitude":0.1}]}"#;
+    let path = dir.join("models/m.json");
+    std::fs::create_dir_all(dir.join("models")).unwrap();
+    std::fs::write(&path, model).unwrap();
+    path.display().to_string()
+}
+
+#[test]
+fn refusals_name_the_file_the_term_and_the_formula() {
+    let dir = tempfile::tempdir().unwrap();
+    let (_, listing) = workbook_3();
+    let survey = survey_file(dir.path(), &listing, 1.0);
+    let out = dir.path().join("out.csv");
+    let refused = |model: &str, extra: &[&str]| -> String {
+        let o = boresight()
+            .args(["trajectory", &survey, "-o"])
+            .arg(&out)
+            .args(["--error-model", model])
+            .args(extra)
+            .assert()
+            .code(2);
+        String::from_utf8_lossy(&o.get_output().stderr).into_owned()
+    };
+    let e = refused(&model_with_library(&dir.path().join("a"), "Foo(Inc)"), &[]);
+    assert!(
+        e.contains("m.json")
+            && e.contains("'T1'")
+            && e.contains("Foo(Inc)")
+            && e.contains("unsupported function 'Foo'"),
+        "{e}"
+    );
+    let e = refused(&model_with_library(&dir.path().join("b"), "Cos(TF)"), &[]);
+    assert!(
+        e.contains("'T1'") && e.contains("Cos(TF)") && e.contains("toolface"),
+        "{e}"
+    );
+    let e = refused(
+        &model_with_library(&dir.path().join("c"), "1 / Sin(Inc)"),
+        &[],
+    );
+    assert!(
+        e.contains("'T1'")
+            && e.contains("1 / Sin(Inc)")
+            && e.contains("not a finite number at MD 30 m"),
+        "{e}"
+    );
+    let bad = dir.path().join("bad.json");
+    std::fs::write(&bad, "{\"metadata\": ").unwrap();
+    let e = refused(&bad.display().to_string(), &[]);
+    assert!(
+        e.contains("bad.json") && e.contains("not an error-model file"),
+        "{e}"
+    );
+    let e = refused("A019Gb", &[]);
+    assert!(e.contains("A019Gb") && e.contains("gyro_modes"), "{e}");
+    let e = refused("NOT-A-MODEL", &[]);
+    assert!(
+        e.contains("no bundled error model 'NOT-A-MODEL'") && e.contains("A001Mc"),
+        "{e}"
+    );
+    let e = refused("A001Mc", &["--declination", "13"]);
+    assert!(e.contains("--ref-b-total"), "{e}");
+    assert!(!out.exists(), "nothing written on a refusal");
+}

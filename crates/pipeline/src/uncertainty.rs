@@ -1,0 +1,87 @@
+//! Position uncertainty of a computed trajectory (domain.md §10): the survey's stations in
+//! the engine's units (metres, radians), the covariances back in the run's units².
+
+use boresight_survey::{AngleUnit, Trajectory};
+use boresight_types::Units;
+use boresight_uncertainty::{Covariance, ErrorModel, Field};
+
+use crate::PipelineError;
+
+/// What to evaluate: the model, the reference field it is evaluated in, and whether to
+/// keep every source's share (the ISCWSA diagnostics' per-source covariances).
+#[derive(Debug, Clone)]
+pub struct UncertaintySettings {
+    pub model: ErrorModel,
+    pub field: Field,
+    pub per_source: bool,
+}
+
+/// One source's covariance at one station, in the run's units².
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SourceShare {
+    pub row: usize,
+    /// Index into the model's terms.
+    pub term: usize,
+    pub nev: [f64; 6],
+}
+
+/// The covariance of every row of a trajectory, in the run's units² (a feet survey gets
+/// ft²), and, when asked for, every source's share.
+#[derive(Debug, Clone)]
+pub struct PositionUncertainty {
+    pub covariances: Vec<Covariance>,
+    pub sources: Vec<SourceShare>,
+}
+
+/// Evaluates the model along the trajectory's rows (the tie-in first: its position is
+/// exact, errors start below it).
+pub fn position_uncertainty(
+    trajectory: &Trajectory,
+    units: Units,
+    settings: &UncertaintySettings,
+) -> Result<PositionUncertainty, PipelineError> {
+    let stations = trajectory.stations();
+    let to_m = 1.0 / units.per_metre();
+    let md: Vec<f64> = stations.md().iter().map(|v| v * to_m).collect();
+    let tvd: Vec<f64> = trajectory.tvd().iter().map(|v| v * to_m).collect();
+    let radians = |column: &[f64]| -> Vec<f64> {
+        match stations.unit() {
+            AngleUnit::Radians => column.to_vec(),
+            AngleUnit::Degrees => column.iter().map(|v| v.to_radians()).collect(),
+        }
+    };
+    let inc = radians(stations.inc());
+    let azi = radians(stations.azi());
+    let survey = boresight_uncertainty::Survey {
+        md: &md,
+        inc: &inc,
+        azi: &azi,
+        tvd: &tvd,
+    };
+    let area = units.per_metre() * units.per_metre();
+    let mut sources = Vec::new();
+    let mut keep = |row: usize, term: usize, c: &Covariance| {
+        sources.push(SourceShare {
+            row,
+            term,
+            nev: c.nev_terms().map(|v| v * area),
+        });
+    };
+    let per_source: Option<&mut dyn FnMut(usize, usize, &Covariance)> = if settings.per_source {
+        Some(&mut keep)
+    } else {
+        None
+    };
+    let mut covariances =
+        boresight_uncertainty::propagate(&settings.model, &settings.field, &survey, per_source)
+            .map_err(PipelineError::Uncertainty)?;
+    if area != 1.0 {
+        for c in &mut covariances {
+            c.nev *= area;
+        }
+    }
+    Ok(PositionUncertainty {
+        covariances,
+        sources,
+    })
+}
