@@ -442,6 +442,20 @@ pub struct ErrorModelArgs {
     /// Latitude in degrees, for terms that use it (default: --site's).
     #[arg(long, value_name = "DEG", value_parser = finite, allow_hyphen_values = true)]
     pub latitude: Option<f64>,
+    /// The slot allowance of a survey from the surface (the first station's attitude error
+    /// over the whole first leg): auto = the model's rule (ISCWSA Rev 5 and later); on for
+    /// the ISCWSA clearance standard set's Rev 4 listings.
+    #[arg(long, value_enum, default_value_t = AllowanceArg::Auto)]
+    pub first_station_allowance: AllowanceArg,
+}
+
+/// `--first-station-allowance`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum AllowanceArg {
+    #[default]
+    Auto,
+    On,
+    Off,
 }
 
 impl ErrorModelArgs {
@@ -491,6 +505,11 @@ impl ErrorModelArgs {
             declination: reference.declination,
             convergence: reference.grid_convergence,
             latitude,
+            first_station_allowance: match self.first_station_allowance {
+                AllowanceArg::Auto => None,
+                AllowanceArg::On => Some(true),
+                AllowanceArg::Off => Some(false),
+            },
             ..Field::default()
         };
         Ok(Some(UncertaintySettings {

@@ -17,6 +17,7 @@ static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 mod args;
 mod cmd;
 mod plot;
+mod survey_input;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -48,6 +49,8 @@ enum Command {
     Plot(cmd::plot::Args),
     /// Regression check of a trajectory against a golden one.
     Check(cmd::check::Args),
+    /// Anti-collision: closest approach and ISCWSA separation factor against offset wells.
+    Clearance(Box<cmd::clearance::Args>),
 }
 
 /// What a command reports besides success: exit statuses of interface.md.
@@ -57,7 +60,8 @@ pub enum Outcome {
     Success,
     /// 1: `check` found a difference beyond tolerance.
     Differences,
-    /// 3: `--strict` and some station was flagged.
+    /// 3: `--strict` and some station was flagged (or, for `clearance`, a separation
+    /// factor fell below `--min-sf`).
     Flagged,
 }
 
@@ -87,6 +91,7 @@ fn main() -> ExitCode {
         Command::Trajectory(a) => cmd::trajectory::run(a),
         Command::Check(a) => cmd::check::run(a),
         Command::Plot(a) => cmd::plot::run(a),
+        Command::Clearance(a) => cmd::clearance::run(a),
     };
     match result {
         Ok(Outcome::Success) => ExitCode::SUCCESS,

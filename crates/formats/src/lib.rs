@@ -50,6 +50,6 @@ pub use error::{FormatError, Result};
 pub use las::write_las;
 pub use output::{persist, temp_beside, write_bytes, write_table};
 pub use readings::{read_station_readings, station_readings};
-pub use survey::{RowSource, SurveyColumns, read_survey, survey_from_bytes};
+pub use survey::{RowSource, SurveyColumns, read_slot, read_survey, survey_from_bytes};
 pub use table::{Format, Table, Values, csv_table, read_table, table_from_bytes};
 pub use witsml::{witsml_table, write_witsml};

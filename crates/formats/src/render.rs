@@ -6,7 +6,8 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use boresight_pipeline::{
-    ErrorModel, Field, NoiseFloor, PositionUncertainty, Processed, SolvedReading, SolvedStation,
+    ClearanceRow, ErrorModel, Field, NoiseFloor, OffsetClearance, PositionUncertainty, Processed,
+    SolvedReading, SolvedStation,
 };
 use boresight_sim::SurveyRun;
 use boresight_solver::forward::Attitude;
@@ -600,4 +601,55 @@ pub fn error_sources_table(t: &Trajectory, u: &PositionUncertainty, model: &Erro
         );
     }
     table
+}
+
+/// The clearance table of interface.md ("Clearance"): one row per reference station per
+/// offset; bearing in degrees.
+pub fn clearance_table(results: &[OffsetClearance]) -> Table {
+    let rows = || {
+        results
+            .iter()
+            .flat_map(|o| o.rows.iter().map(move |r| (o, r)))
+    };
+    let col = |f: &dyn Fn(&ClearanceRow) -> f64| Values::F64(rows().map(|(_, r)| f(r)).collect());
+    let mut t = Table::default();
+    t.push(
+        "offset",
+        Values::Str(rows().map(|(o, _)| o.name.clone()).collect()),
+    );
+    t.push("ref_md", col(&|r| r.ref_md));
+    t.push("ref_tvd", col(&|r| r.ref_tvd));
+    t.push("ref_north", col(&|r| r.ref_north));
+    t.push("ref_east", col(&|r| r.ref_east));
+    t.push("offset_md", col(&|r| r.approach.offset_md));
+    t.push("offset_tvd", col(&|r| r.approach.offset_point[2]));
+    t.push("offset_north", col(&|r| r.approach.offset_point[0]));
+    t.push("offset_east", col(&|r| r.approach.offset_point[1]));
+    t.push("bearing", col(&|r| r.approach.bearing.to_degrees()));
+    t.push("cc_dist", col(&|r| r.approach.distance));
+    t.push("ref_pcr", col(&|r| r.approach.ref_pcr));
+    t.push("offset_pcr", col(&|r| r.approach.offset_pcr));
+    t.push("sf", col(&|r| r.approach.sf));
+    t
+}
+
+/// One line per offset: its least separation factor and where it falls.
+pub fn clearance_summary(results: &[OffsetClearance], units: Units) -> String {
+    let u = units.name();
+    let mut out = String::new();
+    for o in results {
+        let _ = match o.minimum() {
+            Some(r) => write!(
+                out,
+                "clearance: {}: minimum SF {:.2} at reference MD {:.2} {u} (offset MD {:.2} {u}, {:.2} {u} centre to centre)",
+                o.name, r.approach.sf, r.ref_md, r.approach.offset_md, r.approach.distance
+            ),
+            None => write!(out, "clearance: {}: no stations to compare", o.name),
+        };
+        if let Some(kop) = o.kick_off {
+            let _ = write!(out, "; a sidetrack of the reference from MD {kop:.2} {u}");
+        }
+        out.push('\n');
+    }
+    out
 }

@@ -190,6 +190,43 @@ fn from_table(path: &Path, table: Table) -> Result<SurveyColumns> {
     })
 }
 
+/// The first row's TVD, north and east, when the survey has those columns (a well listed
+/// with its positions: its slot, or its kick-off point). A survey without them has none.
+pub fn read_slot(path: &Path) -> Result<Option<[f64; 3]>> {
+    let table = read_table(path)?;
+    let find = |aliases: &[&str]| {
+        table.columns.iter().find(|(name, _)| {
+            let n = normalized(name);
+            aliases
+                .iter()
+                .any(|a| name.trim().eq_ignore_ascii_case(a) || n == *a)
+        })
+    };
+    let first = |aliases: &[&str]| -> Result<Option<f64>> {
+        let Some((name, values)) = find(aliases) else {
+            return Ok(None);
+        };
+        let v = values
+            .as_f64()
+            .ok_or_else(|| FormatError::invalid(path, format!("column '{name}' is not numeric")))?;
+        match v.first() {
+            Some(x) if x.is_finite() => Ok(Some(*x)),
+            Some(_) => Err(FormatError::invalid(
+                path,
+                format!("row 1: column '{name}' is empty or not a number"),
+            )),
+            None => Ok(None),
+        }
+    };
+    let tvd = first(&["tvd", "true_vertical_depth"])?;
+    let north = first(&["north", "ns", "northing", "dispns", "n"])?;
+    let east = first(&["east", "ew", "easting", "dispew", "e"])?;
+    Ok(match (tvd, north, east) {
+        (Some(t), Some(n), Some(e)) => Some([t, n, e]),
+        _ => None,
+    })
+}
+
 /// A CSV survey: the header's md, inc and azi columns, every row's numbers.
 fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
     let text = |e| FormatError::text(path, e);

@@ -28,6 +28,7 @@
 //! ```
 
 mod calibrate;
+mod clearance;
 mod error;
 mod inspect;
 mod process;
@@ -38,10 +39,12 @@ mod window;
 pub use boresight_reader::{Log, ReadError, ReadOptions, ReadReport};
 pub use boresight_stations::{NoiseFloor, RawStation, StationConfig};
 pub use boresight_types::{STANDARD_GRAVITY, Sample, Units};
+pub use boresight_uncertainty::clearance::{Approach, SeparationRule};
 pub use boresight_uncertainty::{
     Covariance, ErrorModel, Field, ModelError, RunVar, UncertaintyError, bundled_names,
 };
 pub use calibrate::{CalibrationRun, calibrate_log};
+pub use clearance::{ClearanceRow, OffsetClearance, OffsetWell, clearance};
 pub use error::PipelineError;
 pub use inspect::{Inspection, SampleSpan, inspect_log};
 pub use process::{
@@ -51,4 +54,5 @@ pub use process::{
 pub use solve::{QcSummary, SolvedReading, StationReading, solve_readings, summarize};
 pub use uncertainty::{
     PositionUncertainty, SourceShare, UncertaintySettings, position_uncertainty,
+    position_uncertainty_at,
 };

@@ -3,7 +3,7 @@
 
 use boresight_survey::{AngleUnit, Trajectory};
 use boresight_types::Units;
-use boresight_uncertainty::{Covariance, ErrorModel, Field};
+use boresight_uncertainty::{Covariance, ErrorModel, Field, Virtual};
 
 use crate::PipelineError;
 
@@ -40,6 +40,17 @@ pub fn position_uncertainty(
     units: Units,
     settings: &UncertaintySettings,
 ) -> Result<PositionUncertainty, PipelineError> {
+    position_uncertainty_at(trajectory, units, settings, &[]).map(|(u, _)| u)
+}
+
+/// [`position_uncertainty`], and the covariance at points between the rows (MD and TVD in
+/// the run's units, angles in radians), as at a survey station there.
+pub fn position_uncertainty_at(
+    trajectory: &Trajectory,
+    units: Units,
+    settings: &UncertaintySettings,
+    points: &[Virtual],
+) -> Result<(PositionUncertainty, Vec<Covariance>), PipelineError> {
     let stations = trajectory.stations();
     let to_m = 1.0 / units.per_metre();
     let md: Vec<f64> = stations.md().iter().map(|v| v * to_m).collect();
@@ -67,21 +78,38 @@ pub fn position_uncertainty(
             nev: c.nev_terms().map(|v| v * area),
         });
     };
-    let per_source: Option<&mut dyn FnMut(usize, usize, &Covariance)> = if settings.per_source {
+    let per_source: Option<boresight_uncertainty::PerSource<'_>> = if settings.per_source {
         Some(&mut keep)
     } else {
         None
     };
-    let mut covariances =
-        boresight_uncertainty::propagate(&settings.model, &settings.field, &survey, per_source)
-            .map_err(PipelineError::Uncertainty)?;
+    let points_m: Vec<Virtual> = points
+        .iter()
+        .map(|p| Virtual {
+            md: p.md * to_m,
+            tvd: p.tvd * to_m,
+            ..*p
+        })
+        .collect();
+    let (mut covariances, mut at_points) = boresight_uncertainty::propagate_with(
+        &settings.model,
+        &settings.field,
+        &survey,
+        per_source,
+        &points_m,
+    )
+    .map_err(PipelineError::Uncertainty)?;
     if area != 1.0 {
-        for c in &mut covariances {
+        for c in covariances.iter_mut().chain(at_points.iter_mut()) {
             c.nev *= area;
         }
     }
-    Ok(PositionUncertainty {
-        covariances,
-        sources,
-    })
+    drop(keep);
+    Ok((
+        PositionUncertainty {
+            covariances,
+            sources,
+        },
+        at_points,
+    ))
 }

@@ -5,7 +5,7 @@
 //! hot loop is the propagation, which only reads the weights. Blocks keep memory bounded:
 //! a million stations need the output and a few blocks of weights, never terms × stations.
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Matrix3;
 
 use crate::UncertaintyError;
 use crate::expr::{Expr, Fun1, Fun2};
@@ -40,6 +40,29 @@ pub struct Field {
     /// Stations with an inclination below this (rad) are vertical: terms with singular
     /// forms use them (ISCWSA workbooks: 0.0001°).
     pub vertical_inc_limit: f64,
+    /// What the first row (the tie-in) contributes.
+    pub tie_on: TieOn,
+    /// The slot allowance of a survey from the surface (the first station's attitude
+    /// error over the whole first leg): `None` = the model's own rule (ISCWSA Rev 5 and
+    /// later), `Some` to force it on or off (the ISCWSA clearance standard set lists Rev 4
+    /// covariances made with it).
+    pub first_station_allowance: Option<bool>,
+}
+
+/// What the survey's first row (its tie-in) contributes to the uncertainty below it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TieOn {
+    /// Its position and direction are exact: errors start at the second row.
+    #[default]
+    Exact,
+    /// It is a survey station of the same run: its attitude error acts on the first leg,
+    /// correlated with the rest of each term (a well cut at a kick-off, re-zeroed there:
+    /// the station of the parent survey keeps its error on the leg below).
+    Station,
+    /// Its attitude error over the first leg is carried as a separate, uncorrelated
+    /// contribution (ISCWSA Current Common Practice in Collision Avoidance, 2017, §2.8: a
+    /// tie-on surveyed by another run, such as a sidetrack's kick-off on its parent).
+    Uncorrelated,
 }
 
 impl Default for Field {
@@ -52,6 +75,8 @@ impl Default for Field {
             convergence: 0.0,
             latitude: None,
             vertical_inc_limit: 0.0001f64.to_radians(),
+            tie_on: TieOn::Exact,
+            first_station_allowance: None,
         }
     }
 }
@@ -145,11 +170,28 @@ enum Col {
 
 const COLUMNS: usize = 10;
 
+/// Columns with the sine, cosine and tangent of each station column after them: the
+/// formulas take `Sin(Inc)`, `Cos(AzM)`, ... dozens of times over, and each is worked out
+/// once per block.
+const ALL_COLUMNS: usize = COLUMNS * 4;
+
+/// The column holding `f` of station column `c`.
+fn derived(c: Col, f: Fun1) -> Option<usize> {
+    let k = match f {
+        Fun1::Sin => 0,
+        Fun1::Cos => 1,
+        Fun1::Tan => 2,
+        _ => return None,
+    };
+    Some(COLUMNS + 3 * c as usize + k)
+}
+
 /// A formula bound to a run: only station values remain.
 #[derive(Debug, Clone)]
 enum Node {
     Num(f64),
-    Col(Col),
+    /// A station column or a derived one (index into the block's columns).
+    Col(usize),
     Call1(Fun1, Box<Node>),
     Call2(Fun2, Box<Node>, Box<Node>),
 }
@@ -195,8 +237,15 @@ impl Node {
     fn from_expr(e: &Expr<Col>) -> Node {
         match e {
             Expr::Num(x) => Node::Num(*x),
-            Expr::Leaf(c) => Node::Col(*c),
-            Expr::Call1(f, a) => Node::Call1(*f, Box::new(Node::from_expr(a))),
+            Expr::Leaf(c) => Node::Col(*c as usize),
+            Expr::Call1(f, a) => {
+                if let Expr::Leaf(c) = &**a
+                    && let Some(d) = derived(*c, *f)
+                {
+                    return Node::Col(d);
+                }
+                Node::Call1(*f, Box::new(Node::from_expr(a)))
+            }
             Expr::Call2(f, a, b) => Node::Call2(
                 *f,
                 Box::new(Node::from_expr(a)),
@@ -205,42 +254,80 @@ impl Node {
         }
     }
 
+    /// The columns this formula reads.
+    fn columns(&self, used: &mut [bool; ALL_COLUMNS]) {
+        match self {
+            Node::Num(_) => {}
+            Node::Col(c) => used[*c] = true,
+            Node::Call1(_, a) => a.columns(used),
+            Node::Call2(_, a, b) => {
+                a.columns(used);
+                b.columns(used);
+            }
+        }
+    }
+
     /// Evaluates over a block: `out[j]` for row j of `cols`. `pool` lends scratch buffers.
-    fn eval(&self, cols: &[Vec<f64>; COLUMNS], out: &mut [f64], pool: &mut Vec<Vec<f64>>) {
+    fn eval(&self, cols: &[Vec<f64>], out: &mut [f64], pool: &mut Vec<Vec<f64>>) {
         match self {
             Node::Num(x) => out.fill(*x),
-            Node::Col(c) => out.copy_from_slice(&cols[*c as usize][..out.len()]),
+            Node::Col(c) => out.copy_from_slice(&cols[*c][..out.len()]),
             Node::Call1(f, a) => {
                 a.eval(cols, out, pool);
-                let f = *f;
-                out.iter_mut().for_each(|x| *x = f.apply(*x));
+                map1(*f, out);
             }
             Node::Call2(f, a, b) => {
-                let f = *f;
                 a.eval(cols, out, pool);
                 match &**b {
-                    Node::Num(y) => {
-                        let y = *y;
-                        out.iter_mut().for_each(|x| *x = f.apply(*x, y));
-                    }
+                    Node::Num(y) => map2(*f, out, |_| *y),
                     Node::Col(c) => {
-                        let col = &cols[*c as usize];
-                        out.iter_mut()
-                            .zip(col)
-                            .for_each(|(x, y)| *x = f.apply(*x, *y));
+                        let col = &cols[*c];
+                        map2(*f, out, |j| col[j]);
                     }
                     b => {
                         let mut tmp = pool.pop().unwrap_or_default();
                         tmp.resize(out.len(), 0.0);
                         b.eval(cols, &mut tmp, pool);
-                        out.iter_mut()
-                            .zip(&tmp)
-                            .for_each(|(x, y)| *x = f.apply(*x, *y));
+                        map2(*f, out, |j| tmp[j]);
                         pool.push(tmp);
                     }
                 }
             }
         }
+    }
+}
+
+/// `out[j] = f(out[j])`, the function chosen once for the block (a loop per function, so
+/// that each one compiles to its own tight loop).
+fn map1(f: Fun1, out: &mut [f64]) {
+    macro_rules! each {
+        ($g:expr) => {
+            out.iter_mut().for_each(|x| *x = $g(*x))
+        };
+    }
+    match f {
+        Fun1::Neg => each!(|x: f64| -x),
+        Fun1::Abs => each!(f64::abs),
+        Fun1::Sqrt => each!(f64::sqrt),
+        f => each!(|x| f.apply(x)),
+    }
+}
+
+/// `out[j] = f(out[j], y(j))`, the function chosen once for the block.
+fn map2(f: Fun2, out: &mut [f64], y: impl Fn(usize) -> f64) {
+    macro_rules! each {
+        ($g:expr) => {
+            out.iter_mut()
+                .enumerate()
+                .for_each(|(j, x)| *x = $g(*x, y(j)))
+        };
+    }
+    match f {
+        Fun2::Add => each!(|a, b| a + b),
+        Fun2::Sub => each!(|a, b| a - b),
+        Fun2::Mul => each!(|a, b| a * b),
+        Fun2::Div => each!(|a, b| a / b),
+        f => each!(|a, b| f.apply(a, b)),
     }
 }
 
@@ -257,23 +344,150 @@ struct Bound {
 /// The field names of a term's weights, for messages.
 const WEIGHT_FIELDS: [&str; 3] = ["depth", "inclination", "azimuth"];
 
+/// A symmetric 3×3 as its six distinct terms (xx, yy, zz, xy, xz, yz).
+type Sym = [f64; 6];
+
+#[inline(always)]
+fn outer(e: &[f64; 3]) -> Sym {
+    [
+        e[0] * e[0],
+        e[1] * e[1],
+        e[2] * e[2],
+        e[0] * e[1],
+        e[0] * e[2],
+        e[1] * e[2],
+    ]
+}
+
+#[inline(always)]
+fn add_to(acc: &mut Sym, x: &Sym) {
+    for i in 0..6 {
+        acc[i] += x[i];
+    }
+}
+
+fn to_matrix(m: &Sym) -> Matrix3<f64> {
+    Matrix3::new(m[0], m[3], m[4], m[3], m[1], m[5], m[4], m[5], m[2])
+}
+
 /// The running state of one term along the well.
 #[derive(Debug, Clone, Copy, Default)]
 struct Running {
-    /// Random: Σ e eᵀ over the stations above. Otherwise: Σ e.
-    random_sum: Matrix3<f64>,
-    systematic_sum: Vector3<f64>,
+    /// Random: Σ e eᵀ over the stations above.
+    random_sum: Sym,
+    /// Systematic, per well, global: Σ e over the stations above.
+    systematic_sum: [f64; 3],
+    /// The tie-in station's own error when it is carried uncorrelated ([`TieOn`]).
+    tie: Sym,
 }
+
+/// One block of stations' weights: `w[t][f]` for term t, field f (0..3 the depth,
+/// inclination and azimuth weights, 3..6 the singular forms), and the columns and scratch
+/// buffers they were evaluated from.
+struct BlockWeights {
+    cols: Vec<Vec<f64>>,
+    w: Vec<[Vec<f64>; 6]>,
+    pool: Vec<Vec<f64>>,
+}
+
+impl BlockWeights {
+    fn new(terms: usize) -> Self {
+        Self {
+            cols: (0..ALL_COLUMNS)
+                .map(|_| Vec::with_capacity(BLOCK))
+                .collect(),
+            w: (0..terms)
+                .map(|_| std::array::from_fn(|_| vec![0.0; BLOCK]))
+                .collect(),
+            pool: Vec::new(),
+        }
+    }
+
+    fn evaluate(
+        &mut self,
+        bound: &[Bound],
+        used: &[bool; ALL_COLUMNS],
+        survey: &Survey<'_>,
+        field: &Field,
+        start: usize,
+        end: usize,
+    ) {
+        fill_columns(&mut self.cols, survey, field, start, end);
+        self.weights(bound, used, end - start);
+    }
+
+    /// The weights of the rows now in the columns.
+    fn weights(&mut self, bound: &[Bound], used: &[bool; ALL_COLUMNS], len: usize) {
+        for (d, _) in used.iter().enumerate().skip(COLUMNS).filter(|(_, u)| **u) {
+            let (base, f) = ((d - COLUMNS) / 3, (d - COLUMNS) % 3);
+            let (head, tail) = self.cols.split_at_mut(COLUMNS);
+            let out = &mut tail[d - COLUMNS];
+            out.clear();
+            match f {
+                0 => out.extend(head[base].iter().map(|x| x.sin())),
+                1 => out.extend(head[base].iter().map(|x| x.cos())),
+                _ => out.extend(head[base].iter().map(|x| x.tan())),
+            }
+        }
+        for (b, w) in bound.iter().zip(self.w.iter_mut()) {
+            for f in 0..6 {
+                if w[f].len() < len {
+                    w[f].resize(len, 0.0);
+                }
+            }
+            for f in 0..3 {
+                b.weights[f].eval(&self.cols, &mut w[f][..len], &mut self.pool);
+            }
+            if let Some(s) = &b.singular {
+                for f in 0..3 {
+                    s[f].eval(&self.cols, &mut w[3 + f][..len], &mut self.pool);
+                }
+            }
+        }
+    }
+}
+
+/// A point between two stations of the survey (the closest approach of an offset well):
+/// in interval `interval` (from that station to the next), at `md`, with the direction
+/// and TVD of the minimum-curvature arc there. Its covariance is that of a survey station
+/// there: the station above sees its next leg end at the point, and the point's own
+/// errors act on the leg from the station above.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Virtual {
+    pub interval: usize,
+    pub md: f64,
+    pub inc: f64,
+    pub azi: f64,
+    pub tvd: f64,
+}
+
+/// A callback given each term's covariance at each station.
+pub type PerSource<'a> = &'a mut (dyn FnMut(usize, usize, &Covariance) + Send);
 
 /// Evaluates `model` on `survey`: the NEV covariance at every station. `per_source`, when
 /// given, is called for every station and term with that term's contribution (the ISCWSA
 /// diagnostics' per-source covariance).
+///
+/// The weights of the next block of stations are evaluated on another thread while this
+/// block is propagated (the propagation runs down the well, one station after another).
 pub fn propagate(
     model: &ErrorModel,
     field: &Field,
     survey: &Survey<'_>,
-    mut per_source: Option<&mut dyn FnMut(usize, usize, &Covariance)>,
+    per_source: Option<PerSource<'_>>,
 ) -> Result<Vec<Covariance>, UncertaintyError> {
+    propagate_with(model, field, survey, per_source, &[]).map(|(stations, _)| stations)
+}
+
+/// [`propagate`], and the covariance at each of `points` between the stations (in the
+/// order given).
+pub fn propagate_with(
+    model: &ErrorModel,
+    field: &Field,
+    survey: &Survey<'_>,
+    mut per_source: Option<PerSource<'_>>,
+    points: &[Virtual],
+) -> Result<(Vec<Covariance>, Vec<Covariance>), UncertaintyError> {
     let n = survey.md.len();
     if survey.inc.len() != n || survey.azi.len() != n || survey.tvd.len() != n {
         return Err(UncertaintyError::Lengths);
@@ -297,154 +511,424 @@ pub fn propagate(
             });
         }
     }
-    let bound = bind(model, field)?;
-    let surface_allowance = model.surface_allowance && survey.md.first() == Some(&0.0);
-    let mut out = vec![Covariance::default(); n];
-    if n < 2 {
-        return Ok(out);
+    for v in points {
+        let inside = v.interval + 1 < n
+            && v.md >= survey.md[v.interval]
+            && v.md <= survey.md[v.interval + 1]
+            && v.inc.is_finite()
+            && v.azi.is_finite()
+            && v.tvd.is_finite();
+        if !inside {
+            return Err(UncertaintyError::PointOutside { md: v.md });
+        }
     }
-    let mut running = vec![Running::default(); bound.len()];
-    let mut cols: [Vec<f64>; COLUMNS] = std::array::from_fn(|_| Vec::with_capacity(BLOCK));
-    // weights[t][f] for term t, field f (0..3 weights, 3..6 singular forms).
-    let mut weights: Vec<[Vec<f64>; 6]> = bound
-        .iter()
-        .map(|_| std::array::from_fn(|_| vec![0.0; BLOCK]))
-        .collect();
-    let mut pool = Vec::new();
-    let tangent = |k: usize, inc: f64| {
-        let (si, ci) = inc.sin_cos();
-        let (sa, ca) = survey.azi[k].sin_cos();
-        (
-            Vector3::new(si * ca, si * sa, ci),
-            Vector3::new(ci * ca, ci * sa, -si),
-            Vector3::new(-si * sa, si * ca, 0.0),
-        )
+    let bound = bind(model, field)?;
+    let surface_allowance = field
+        .first_station_allowance
+        .unwrap_or(model.surface_allowance)
+        && survey.md.first() == Some(&0.0);
+    let mut out = vec![Covariance::default(); n];
+    let mut at_points = vec![Covariance::default(); points.len()];
+    if n < 2 {
+        return Ok((out, at_points));
+    }
+    let mut used = [false; ALL_COLUMNS];
+    for b in &bound {
+        b.weights
+            .iter()
+            .chain(b.singular.iter().flatten())
+            .for_each(|n| n.columns(&mut used));
+    }
+    // The points in interval order, with their weights.
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    order.sort_by_key(|&i| points[i].interval);
+    let sorted: Vec<Virtual> = order.iter().map(|&i| points[i]).collect();
+    let mut point_weights = BlockWeights::new(bound.len());
+    fill_virtual_columns(&mut point_weights.cols, survey, field, &sorted);
+    point_weights.weights(&bound, &used, sorted.len());
+    let mut walk = Walk {
+        model,
+        bound: &bound,
+        survey,
+        field,
+        surface_allowance,
+        running: vec![Running::default(); bound.len()],
+        points: &sorted,
+        point_weights: &point_weights,
+        next_point: 0,
+        at_points: vec![Covariance::default(); sorted.len()],
     };
+    let mut here = BlockWeights::new(bound.len());
+    let mut next = BlockWeights::new(bound.len());
+    here.evaluate(&bound, &used, survey, field, 0, BLOCK.min(n));
     let mut start = 0;
     while start < n {
         let end = (start + BLOCK).min(n);
-        fill_columns(&mut cols, survey, field, start, end);
-        let len = end - start;
-        for (b, w) in bound.iter().zip(weights.iter_mut()) {
-            for f in 0..3 {
-                b.weights[f].eval(&cols, &mut w[f][..len], &mut pool);
-            }
-            if let Some(s) = &b.singular {
-                for f in 0..3 {
-                    s[f].eval(&cols, &mut w[3 + f][..len], &mut pool);
+        let rows = &mut out[start..end];
+        let (walked, ()) = rayon::join(
+            || walk.block(&here, start, rows, &mut per_source),
+            || {
+                if end < n {
+                    next.evaluate(&bound, &used, survey, field, end, (end + BLOCK).min(n));
                 }
-            }
-        }
-        for k in start.max(1)..end {
-            let j = k - start;
-            let d_md = survey.md[k] - survey.md[k - 1];
-            let d_md_next = if k + 1 < n {
-                survey.md[k + 1] - survey.md[k]
-            } else {
-                0.0
-            };
-            let (t_prev, _, _) = tangent(k - 1, survey.inc[k - 1]);
-            let (t_here, dt_di, dt_da) = tangent(k, survey.inc[k]);
-            let t_next = if k + 1 < n {
-                tangent(k + 1, survey.inc[k + 1]).0
-            } else {
-                Vector3::zeros()
-            };
-            // ∂Δr/∂D of the leg that ends here, and of the next leg (which starts here).
-            let a_depth = 0.5 * (t_prev + t_here);
-            let b_depth = if k + 1 < n {
-                -0.5 * (t_here + t_next)
-            } else {
-                Vector3::zeros()
-            };
-            let vertical = survey.inc[k] < field.vertical_inc_limit;
-            // The Rev 5 slot allowance (ISCWSA Error Model Definition §4.7.1.1, eq. 32):
-            // a survey from the surface gives its first station's attitude error the
-            // lever arm of the whole first leg, doubling that leg's ∂Δr/∂I and ∂Δr/∂A.
-            let arm = if k == 1 && surface_allowance {
-                2.0 * d_md
-            } else {
-                d_md
-            };
-            let mut total = Matrix3::zeros();
-            for (t, (b, w)) in bound.iter().zip(&weights).enumerate() {
-                let wd = w[0][j];
-                let wi = w[1][j];
-                let wa = w[2][j];
-                // On a vertical station the singular forms replace the inclination and
-                // azimuth weights (which divide by sin I there).
-                let replaced = vertical && b.singular.is_some();
-                for (f, value) in [wd, wi, wa].into_iter().enumerate() {
-                    if !value.is_finite() && !(replaced && f > 0) {
-                        return Err(non_finite(model, t, WEIGHT_FIELDS[f], k, survey));
-                    }
-                }
-                let (e_star, e) = if b.position_direct {
-                    let (_, di, da) = if vertical {
-                        tangent(k, POSITION_DIRECT_VERTICAL_INC)
-                    } else {
-                        (t_here, dt_di, dt_da)
-                    };
-                    let v = b.sigma * d_md * (wi * di + wa * da);
-                    (v, v)
-                } else {
-                    let turn = match (&b.singular, vertical) {
-                        (Some(_), true) => {
-                            let s = Vector3::new(w[3][j], w[4][j], w[5][j]);
-                            if !s.iter().all(|x| x.is_finite()) {
-                                return Err(non_finite(model, t, "singularity", k, survey));
-                            }
-                            s
-                        }
-                        _ => wi * dt_di + wa * dt_da,
-                    };
-                    let e_star = b.sigma * (wd * a_depth + 0.5 * arm * turn);
-                    let e = b.sigma * (wd * (a_depth + b_depth) + 0.5 * (arm + d_md_next) * turn);
-                    (e_star, e)
-                };
-                let r = &mut running[t];
-                let contribution = if b.random {
-                    let c = r.random_sum + e_star * e_star.transpose();
-                    r.random_sum += e * e.transpose();
-                    c
-                } else {
-                    let s = r.systematic_sum + e_star;
-                    r.systematic_sum += e;
-                    s * s.transpose()
-                };
-                total += contribution;
-                if let Some(cb) = per_source.as_mut() {
-                    cb(k, t, &Covariance { nev: contribution });
-                }
-            }
-            out[k] = Covariance { nev: total };
-        }
+            },
+        );
+        walked?;
+        std::mem::swap(&mut here, &mut next);
         start = end;
     }
-    Ok(out)
+    for (j, &i) in order.iter().enumerate() {
+        at_points[i] = walk.at_points[j];
+    }
+    Ok((out, at_points))
 }
 
-fn non_finite(
-    model: &ErrorModel,
-    t: usize,
-    field: &'static str,
-    k: usize,
-    survey: &Survey<'_>,
-) -> UncertaintyError {
-    let term = &model.terms[t];
-    let formula = match field {
-        "depth" => term.formulas[0].clone(),
-        "inclination" => term.formulas[1].clone(),
-        "azimuth" => term.formulas[2].clone(),
-        _ => "(singular forms)".into(),
+/// The propagation down the well: the running sums of every term.
+struct Walk<'a> {
+    model: &'a ErrorModel,
+    bound: &'a [Bound],
+    survey: &'a Survey<'a>,
+    field: &'a Field,
+    surface_allowance: bool,
+    running: Vec<Running>,
+    /// Points between stations, in interval order, their weights, the next one to do.
+    points: &'a [Virtual],
+    point_weights: &'a BlockWeights,
+    next_point: usize,
+    at_points: Vec<Covariance>,
+}
+
+/// The leg derivatives at a station (SPE 67616 Appendix A): what multiplies a term's
+/// weights there.
+#[derive(Debug, Clone, Copy)]
+struct Levers {
+    /// ∂Δr/∂D of the leg that ends here, and of both legs (this and the next).
+    a_depth: [f64; 3],
+    ab_depth: [f64; 3],
+    /// ∂t/∂I and ∂t/∂A here.
+    dt_di: [f64; 3],
+    dt_da: [f64; 3],
+    /// The same at a vertical station, for the position-direct terms (their limit).
+    near_vertical: ([f64; 3], [f64; 3]),
+    /// Half the lever of the leg that ends here, and of both legs.
+    half_arm: f64,
+    half_both: f64,
+    /// The leg that ends here.
+    d_md: f64,
+    vertical: bool,
+}
+
+fn direction(inc: f64, azi: f64) -> ([f64; 3], [f64; 3], [f64; 3]) {
+    let (si, ci) = inc.sin_cos();
+    let (sa, ca) = azi.sin_cos();
+    (
+        [si * ca, si * sa, ci],
+        [ci * ca, ci * sa, -si],
+        [-si * sa, si * ca, 0.0],
+    )
+}
+
+impl Levers {
+    /// A station at (`md`, `inc`, `azi`) whose leg starts at `prev` (md, inc, azi) and
+    /// whose next leg, if any, ends at `next`. `first`: the first station below a tie-in
+    /// at the surface, which gets the slot allowance.
+    fn new(
+        field: &Field,
+        prev: [f64; 3],
+        here: [f64; 3],
+        next: Option<[f64; 3]>,
+        first: bool,
+    ) -> Levers {
+        let (t_prev, _, _) = direction(prev[1], prev[2]);
+        let (t_here, dt_di, dt_da) = direction(here[1], here[2]);
+        let d_md = here[0] - prev[0];
+        let a_depth: [f64; 3] = std::array::from_fn(|i| 0.5 * (t_prev[i] + t_here[i]));
+        let (ab_depth, d_md_next) = match next {
+            None => (a_depth, 0.0),
+            Some(nx) => {
+                let t_next = direction(nx[1], nx[2]).0;
+                (
+                    std::array::from_fn(|i| 0.5 * (t_prev[i] - t_next[i])),
+                    nx[0] - here[0],
+                )
+            }
+        };
+        let vertical = here[1] < field.vertical_inc_limit;
+        // The Rev 5 slot allowance (ISCWSA Error Model Definition §4.7.1.1, eq. 32): a
+        // survey from the surface gives its first station's attitude error the lever arm
+        // of the whole first leg, doubling that leg's ∂Δr/∂I and ∂Δr/∂A.
+        let arm = if first { 2.0 * d_md } else { d_md };
+        let near_vertical = if vertical {
+            let (_, di, da) = direction(POSITION_DIRECT_VERTICAL_INC, here[2]);
+            (di, da)
+        } else {
+            (dt_di, dt_da)
+        };
+        Levers {
+            a_depth,
+            ab_depth,
+            dt_di,
+            dt_da,
+            near_vertical,
+            half_arm: 0.5 * arm,
+            half_both: 0.5 * (arm + d_md_next),
+            d_md,
+            vertical,
+        }
+    }
+}
+
+/// Which weight of a term failed.
+enum Bad {
+    Field(usize),
+    Singular,
+}
+
+/// A term's error vectors at a station: `e*` (this station as the last) and `e` (its
+/// effect on both legs). `w` holds the weights (and singular forms) at the station.
+fn error_vectors(b: &Bound, w: [f64; 6], l: &Levers) -> Result<([f64; 3], [f64; 3]), Bad> {
+    let [wd, wi, wa, ..] = w;
+    // On a vertical station the singular forms replace the inclination and azimuth
+    // weights (which divide by sin I there).
+    let replaced = l.vertical && b.singular.is_some() && !b.position_direct;
+    if !wd.is_finite() {
+        return Err(Bad::Field(0));
+    }
+    if !replaced && !wi.is_finite() {
+        return Err(Bad::Field(1));
+    }
+    if !replaced && !wa.is_finite() {
+        return Err(Bad::Field(2));
+    }
+    if b.position_direct {
+        let (di, da) = &l.near_vertical;
+        let v: [f64; 3] = std::array::from_fn(|i| b.sigma * l.d_md * (wi * di[i] + wa * da[i]));
+        return Ok((v, v));
+    }
+    let turn: [f64; 3] = if replaced {
+        let s = [w[3], w[4], w[5]];
+        if !s.iter().all(|x| x.is_finite()) {
+            return Err(Bad::Singular);
+        }
+        s
+    } else {
+        std::array::from_fn(|i| wi * l.dt_di[i] + wa * l.dt_da[i])
     };
-    UncertaintyError::NonFinite {
-        model: model.id.clone(),
-        term: term.name.clone(),
-        field,
-        formula,
-        md: survey.md[k],
-        row: k,
+    let sd = b.sigma * wd;
+    let e_star = std::array::from_fn(|i| sd * l.a_depth[i] + b.sigma * l.half_arm * turn[i]);
+    let e = std::array::from_fn(|i| sd * l.ab_depth[i] + b.sigma * l.half_both * turn[i]);
+    Ok((e_star, e))
+}
+
+impl Walk<'_> {
+    fn fail(&self, t: usize, bad: Bad, md: f64, row: usize) -> UncertaintyError {
+        let term = &self.model.terms[t];
+        let (field, formula) = match bad {
+            Bad::Field(f) => (WEIGHT_FIELDS[f], term.formulas[f].clone()),
+            Bad::Singular => ("singularity", "(singular forms)".to_string()),
+        };
+        UncertaintyError::NonFinite {
+            model: self.model.id.clone(),
+            term: term.name.clone(),
+            field,
+            formula,
+            md,
+            row,
+        }
+    }
+
+    fn station(&self, k: usize) -> [f64; 3] {
+        [self.survey.md[k], self.survey.inc[k], self.survey.azi[k]]
+    }
+
+    /// The covariance at every point of interval `k`, from the running sums before
+    /// station `k`'s errors are added. `w_k` are station k's weights.
+    fn points_in(
+        &mut self,
+        k: usize,
+        w_k: &dyn Fn(usize) -> [f64; 6],
+    ) -> Result<(), UncertaintyError> {
+        while self.next_point < self.points.len() && self.points[self.next_point].interval == k {
+            let j = self.next_point;
+            let v = self.points[j];
+            let here = [v.md, v.inc, v.azi];
+            // Station k, with its next leg ending at the point.
+            let station_k = (k > 0).then(|| {
+                let prev = self.station(k - 1);
+                Levers::new(
+                    self.field,
+                    prev,
+                    self.station(k),
+                    Some(here),
+                    k == 1 && self.surface_allowance,
+                )
+            });
+            let at_v = Levers::new(
+                self.field,
+                self.station(k),
+                here,
+                None,
+                k == 0 && self.surface_allowance,
+            );
+            let mut total = [0.0; 6];
+            for (t, b) in self.bound.iter().enumerate() {
+                let r = &self.running[t];
+                let pw = &self.point_weights.w[t];
+                let wv = std::array::from_fn(|f| pw[f][j]);
+                let (ev_star, _) =
+                    error_vectors(b, wv, &at_v).map_err(|bad| self.fail(t, bad, v.md, k))?;
+                let e_k = match &station_k {
+                    Some(l) => {
+                        error_vectors(b, w_k(t), l)
+                            .map_err(|bad| self.fail(t, bad, self.survey.md[k], k))?
+                            .1
+                    }
+                    // The tie-in as a station: its error over the leg to the point.
+                    None if self.field.tie_on == TieOn::Station => self
+                        .tie_vector(b, w_k(t), v.md - self.survey.md[0])
+                        .map_err(|bad| self.fail(t, bad, self.survey.md[0], 0))?,
+                    None => [0.0; 3],
+                };
+                if b.random {
+                    let mut c = outer(&ev_star);
+                    add_to(&mut c, &r.random_sum);
+                    add_to(&mut c, &outer(&e_k));
+                    add_to(&mut total, &c);
+                } else {
+                    let s: [f64; 3] =
+                        std::array::from_fn(|i| r.systematic_sum[i] + e_k[i] + ev_star[i]);
+                    add_to(&mut total, &outer(&s));
+                }
+                add_to(&mut total, &r.tie);
+            }
+            self.at_points[j] = Covariance {
+                nev: to_matrix(&total),
+            };
+            self.next_point += 1;
+        }
+        Ok(())
+    }
+
+    /// The tie-in station's attitude error over a leg of `leg` below it (no depth part:
+    /// depth errors are carried from the datum), from its weights `w`.
+    fn tie_vector(&self, b: &Bound, w: [f64; 6], leg: f64) -> Result<[f64; 3], Bad> {
+        if b.position_direct {
+            return Ok([0.0; 3]);
+        }
+        let (inc, azi) = (self.survey.inc[0], self.survey.azi[0]);
+        let (_, dt_di, dt_da) = direction(inc, azi);
+        let turn: [f64; 3] = if inc < self.field.vertical_inc_limit && b.singular.is_some() {
+            let s = [w[3], w[4], w[5]];
+            if !s.iter().all(|x| x.is_finite()) {
+                return Err(Bad::Singular);
+            }
+            s
+        } else {
+            if !w[1].is_finite() {
+                return Err(Bad::Field(1));
+            }
+            if !w[2].is_finite() {
+                return Err(Bad::Field(2));
+            }
+            std::array::from_fn(|i| w[1] * dt_di[i] + w[2] * dt_da[i])
+        };
+        Ok(std::array::from_fn(|i| b.sigma * 0.5 * leg * turn[i]))
+    }
+
+    /// The tie-in's own error ([`TieOn`]), added once to the running sums.
+    fn tie(&mut self, w0: &dyn Fn(usize) -> [f64; 6]) -> Result<(), UncertaintyError> {
+        let n = self.survey.md.len();
+        if self.field.tie_on == TieOn::Exact || n < 2 {
+            return Ok(());
+        }
+        let leg = self.survey.md[1] - self.survey.md[0];
+        for (t, b) in self.bound.iter().enumerate() {
+            let e0 = self
+                .tie_vector(b, w0(t), leg)
+                .map_err(|bad| self.fail(t, bad, self.survey.md[0], 0))?;
+            let r = &mut self.running[t];
+            match self.field.tie_on {
+                TieOn::Station if b.random => add_to(&mut r.random_sum, &outer(&e0)),
+                TieOn::Station => {
+                    for i in 0..3 {
+                        r.systematic_sum[i] += e0[i];
+                    }
+                }
+                TieOn::Uncorrelated => r.tie = outer(&e0),
+                TieOn::Exact => {}
+            }
+        }
+        Ok(())
+    }
+
+    /// The stations `start..start + rows.len()`, from their block's weights.
+    fn block(
+        &mut self,
+        weights: &BlockWeights,
+        start: usize,
+        rows: &mut [Covariance],
+        per_source: &mut Option<PerSource<'_>>,
+    ) -> Result<(), UncertaintyError> {
+        let n = self.survey.md.len();
+        for (j, row) in rows.iter_mut().enumerate() {
+            let k = start + j;
+            let w_k = |t: usize| -> [f64; 6] { std::array::from_fn(|f| weights.w[t][f][j]) };
+            if k == 0 {
+                // Points above the first station see the tie-in's error over their own leg
+                // (TieOn::Station); then the tie-in's error over the first leg is added.
+                if self.field.tie_on == TieOn::Uncorrelated {
+                    self.tie(&w_k)?;
+                    self.points_in(0, &w_k)?;
+                } else {
+                    self.points_in(0, &w_k)?;
+                    self.tie(&w_k)?;
+                }
+                continue;
+            }
+            self.points_in(k, &w_k)?;
+            let next = (k + 1 < n).then(|| self.station(k + 1));
+            let l = Levers::new(
+                self.field,
+                self.station(k - 1),
+                self.station(k),
+                next,
+                k == 1 && self.surface_allowance,
+            );
+            let mut total = [0.0; 6];
+            for (t, b) in self.bound.iter().enumerate() {
+                let (e_star, e) = error_vectors(b, w_k(t), &l)
+                    .map_err(|bad| self.fail(t, bad, self.survey.md[k], k))?;
+                let r = &mut self.running[t];
+                let contribution = if b.random {
+                    let mut c = outer(&e_star);
+                    add_to(&mut c, &r.random_sum);
+                    add_to(&mut r.random_sum, &outer(&e));
+                    c
+                } else {
+                    let s: [f64; 3] = std::array::from_fn(|i| r.systematic_sum[i] + e_star[i]);
+                    for i in 0..3 {
+                        r.systematic_sum[i] += e[i];
+                    }
+                    outer(&s)
+                };
+                let mut contribution = contribution;
+                add_to(&mut contribution, &r.tie);
+                add_to(&mut total, &contribution);
+                if let Some(cb) = per_source.as_mut() {
+                    cb(
+                        k,
+                        t,
+                        &Covariance {
+                            nev: to_matrix(&contribution),
+                        },
+                    );
+                }
+            }
+            *row = Covariance {
+                nev: to_matrix(&total),
+            };
+        }
+        Ok(())
     }
 }
 
@@ -500,48 +984,70 @@ fn wrap_half_turn(a: f64) -> f64 {
     }
 }
 
-fn fill_columns(
-    cols: &mut [Vec<f64>; COLUMNS],
-    s: &Survey<'_>,
-    field: &Field,
-    start: usize,
-    end: usize,
-) {
-    for c in cols.iter_mut() {
+/// One row of the columns: a station at (md, inc, azi, tvd) whose previous station is
+/// `prev` (md, inc, azi).
+fn push_row(cols: &mut [Vec<f64>], field: &Field, here: [f64; 4], prev: [f64; 3]) {
+    let [md, inc, azi, tvd] = here;
+    let azt = wrap_turn(azi + field.convergence);
+    let azt_prev = wrap_turn(prev[2] + field.convergence);
+    cols[Col::Inc as usize].push(inc);
+    cols[Col::IncNearVertical as usize].push(if inc < field.vertical_inc_limit {
+        POSITION_DIRECT_VERTICAL_INC
+    } else {
+        inc
+    });
+    cols[Col::AzT as usize].push(azt);
+    cols[Col::AzM as usize].push(wrap_turn(azt - field.declination));
+    cols[Col::Az as usize].push(azi);
+    cols[Col::Md as usize].push(md);
+    cols[Col::Tvd as usize].push(tvd);
+    cols[Col::MdPrev as usize].push(prev[0]);
+    cols[Col::IncPrev as usize].push(prev[1]);
+    // From a vertical station the azimuth did not change: its azimuth is arbitrary.
+    let turn = if prev[1] < field.vertical_inc_limit {
+        0.0
+    } else {
+        wrap_half_turn(azt - azt_prev)
+    };
+    cols[Col::AzPrev as usize].push(azt - turn);
+}
+
+fn fill_columns(cols: &mut [Vec<f64>], s: &Survey<'_>, field: &Field, start: usize, end: usize) {
+    for c in cols.iter_mut().take(COLUMNS) {
         c.clear();
     }
-    let true_azimuth = |k: usize| wrap_turn(s.azi[k] + field.convergence);
     for k in start..end {
-        let prev = k.saturating_sub(1);
-        let azt = true_azimuth(k);
-        let azt_prev = true_azimuth(prev);
-        let inc = s.inc[k];
-        cols[Col::Inc as usize].push(inc);
-        cols[Col::IncNearVertical as usize].push(if inc < field.vertical_inc_limit {
-            POSITION_DIRECT_VERTICAL_INC
-        } else {
-            inc
-        });
-        cols[Col::AzT as usize].push(azt);
-        cols[Col::AzM as usize].push(wrap_turn(azt - field.declination));
-        cols[Col::Az as usize].push(s.azi[k]);
-        cols[Col::Md as usize].push(s.md[k]);
-        cols[Col::Tvd as usize].push(s.tvd[k]);
-        cols[Col::MdPrev as usize].push(s.md[prev]);
-        cols[Col::IncPrev as usize].push(s.inc[prev]);
-        // From a vertical station the azimuth did not change: its azimuth is arbitrary.
-        let turn = if s.inc[prev] < field.vertical_inc_limit {
-            0.0
-        } else {
-            wrap_half_turn(azt - azt_prev)
-        };
-        cols[Col::AzPrev as usize].push(azt - turn);
+        let p = k.saturating_sub(1);
+        push_row(
+            cols,
+            field,
+            [s.md[k], s.inc[k], s.azi[k], s.tvd[k]],
+            [s.md[p], s.inc[p], s.azi[p]],
+        );
+    }
+}
+
+/// The columns of points between stations: each one's previous station is the one that
+/// starts its interval.
+fn fill_virtual_columns(cols: &mut [Vec<f64>], s: &Survey<'_>, field: &Field, points: &[Virtual]) {
+    for c in cols.iter_mut().take(COLUMNS) {
+        c.clear();
+    }
+    for v in points {
+        let k = v.interval;
+        push_row(
+            cols,
+            field,
+            [v.md, v.inc, v.azi, v.tvd],
+            [s.md[k], s.inc[k], s.azi[k]],
+        );
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::Vector3;
 
     #[test]
     fn wraps() {

@@ -81,6 +81,8 @@ pub enum UncertaintyError {
         md: f64,
         row: usize,
     },
+    #[error("a point at MD {md} m is not inside the survey interval it names")]
+    PointOutside { md: f64 },
     #[error("row {row}: MD {md} m does not increase from the row before")]
     MdNotIncreasing { row: usize, md: f64 },
 }

@@ -7,12 +7,15 @@
 //! No I/O beyond reading a model file, no terminal, no table library.
 
 mod bundled_files;
+pub mod clearance;
 mod engine;
 mod error;
 pub mod expr;
 pub mod files;
 mod model;
 
-pub use engine::{Covariance, Field, SixTerms, Survey, propagate};
+pub use engine::{
+    Covariance, Field, PerSource, SixTerms, Survey, TieOn, Virtual, propagate, propagate_with,
+};
 pub use error::{ModelError, UncertaintyError};
 pub use model::{ErrorModel, Propagation, RunVar, StationVar, Term, Var, Weights, bundled_names};

@@ -6,7 +6,7 @@
 
 use std::path::PathBuf;
 
-use boresight_uncertainty::{ErrorModel, Field, Survey, propagate};
+use boresight_uncertainty::{ErrorModel, Field, Survey, TieOn, propagate};
 
 pub(crate) struct Well {
     pub md: Vec<f64>,
@@ -80,7 +80,18 @@ fn rev4_sigmas_of_every_standard_set_well() {
             azi: &w.azi,
             tvd: &w.tvd,
         };
-        let cov = propagate(&model, &standard_set_field(), &survey, None).unwrap();
+        // The set's convention: the slot allowance at the surface; the sidetrack's tie-on
+        // (offset 10, on the reference at 900 m) carried uncorrelated.
+        let field = Field {
+            first_station_allowance: Some(true),
+            tie_on: if name == "offset_10_well.csv" {
+                TieOn::Uncorrelated
+            } else {
+                TieOn::Exact
+            },
+            ..standard_set_field()
+        };
+        let cov = propagate(&model, &field, &survey, None).unwrap();
         let mut bad = Vec::new();
         for (k, c) in cov.iter().enumerate() {
             let hla = c.hla_terms(w.inc[k], w.azi[k]);
@@ -92,6 +103,9 @@ fn rev4_sigmas_of_every_standard_set_well() {
                 worst_rel = worst_rel.max(d / want.max(0.3));
                 if d > 0.5e-4 + 1e-4 * want {
                     strict += 1;
+                    if std::env::var("SHOW").is_ok() {
+                        eprintln!("X {name} md {} {i}: {got} vs {want}", w.md[k]);
+                    }
                 }
                 // The standard's own agreement: 0.01 m where σ is above 0.3 m.
                 if want > 0.3 && d > 0.01 {

@@ -55,6 +55,7 @@ pub(crate) fn workbook(n: u32) -> Workbook {
         convergence: header_value(header, "Convergence (deg)").to_radians(),
         latitude: Some(header_value(header, "Latitude (deg)").to_radians()),
         vertical_inc_limit: header_value(header, "Vertical Inc Limit (deg)").to_radians(),
+        ..Field::default()
     };
     lines.next();
     let mut w = Workbook {
@@ -277,4 +278,61 @@ fn per_source_sheets() {
         checked += sheet.len();
     }
     assert!(checked > 500, "{checked}");
+}
+
+/// A point between stations has the covariance of a survey station there: the same as
+/// the survey cut after the station above with the point appended as its last station.
+#[test]
+fn a_point_between_stations_is_a_station_there() {
+    let w = workbook(3);
+    let model = model_at(Revision::Rev51);
+    let survey = Survey {
+        md: &w.md,
+        inc: &w.inc,
+        azi: &w.azi,
+        tvd: &w.tvd,
+    };
+    let mut points = Vec::new();
+    for k in [0usize, 1, 5, 40, 77, 120, 140] {
+        let f = 0.37;
+        points.push(boresight_uncertainty::Virtual {
+            interval: k,
+            md: w.md[k] + f * (w.md[k + 1] - w.md[k]),
+            inc: w.inc[k] + f * (w.inc[k + 1] - w.inc[k]),
+            azi: w.azi[k] + f * (w.azi[k + 1] - w.azi[k]),
+            tvd: w.tvd[k] + f * (w.tvd[k + 1] - w.tvd[k]),
+        });
+    }
+    let (stations, at) =
+        boresight_uncertainty::propagate_with(&model, &w.field, &survey, None, &points).unwrap();
+    assert_eq!(
+        stations,
+        compute(&w, &model),
+        "the stations are not changed by the points"
+    );
+    for (p, c) in points.iter().zip(&at) {
+        let k = p.interval;
+        let mut md = w.md[..=k].to_vec();
+        let mut inc = w.inc[..=k].to_vec();
+        let mut azi = w.azi[..=k].to_vec();
+        let mut tvd = w.tvd[..=k].to_vec();
+        md.push(p.md);
+        inc.push(p.inc);
+        azi.push(p.azi);
+        tvd.push(p.tvd);
+        let cut = Survey {
+            md: &md,
+            inc: &inc,
+            azi: &azi,
+            tvd: &tvd,
+        };
+        let want = propagate(&model, &w.field, &cut, None).unwrap();
+        let want = want.last().unwrap();
+        for (a, b) in c.nev_terms().iter().zip(want.nev_terms()) {
+            assert!(
+                (a - b).abs() <= 1e-12 * b.abs().max(1.0),
+                "interval {k}: {a} vs {b}"
+            );
+        }
+    }
 }

@@ -3,6 +3,7 @@
 
 pub mod calibrate;
 pub mod check;
+pub mod clearance;
 pub mod inspect;
 pub mod plot;
 pub mod process;

@@ -7,12 +7,11 @@ use boresight_formats::render::{
     RowKinds, error_sources_table, station_rows, trajectory_metadata, trajectory_summary,
     trajectory_table, uncertainty_columns, uncertainty_metadata,
 };
-use boresight_formats::{SurveyColumns, read_survey, write_table};
+use boresight_formats::write_table;
 use boresight_pipeline::{Units, position_uncertainty};
-use boresight_survey::{Stations, SurveyError, TieIn, Trajectory};
 
-use crate::Outcome;
 use crate::args::{ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, finite, positive};
+use crate::{Outcome, survey_input};
 
 /// A comma-separated list of MDs (one clap value, not several).
 #[derive(Debug, Clone, PartialEq)]
@@ -53,53 +52,13 @@ pub struct Args {
     pub north: NorthArgs,
 }
 
-/// Computes the trajectory, naming the file's line when a station is at fault. The
-/// survey's columns (degrees) are moved in, not copied or converted.
-fn compute(
-    survey: &mut SurveyColumns,
-    source: &str,
-    tie_in: &TieIn,
-    args: &SurveyArgs,
-) -> Result<Trajectory> {
-    let take = std::mem::take;
-    let stations = Stations::from_degrees(
-        take(&mut survey.md),
-        take(&mut survey.inc),
-        take(&mut survey.azi),
-    )?;
-    let mut t = Trajectory::compute(stations, tie_in, args.method.into())
-        .map_err(|e| survey_error(e, survey, source))?;
-    t.set_vs_azimuth(args.vs_azimuth.map(f64::to_radians));
-    Ok(t)
-}
-
-fn survey_error(e: SurveyError, survey: &SurveyColumns, source: &str) -> anyhow::Error {
-    match e.row() {
-        Some(r) => anyhow!("{source}: {}: {e}", survey.place_of_row(r)),
-        None => anyhow!("{source}: {e}"),
-    }
-}
-
 pub fn run(args: &Args) -> Result<Outcome> {
     let source = args.survey.display().to_string();
-    let mut survey = read_survey(&args.survey)?;
-    if survey.md.is_empty() {
-        bail!("{source}: no stations");
-    }
     let units: Units = args.survey_args.units.into();
-    if let Some(declared) = survey.units.filter(|u| *u != units) {
-        // A file that says its length unit is converted to the run's.
-        let factor = units.per_metre() / declared.per_metre();
-        survey.md.iter_mut().for_each(|md| *md *= factor);
-        eprintln!(
-            "{source}: depths in {}, converted to {} (--units)",
-            declared.name(),
-            units.name()
-        );
-    }
+    let mut survey = survey_input::read(&args.survey, units)?;
     let tie_in = args.survey_args.tie_in.unwrap_or_default();
     let stations = survey.md.len();
-    let t = compute(&mut survey, &source, &tie_in, &args.survey_args)?;
+    let t = survey_input::compute(&mut survey, &source, &tie_in, &args.survey_args)?;
     let interpolated = args.at.is_some() || args.step.is_some();
     let rows = RowKinds {
         tie_in_rows: if interpolated { 0 } else { t.len() - stations },

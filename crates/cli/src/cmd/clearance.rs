@@ -1,0 +1,169 @@
+//! `boresight clearance REF --offset OFF... --error-model M -o OUT`: anti-collision of a
+//! reference well against offset wells (interface.md, "Clearance"; domain.md §11).
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Result, anyhow, bail};
+use boresight_formats::render::{clearance_summary, clearance_table, tool};
+use boresight_formats::{read_slot, write_table};
+use boresight_pipeline::{OffsetWell, SeparationRule, Units, clearance};
+use boresight_survey::{TieIn, Trajectory};
+
+use crate::args::{ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, finite, positive, stem};
+use crate::{Outcome, survey_input};
+
+/// Metres per inch, for the hole diameters.
+const M_PER_IN: f64 = 0.0254;
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The reference well: a survey (CSV, Parquet, JSON or WITSML); a first row with tvd,
+    /// north and east ties it in there (its slot), else at --tie-in.
+    #[arg(value_name = "REF")]
+    pub reference: PathBuf,
+    /// An offset well, tied in the same way (repeat for several).
+    #[arg(long = "offset", value_name = "OFF", required = true)]
+    pub offsets: Vec<PathBuf>,
+    /// Output: one row per reference station per offset (.csv, .json, .parquet; - for CSV
+    /// on standard output).
+    #[arg(short, long, value_name = "OUT")]
+    pub output: PathBuf,
+    #[command(flatten)]
+    pub survey: SurveyArgs,
+    #[command(flatten)]
+    pub error_model: ErrorModelArgs,
+    #[command(flatten)]
+    pub field: FieldArgs,
+    #[command(flatten)]
+    pub north: NorthArgs,
+    /// Hole diameter of the reference well, inches.
+    #[arg(long, value_name = "IN", value_parser = non_negative, default_value = "0")]
+    pub ref_hole: f64,
+    /// Hole diameter of the offset wells, inches.
+    #[arg(long, value_name = "IN", value_parser = non_negative, default_value = "0")]
+    pub offset_hole: f64,
+    /// The separation factor's scaling factor k.
+    #[arg(long, value_name = "K", value_parser = positive, default_value = "3.5")]
+    pub k: f64,
+    /// Project-ahead uncertainty σ_pa, m.
+    #[arg(long, value_name = "M", value_parser = non_negative, default_value = "0.5")]
+    pub sigma_pa: f64,
+    /// Surface margin S_m, m.
+    #[arg(long, value_name = "M", value_parser = non_negative, default_value = "0.3")]
+    pub surface_margin: f64,
+    /// Report every offset whose separation factor falls below S (exit 3 with --strict).
+    #[arg(long, value_name = "S", value_parser = finite, allow_hyphen_values = true)]
+    pub min_sf: Option<f64>,
+    /// Exit with status 3 when a separation factor is below --min-sf.
+    #[arg(long, requires = "min_sf")]
+    pub strict: bool,
+    /// Decimals in CSV and JSON (default: the shortest form that reads back exactly).
+    #[arg(long, value_name = "N")]
+    pub precision: Option<usize>,
+}
+
+fn non_negative(text: &str) -> Result<f64, String> {
+    match finite(text)? {
+        v if v >= 0.0 => Ok(v),
+        _ => Err(format!("'{text}' must not be negative")),
+    }
+}
+
+/// A survey file to its trajectory, tied in at its first row's position when it has one.
+fn well(path: &Path, units: Units, args: &SurveyArgs) -> Result<Trajectory> {
+    let source = path.display().to_string();
+    let mut survey = survey_input::read(path, units)?;
+    let tie_in = match read_slot(path)? {
+        Some([tvd, north, east]) => TieIn {
+            md: survey.md[0],
+            inc: survey.inc[0].to_radians(),
+            azi: survey.azi[0].to_radians(),
+            tvd,
+            north,
+            east,
+        },
+        None => args.tie_in.unwrap_or_default(),
+    };
+    survey_input::compute(&mut survey, &source, &tie_in, args)
+}
+
+pub fn run(args: &Args) -> Result<Outcome> {
+    let units: Units = args.survey.units.into();
+    let site = args.north.site_field()?;
+    let Some(uncertainty) = args.error_model.settings(
+        &args.north,
+        site.as_ref(),
+        args.field.ref_b_total,
+        args.field.ref_dip,
+        args.field.ref_gravity,
+    )?
+    else {
+        bail!("clearance needs --error-model (the wells' position uncertainty)");
+    };
+    if args.error_model.error_sources.is_some() {
+        bail!("--error-sources is for trajectory and process, not clearance");
+    }
+    let reference = well(&args.reference, units, &args.survey)?;
+    let offsets = args
+        .offsets
+        .iter()
+        .map(|path| {
+            Ok(OffsetWell {
+                name: stem(path),
+                trajectory: well(path, units, &args.survey)?,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let per_m = units.per_metre();
+    let rule = SeparationRule {
+        k: args.k,
+        sigma_pa: args.sigma_pa * per_m,
+        surface_margin: args.surface_margin * per_m,
+        hole_radii: 0.5 * (args.ref_hole + args.offset_hole) * M_PER_IN * per_m,
+    };
+    let results =
+        clearance(&reference, &offsets, units, &uncertainty, &rule).map_err(|e| anyhow!("{e}"))?;
+    let mut table = clearance_table(&results);
+    table.metadata = vec![
+        ("tool".into(), tool()),
+        ("reference".into(), args.reference.display().to_string()),
+        ("units".into(), units.name().into()),
+        ("k".into(), args.k.to_string()),
+        ("sigma_pa_m".into(), args.sigma_pa.to_string()),
+        ("surface_margin_m".into(), args.surface_margin.to_string()),
+        ("ref_hole_in".into(), args.ref_hole.to_string()),
+        ("offset_hole_in".into(), args.offset_hole.to_string()),
+    ];
+    table
+        .metadata
+        .extend(boresight_formats::render::uncertainty_metadata(
+            &uncertainty.model,
+            &uncertainty.field,
+            1.0,
+        ));
+    write_table(table, &args.output, args.precision)?;
+    eprint!("{}", clearance_summary(&results, units));
+    if args.ref_hole == 0.0 && args.offset_hole == 0.0 {
+        eprintln!("clearance: hole diameters 0 (give --ref-hole and --offset-hole, inches)");
+    }
+    let below: Vec<&str> = match args.min_sf {
+        Some(limit) => results
+            .iter()
+            .filter(|o| o.minimum().is_some_and(|r| r.approach.sf < limit))
+            .map(|o| o.name.as_str())
+            .collect(),
+        None => Vec::new(),
+    };
+    if let Some(limit) = args.min_sf
+        && !below.is_empty()
+    {
+        eprintln!(
+            "clearance: separation factor below {limit}: {}",
+            below.join(", ")
+        );
+        if args.strict {
+            return Ok(Outcome::Flagged);
+        }
+    }
+    Ok(Outcome::Success)
+}

@@ -1,0 +1,231 @@
+//! Anti-collision (domain.md §11): a reference well against offset wells, each with its
+//! position uncertainty from the same error model; the closest approach, pedal-curve radii
+//! and separation factor at every reference station.
+
+use boresight_survey::{AngleUnit, Stations, TieIn, Trajectory};
+use boresight_types::Units;
+use boresight_uncertainty::Covariance;
+use boresight_uncertainty::clearance::{
+    Approach, OffsetIndex, SeparationRule, Well, approach, closest,
+};
+use boresight_uncertainty::{TieOn, Virtual};
+use rayon::prelude::*;
+
+use crate::{PipelineError, UncertaintySettings, position_uncertainty, position_uncertainty_at};
+
+/// An offset well: its name (for the output's `offset` column) and its trajectory, tied in
+/// at its own slot.
+#[derive(Debug, Clone)]
+pub struct OffsetWell {
+    pub name: String,
+    pub trajectory: Trajectory,
+}
+
+/// The clearance of one offset: a row per reference station (below the kick-off, for a
+/// sidetrack of the reference).
+#[derive(Debug, Clone)]
+pub struct OffsetClearance {
+    pub name: String,
+    /// A sidetrack of the reference: the MD where it leaves it. Both wells' uncertainty is
+    /// taken as zero there, and reference stations above it are not compared.
+    pub kick_off: Option<f64>,
+    pub rows: Vec<ClearanceRow>,
+}
+
+impl OffsetClearance {
+    /// The row of least separation factor.
+    pub fn minimum(&self) -> Option<&ClearanceRow> {
+        self.rows
+            .iter()
+            .min_by(|a, b| a.approach.sf.total_cmp(&b.approach.sf))
+    }
+}
+
+/// One reference station against one offset.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClearanceRow {
+    pub ref_md: f64,
+    pub ref_tvd: f64,
+    pub ref_north: f64,
+    pub ref_east: f64,
+    pub approach: Approach,
+}
+
+/// An offset whose first station lies on the reference at the same MD, within this
+/// distance (in the run's units), is a sidetrack of it.
+const ON_THE_REFERENCE: f64 = 0.01;
+
+/// The trajectory's columns as the clearance reads them (angles in radians).
+struct Columns {
+    md: Vec<f64>,
+    inc: Vec<f64>,
+    azi: Vec<f64>,
+    covariance: Vec<Covariance>,
+}
+
+impl Columns {
+    fn of(t: &Trajectory, covariance: Vec<Covariance>) -> Self {
+        let s = t.stations();
+        let radians = |c: &[f64]| -> Vec<f64> {
+            match s.unit() {
+                AngleUnit::Radians => c.to_vec(),
+                AngleUnit::Degrees => c.iter().map(|v| v.to_radians()).collect(),
+            }
+        };
+        Columns {
+            md: s.md().to_vec(),
+            inc: radians(s.inc()),
+            azi: radians(s.azi()),
+            covariance,
+        }
+    }
+
+    fn well<'a>(&'a self, t: &'a Trajectory) -> Well<'a> {
+        Well {
+            md: &self.md,
+            inc: &self.inc,
+            azi: &self.azi,
+            north: t.north(),
+            east: t.east(),
+            tvd: t.tvd(),
+            covariance: &self.covariance,
+        }
+    }
+}
+
+/// The reference from `kick_off` down, tied in there (its position and direction on the
+/// reference's arc), so that its uncertainty starts from zero at the kick-off.
+fn below(reference: &Trajectory, kick_off: f64) -> Result<Trajectory, PipelineError> {
+    let survey = |source| PipelineError::Survey {
+        path: "reference".into(),
+        source,
+    };
+    let at = reference.at_md(kick_off).map_err(survey)?;
+    let s = reference.stations();
+    let to_rad = |v: f64| match s.unit() {
+        AngleUnit::Radians => v,
+        AngleUnit::Degrees => v.to_radians(),
+    };
+    let rows: Vec<usize> = (0..s.len()).filter(|&k| s.md()[k] > kick_off).collect();
+    let stations = Stations::new(
+        rows.iter().map(|&k| s.md()[k]).collect(),
+        rows.iter().map(|&k| to_rad(s.inc()[k])).collect(),
+        rows.iter().map(|&k| to_rad(s.azi()[k])).collect(),
+    )
+    .map_err(survey)?;
+    let tie_in = TieIn {
+        md: at.md,
+        inc: at.inc,
+        azi: at.azi,
+        tvd: at.tvd,
+        north: at.north,
+        east: at.east,
+    };
+    Trajectory::compute(stations, &tie_in, reference.method()).map_err(survey)
+}
+
+/// The clearance of every offset from the reference, offsets and stations in parallel.
+/// Covariances in `units`² and the rule's lengths in `units`.
+pub fn clearance(
+    reference: &Trajectory,
+    offsets: &[OffsetWell],
+    units: Units,
+    uncertainty: &UncertaintySettings,
+    rule: &SeparationRule,
+) -> Result<Vec<OffsetClearance>, PipelineError> {
+    let ref_cov = position_uncertainty(reference, units, uncertainty)?.covariances;
+    let ref_columns = Columns::of(reference, ref_cov);
+    offsets
+        .par_iter()
+        .map(|offset| {
+            let o = &offset.trajectory;
+            // The geometry first: where the offset comes closest to each reference station.
+            let o_geometry = Columns::of(o, Vec::new());
+            let index = OffsetIndex::new(&o_geometry.well(o));
+            let first = o.point(0);
+            let kick_off = first.and_then(|p| {
+                let r = reference.at_md(p.md).ok()?;
+                let d = ((r.north - p.north).powi(2)
+                    + (r.east - p.east).powi(2)
+                    + (r.tvd - p.tvd).powi(2))
+                .sqrt();
+                (p.md > ref_columns.md[0] && d <= ON_THE_REFERENCE).then_some(p.md)
+            });
+            // A sidetrack: both wells' uncertainty starts from zero at the kick-off
+            // (ISCWSA clearance standard set). The reference's station there keeps its
+            // error on the leg below (re-zeroing a well of one survey); the sidetrack's
+            // tie-on, surveyed by the parent's run, is carried uncorrelated.
+            let with_tie = |tie_on| UncertaintySettings {
+                field: boresight_uncertainty::Field {
+                    tie_on,
+                    ..uncertainty.field
+                },
+                ..uncertainty.clone()
+            };
+            let offset_settings = match kick_off {
+                Some(_) => with_tie(TieOn::Uncorrelated),
+                None => uncertainty.clone(),
+            };
+            let sub;
+            let sub_columns;
+            let (r_traj, r_columns) = match kick_off {
+                Some(kop) => {
+                    sub = below(reference, kop)?;
+                    let cov =
+                        position_uncertainty(&sub, units, &with_tie(TieOn::Station))?.covariances;
+                    sub_columns = Columns::of(&sub, cov);
+                    (&sub, &sub_columns)
+                }
+                None => (reference, &ref_columns),
+            };
+            let r_well = r_columns.well(r_traj);
+            let o_geometry_well = o_geometry.well(o);
+            let approaches: Vec<_> = (0..r_columns.md.len())
+                .into_par_iter()
+                .filter_map(|row| closest(&r_well, row, &o_geometry_well, &index))
+                .collect();
+            // Then the offset's covariance at those points, each as a survey station there.
+            let between: Vec<usize> = (0..approaches.len())
+                .filter(|&i| approaches[i].station().is_none())
+                .collect();
+            let points: Vec<Virtual> = between
+                .iter()
+                .map(|&i| {
+                    let a = &approaches[i];
+                    Virtual {
+                        interval: a.interval,
+                        md: a.offset_md,
+                        inc: a.inc,
+                        azi: a.azi,
+                        tvd: a.point[2],
+                    }
+                })
+                .collect();
+            let (o_unc, at_points) = position_uncertainty_at(o, units, &offset_settings, &points)?;
+            let mut point_cov = vec![None; approaches.len()];
+            for (&i, c) in between.iter().zip(at_points) {
+                point_cov[i] = Some(c);
+            }
+            let rows = approaches
+                .iter()
+                .zip(point_cov)
+                .map(|(c, at)| {
+                    let cov =
+                        at.unwrap_or_else(|| o_unc.covariances[c.station().unwrap_or(c.interval)]);
+                    ClearanceRow {
+                        ref_md: r_well.md[c.ref_row],
+                        ref_tvd: r_well.tvd[c.ref_row],
+                        ref_north: r_well.north[c.ref_row],
+                        ref_east: r_well.east[c.ref_row],
+                        approach: approach(&r_well, c, &cov, rule),
+                    }
+                })
+                .collect();
+            Ok(OffsetClearance {
+                name: offset.name.clone(),
+                kick_off,
+                rows,
+            })
+        })
+        .collect()
+}

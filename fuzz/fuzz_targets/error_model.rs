@@ -1,0 +1,28 @@
+//! ISCWSA error-model files (`--error-model FILE.json`) and weighting-function formulas: a
+//! model file is read against the bundled libraries and, when it reads, evaluated along a
+//! short survey with vertical, horizontal and turning stations; every line of the input is
+//! also parsed as a formula. Errors are fine; a panic, a hang or a huge allocation is not.
+#![no_main]
+
+use boresight_uncertainty::{ErrorModel, Field, Survey, expr, propagate};
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    for line in text.lines() {
+        let _ = expr::parse(line, &mut |name| {
+            if name.len() < 12 { Ok(name.len()) } else { Err(format!("unknown '{name}'")) }
+        });
+    }
+    let Ok(model) = ErrorModel::from_json(text, "fuzz.json", "fuzz", None) else {
+        return;
+    };
+    let md = [0.0, 30.0, 60.0, 60.5, 95.0, 400.0];
+    let inc = [0.0, 0.0, 0.3, 1.2, 1.5707963, 3.0];
+    let azi = [0.0, 0.0, 6.2, 0.1, 3.0, 4.0];
+    let tvd = [0.0, 30.0, 59.0, 59.0, 80.0, 100.0];
+    let survey = Survey { md: &md, inc: &inc, azi: &azi, tvd: &tvd };
+    let field = Field { latitude: Some(1.0), ..Field::default() };
+    let _ = propagate(&model, &field, &survey, None);
+});
