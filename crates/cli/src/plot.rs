@@ -46,6 +46,69 @@ pub struct Trace {
     pub dip: Vec<(f64, f64)>,
     /// MDs of flagged stations.
     pub flagged: Vec<f64>,
+    /// Horizontal error ellipses (east, north, semi-major, semi-minor, azimuth of the
+    /// major axis in degrees), where the file has the ellipse columns of --error-model.
+    pub ellipses: Vec<[f64; 5]>,
+}
+
+impl Trace {
+    /// A trace of a computed trajectory (no QC, no ellipses).
+    pub fn from_trajectory(name: &str, t: &boresight_survey::Trajectory) -> Trace {
+        Trace {
+            name: name.to_string(),
+            md: t.stations().md().to_vec(),
+            tvd: t.tvd().to_vec(),
+            north: t.north().to_vec(),
+            east: t.east().to_vec(),
+            vsec: t.vertical_section(),
+            ..Trace::default()
+        }
+    }
+}
+
+impl Default for Bands {
+    fn default() -> Self {
+        Bands {
+            ref_gravity: 1.0,
+            ref_b_total: None,
+            ref_dip: None,
+            tol_g: 0.003,
+            tol_b: 300.0,
+            tol_dip: 0.25,
+        }
+    }
+}
+
+/// One offset's separation factor against the reference's MD (a clearance table).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SfSeries {
+    pub name: String,
+    pub points: Vec<(f64, f64)>,
+}
+
+/// The separation factors of a clearance table (`offset`, `ref_md`, `sf`), per offset.
+pub fn sf_series(t: &Table) -> Result<Vec<SfSeries>> {
+    let names = t
+        .column("offset")
+        .map(|c| c.as_strings())
+        .ok_or_else(|| anyhow!("no column 'offset' (not a clearance table)"))?;
+    let col = |c: &str| {
+        t.column(c)
+            .and_then(|v| v.as_f64())
+            .ok_or_else(|| anyhow!("no numeric column '{c}'"))
+    };
+    let (md, sf) = (col("ref_md")?, col("sf")?);
+    let mut out: Vec<SfSeries> = Vec::new();
+    for ((name, m), f) in names.iter().zip(md).zip(sf) {
+        match out.iter_mut().find(|s| &s.name == name) {
+            Some(s) => s.points.push((m, f)),
+            None => out.push(SfSeries {
+                name: name.clone(),
+                points: vec![(m, f)],
+            }),
+        }
+    }
+    Ok(out)
 }
 
 impl Trace {
@@ -80,20 +143,61 @@ impl Trace {
                     .collect()
             })
             .unwrap_or_default();
+        let (north, east) = (col("north")?, col("east")?);
+        // A listing without a vertical section gets one on its closure azimuth.
+        let vsec = col("vsec").unwrap_or_else(|_| {
+            let (n, e) = (north.last().copied(), east.last().copied());
+            let a = match (n, e) {
+                (Some(n), Some(e)) => e.atan2(n),
+                _ => 0.0,
+            };
+            let (sa, ca) = a.sin_cos();
+            north
+                .iter()
+                .zip(&east)
+                .map(|(n, e)| n * ca + e * sa)
+                .collect()
+        });
         Ok(Trace {
             name: name.to_string(),
             tvd: col("tvd")?,
-            north: col("north")?,
-            east: col("east")?,
-            vsec: col("vsec")?,
+            north,
+            east,
+            vsec,
             g_total: pairs("g_total"),
             b_total: pairs("b_total"),
             dip: pairs("dip"),
             flagged,
+            ellipses: ellipses(t),
             md,
         })
     }
 }
+
+/// The ellipse columns of a table, when it has them all.
+fn ellipses(t: &Table) -> Vec<[f64; 5]> {
+    let cols: Option<Vec<Vec<f64>>> = [
+        "east",
+        "north",
+        "ellipse_major",
+        "ellipse_minor",
+        "ellipse_azi",
+    ]
+    .iter()
+    .map(|c| t.column(c).and_then(|v| v.as_f64()))
+    .collect();
+    let Some(c) = cols else {
+        return Vec::new();
+    };
+    (0..c[0].len())
+        .map(|i| [c[0][i], c[1][i], c[2][i], c[3][i], c[4][i]])
+        .filter(|e| e.iter().all(|x| x.is_finite()) && e[2] > 0.0)
+        .collect()
+}
+
+/// At most this many ellipses per trace are drawn (evenly spaced), so that a dense survey
+/// stays readable.
+const MAX_ELLIPSES: usize = 60;
 
 const PALETTE: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
@@ -153,6 +257,23 @@ fn plan_view(area: &DrawingArea<SVGBackend<'_>, Shift>, traces: &[Trace], u: &st
             .legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
             });
+    }
+    for (k, t) in traces.iter().enumerate() {
+        let color = PALETTE[k % PALETTE.len()];
+        let step = t.ellipses.len().div_ceil(MAX_ELLIPSES).max(1);
+        for e in t.ellipses.iter().step_by(step) {
+            let [east, north, major, minor, azi] = *e;
+            let (sa, ca) = azi.to_radians().sin_cos();
+            // The major axis at `azi` from north: north = major cos, east = major sin.
+            let outline: Vec<(f64, f64)> = (0..=48)
+                .map(|i| {
+                    let th = std::f64::consts::TAU * i as f64 / 48.0;
+                    let (a, b) = (major * th.cos(), minor * th.sin());
+                    (east + a * sa + b * ca, north + a * ca - b * sa)
+                })
+                .collect();
+            chart.draw_series(std::iter::once(PathElement::new(outline, color.mix(0.6))))?;
+        }
     }
     if traces.len() > 1 {
         chart
@@ -242,18 +363,88 @@ fn qc_panel(
     Ok(())
 }
 
-/// The SVG of the traces. Pure: no I/O.
-pub fn render(traces: &[Trace], units: &str, bands: &Bands) -> Result<String> {
+/// Separation factor against the reference's MD, with the SF = 1 and 1.5 lines.
+fn sf_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, series: &[SfSeries], u: &str) -> DrawResult {
+    let (m0, m1) = span(series.iter().flat_map(|s| s.points.iter().map(|p| p.0)));
+    // Separation factors of far wells run to hundreds: the panel shows up to 10.
+    let top = series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .filter(|v| v.is_finite())
+        .fold(2.0f64, f64::max)
+        .min(10.0);
+    let bottom = series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .filter(|v| v.is_finite())
+        .fold(0.0f64, f64::min)
+        .max(-2.0);
+    let mut chart = ChartBuilder::on(area)
+        .caption("Separation factor", ("sans-serif", 16))
+        .margin(8)
+        .x_label_area_size(30)
+        .y_label_area_size(55)
+        .build_cartesian_2d(m0..m1, bottom..top)?;
+    chart
+        .configure_mesh()
+        .x_desc(format!("Reference MD ({u})"))
+        .y_desc("SF")
+        .draw()?;
+    for (level, color) in [(1.0, RED), (1.5, RGBColor(255, 127, 14))] {
+        chart.draw_series(LineSeries::new(
+            [(m0, level), (m1, level)],
+            color.stroke_width(1),
+        ))?;
+    }
+    for (k, s) in series.iter().enumerate() {
+        // Offset k is trace k + 1 (the reference is the first trace).
+        let color = PALETTE[(k + 1) % PALETTE.len()];
+        chart
+            .draw_series(LineSeries::new(
+                s.points.iter().map(|&(m, f)| (m, f.clamp(bottom, top))),
+                color.stroke_width(2),
+            ))?
+            .label(s.name.clone())
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
+            });
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
+}
+
+/// The SVG of the traces (and of a clearance's separation factors). Pure: no I/O.
+pub fn render(
+    traces: &[Trace],
+    units: &str,
+    bands: &Bands,
+    clearance: Option<&[SfSeries]>,
+) -> Result<String> {
     if traces.is_empty() {
         bail!("nothing to plot");
     }
     let has_qc = traces.iter().any(|t| !t.g_total.is_empty());
-    let (w, h) = (1200u32, if has_qc { 1150 } else { 620 });
+    let sf_height = if clearance.is_some() { 360 } else { 0 };
+    let (w, h) = (1200u32, if has_qc { 1150 } else { 620 } + sf_height);
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
         let draw = || -> DrawResult {
             root.fill(&WHITE)?;
+            let (root, sf_area) = match clearance {
+                Some(_) => {
+                    let (a, b) = root.split_vertically(h - sf_height);
+                    (a, Some(b))
+                }
+                None => (root.clone(), None),
+            };
+            if let (Some(area), Some(series)) = (&sf_area, clearance) {
+                sf_panel(area, series, units)?;
+            }
             let (top, bottom) = if has_qc {
                 root.split_vertically(620)
             } else {

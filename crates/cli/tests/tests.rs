@@ -1,6 +1,7 @@
 //! The CLI, end to end, through the built binary (assert_cmd).
 
 mod calibrate;
+mod clearance;
 mod continuous;
 mod errors;
 mod fuzz_regressions;

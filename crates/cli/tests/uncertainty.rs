@@ -283,3 +283,42 @@ fn refusals_name_the_file_the_term_and_the_formula() {
     assert!(e.contains("--ref-b-total"), "{e}");
     assert!(!out.exists(), "nothing written on a refusal");
 }
+
+#[test]
+fn plot_draws_the_ellipses() {
+    let dir = tempfile::tempdir().unwrap();
+    let (_, listing) = workbook_3();
+    let survey = survey_file(dir.path(), &listing, 1.0);
+    let (plain, with) = (dir.path().join("plain.csv"), dir.path().join("with.csv"));
+    boresight()
+        .args(["trajectory", &survey, "-o"])
+        .arg(&plain)
+        .assert()
+        .success();
+    boresight()
+        .args(["trajectory", &survey, "-o"])
+        .arg(&with)
+        .args(["--error-model", "A001Mc"])
+        .args(FIELD_3)
+        .assert()
+        .success();
+    let paths = |table: &Path| {
+        let svg = dir.path().join("p.svg");
+        boresight()
+            .arg("plot")
+            .arg(table)
+            .arg("-o")
+            .arg(&svg)
+            .assert()
+            .success();
+        std::fs::read_to_string(&svg)
+            .unwrap()
+            .matches("<polyline")
+            .count()
+    };
+    let (a, b) = (paths(&plain), paths(&with));
+    assert!(
+        b >= a + 40,
+        "ellipses drawn: {a} polylines without, {b} with"
+    );
+}

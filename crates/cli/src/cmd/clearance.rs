@@ -5,11 +5,12 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Result, anyhow, bail};
 use boresight_formats::render::{clearance_summary, clearance_table, tool};
-use boresight_formats::{read_slot, write_table};
+use boresight_formats::{read_slot, write_bytes, write_table};
 use boresight_pipeline::{OffsetWell, SeparationRule, Units, clearance};
 use boresight_survey::{TieIn, Trajectory};
 
 use crate::args::{ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, finite, positive, stem};
+use crate::plot::{Bands, SfSeries, Trace, render};
 use crate::{Outcome, survey_input};
 
 /// Metres per inch, for the hole diameters.
@@ -60,6 +61,10 @@ pub struct Args {
     /// Decimals in CSV and JSON (default: the shortest form that reads back exactly).
     #[arg(long, value_name = "N")]
     pub precision: Option<usize>,
+    /// Also draw the wells on the plan view and vertical section, and the separation
+    /// factor against MD (with SF = 1 and 1.5), as an SVG.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
 }
 
 fn non_negative(text: &str) -> Result<f64, String> {
@@ -123,6 +128,23 @@ pub fn run(args: &Args) -> Result<Outcome> {
     };
     let results =
         clearance(&reference, &offsets, units, &uncertainty, &rule).map_err(|e| anyhow!("{e}"))?;
+    if let Some(path) = &args.plot {
+        let mut traces = vec![Trace::from_trajectory(&stem(&args.reference), &reference)];
+        traces.extend(
+            offsets
+                .iter()
+                .map(|o| Trace::from_trajectory(&o.name, &o.trajectory)),
+        );
+        let series: Vec<SfSeries> = results
+            .iter()
+            .map(|o| SfSeries {
+                name: o.name.clone(),
+                points: o.rows.iter().map(|r| (r.ref_md, r.approach.sf)).collect(),
+            })
+            .collect();
+        let svg = render(&traces, units.name(), &Bands::default(), Some(&series))?;
+        write_bytes(path, svg.as_bytes())?;
+    }
     let mut table = clearance_table(&results);
     table.metadata = vec![
         ("tool".into(), tool()),

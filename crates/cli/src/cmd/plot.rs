@@ -9,7 +9,7 @@ use boresight_pipeline::Units;
 
 use crate::Outcome;
 use crate::args::UnitsArg;
-use crate::plot::{Bands, Trace, render};
+use crate::plot::{Bands, Trace, render, sf_series};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -24,6 +24,10 @@ pub struct Args {
     pub units: Option<UnitsArg>,
     #[command(flatten)]
     pub bands: Bands,
+    /// A `clearance` output: adds the separation factor against MD (with SF = 1 and 1.5).
+    /// Give the reference first and the offsets after it to draw them all on the plan.
+    #[arg(long, value_name = "CLEARANCE")]
+    pub clearance: Option<PathBuf>,
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
@@ -46,7 +50,19 @@ pub fn run(args: &Args) -> Result<Outcome> {
             Trace::from_table(&name, &table).map_err(|e| anyhow!("{}: {e}", path.display()))?,
         );
     }
-    let svg = render(&traces, units.as_deref().unwrap_or("m"), &args.bands)?;
+    let clearance = match &args.clearance {
+        Some(path) => {
+            let table = read_table(path)?;
+            Some(sf_series(&table).map_err(|e| anyhow!("{}: {e}", path.display()))?)
+        }
+        None => None,
+    };
+    let svg = render(
+        &traces,
+        units.as_deref().unwrap_or("m"),
+        &args.bands,
+        clearance.as_deref(),
+    )?;
     write_bytes(&args.output, svg.as_bytes())?;
     eprintln!(
         "plot: {} ({} trajectories)",

@@ -328,7 +328,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
             tol_b: l.tol_b_total,
             tol_dip: l.tol_dip.to_degrees(),
         };
-        let svg = crate::plot::render(&traces, settings.units.name(), &bands)?;
+        let svg = crate::plot::render(&traces, settings.units.name(), &bands, None)?;
         write_bytes(plot, svg.as_bytes())?;
     }
     if failed > 0 {
