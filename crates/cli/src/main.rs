@@ -98,8 +98,20 @@ fn main() -> ExitCode {
         Ok(Outcome::Differences) => ExitCode::from(1),
         Ok(Outcome::Flagged) => ExitCode::from(3),
         Err(e) => {
-            // One line: the context chain joined by ": ".
-            let message = format!("{e:#}").replace(['\n', '\r'], " ");
+            // One line: the context chain joined by ": ", a cause that its error's own
+            // message already says left out (errors that print their source).
+            let mut message = String::new();
+            for cause in e.chain() {
+                let text = cause.to_string();
+                if message.contains(&text) {
+                    continue;
+                }
+                if !message.is_empty() {
+                    message.push_str(": ");
+                }
+                message.push_str(&text);
+            }
+            let message = message.replace(['\n', '\r'], " ");
             eprintln!("boresight: error: {message}");
             ExitCode::from(2)
         }

@@ -7,16 +7,18 @@ use boresight_reader::delimited::DelimitedError;
 /// the line, column, record or key.
 #[derive(Debug, thiserror::Error)]
 pub enum FormatError {
-    #[error("{}: {source}", path.display())]
+    // The cause is part of the message, not a `source` (a report of the chain would
+    // print it twice).
+    #[error("{}: {error}", path.display())]
     Io {
         path: PathBuf,
-        source: std::io::Error,
+        error: std::io::Error,
     },
     /// A delimited text's line (and column) at fault.
-    #[error("{}: {source}", path.display())]
+    #[error("{}: {error}", path.display())]
     Text {
         path: PathBuf,
-        source: DelimitedError,
+        error: DelimitedError,
     },
     /// Anything else wrong with the file's content, said in full.
     #[error("{}: {message}", path.display())]
@@ -36,14 +38,14 @@ impl FormatError {
     pub(crate) fn io(path: impl Into<PathBuf>, source: std::io::Error) -> FormatError {
         FormatError::Io {
             path: path.into(),
-            source,
+            error: source,
         }
     }
 
     pub(crate) fn text(path: impl Into<PathBuf>, source: DelimitedError) -> FormatError {
         FormatError::Text {
             path: path.into(),
-            source,
+            error: source,
         }
     }
 }

@@ -104,7 +104,6 @@ pub fn position_uncertainty_at(
             c.nev *= area;
         }
     }
-    drop(keep);
     Ok((
         PositionUncertainty {
             covariances,

@@ -430,17 +430,18 @@ impl BlockWeights {
             }
         }
         for (b, w) in bound.iter().zip(self.w.iter_mut()) {
-            for f in 0..6 {
-                if w[f].len() < len {
-                    w[f].resize(len, 0.0);
+            for column in w.iter_mut() {
+                if column.len() < len {
+                    column.resize(len, 0.0);
                 }
             }
-            for f in 0..3 {
-                b.weights[f].eval(&self.cols, &mut w[f][..len], &mut self.pool);
+            let (weights, singular) = w.split_at_mut(3);
+            for (node, out) in b.weights.iter().zip(weights) {
+                node.eval(&self.cols, &mut out[..len], &mut self.pool);
             }
             if let Some(s) = &b.singular {
-                for f in 0..3 {
-                    s[f].eval(&self.cols, &mut w[3 + f][..len], &mut self.pool);
+                for (node, out) in s.iter().zip(singular) {
+                    node.eval(&self.cols, &mut out[..len], &mut self.pool);
                 }
             }
         }
@@ -504,7 +505,11 @@ pub fn propagate_with(
         }
     }
     for k in 1..n {
-        if !(survey.md[k] >= survey.md[k - 1]) {
+        // Also a NaN fails: it does not increase.
+        if survey.md[k]
+            .partial_cmp(&survey.md[k - 1])
+            .is_none_or(|o| o.is_lt())
+        {
             return Err(UncertaintyError::MdNotIncreasing {
                 row: k,
                 md: survey.md[k],
@@ -850,8 +855,8 @@ impl Walk<'_> {
             match self.field.tie_on {
                 TieOn::Station if b.random => add_to(&mut r.random_sum, &outer(&e0)),
                 TieOn::Station => {
-                    for i in 0..3 {
-                        r.systematic_sum[i] += e0[i];
+                    for (sum, x) in r.systematic_sum.iter_mut().zip(e0) {
+                        *sum += x;
                     }
                 }
                 TieOn::Uncorrelated => r.tie = outer(&e0),
@@ -906,8 +911,8 @@ impl Walk<'_> {
                     c
                 } else {
                     let s: [f64; 3] = std::array::from_fn(|i| r.systematic_sum[i] + e_star[i]);
-                    for i in 0..3 {
-                        r.systematic_sum[i] += e[i];
+                    for (sum, x) in r.systematic_sum.iter_mut().zip(e) {
+                        *sum += x;
                     }
                     outer(&s)
                 };

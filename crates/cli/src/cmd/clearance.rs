@@ -108,6 +108,16 @@ pub fn run(args: &Args) -> Result<Outcome> {
     if args.error_model.error_sources.is_some() {
         bail!("--error-sources is for trajectory and process, not clearance");
     }
+    if args.output != Path::new("-") {
+        match args.output.extension().and_then(|e| e.to_str()) {
+            Some("csv" | "json" | "parquet") => {}
+            _ => bail!(
+                "{}: clearance writes .csv, .json or .parquet (a table of approaches, not a \
+                 trajectory)",
+                args.output.display()
+            ),
+        }
+    }
     let reference = well(&args.reference, units, &args.survey)?;
     let offsets = args
         .offsets
