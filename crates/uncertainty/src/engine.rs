@@ -12,7 +12,7 @@ use crate::expr::{Expr, Fun1, Fun2};
 use crate::model::{ErrorModel, Propagation, RunVar, StationVar, Var};
 
 /// Stations evaluated per block of weights.
-const BLOCK: usize = 512;
+const BLOCK: usize = 2048;
 
 /// Earth's rotation rate, 15.041 °/h, in rad/h (the gyro terms' `EarthRate`).
 const EARTH_RATE: f64 = 15.041_067 * std::f64::consts::PI / 180.0;
@@ -691,6 +691,7 @@ enum Bad {
 
 /// A term's error vectors at a station: `e*` (this station as the last) and `e` (its
 /// effect on both legs). `w` holds the weights (and singular forms) at the station.
+#[inline(always)]
 fn error_vectors(b: &Bound, w: [f64; 6], l: &Levers) -> Result<([f64; 3], [f64; 3]), Bad> {
     let [wd, wi, wa, ..] = w;
     // On a vertical station the singular forms replace the inclination and azimuth
@@ -899,6 +900,7 @@ impl Walk<'_> {
                 next,
                 k == 1 && self.surface_allowance,
             );
+            let uncorrelated_tie = self.field.tie_on == TieOn::Uncorrelated;
             let mut total = [0.0; 6];
             for (t, b) in self.bound.iter().enumerate() {
                 let (e_star, e) = error_vectors(b, w_k(t), &l)
@@ -917,7 +919,9 @@ impl Walk<'_> {
                     outer(&s)
                 };
                 let mut contribution = contribution;
-                add_to(&mut contribution, &r.tie);
+                if uncorrelated_tie {
+                    add_to(&mut contribution, &r.tie);
+                }
                 add_to(&mut total, &contribution);
                 if let Some(cb) = per_source.as_mut() {
                     cb(
