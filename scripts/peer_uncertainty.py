@@ -64,10 +64,12 @@ def boresight_cov(md, inc, azi, tmp):
         f.write("md,inc,azi\n")
         for r in zip(md, inc, azi):
             f.write("%r,%r,%r\n" % tuple(float(x) for x in r))
-    subprocess.run([BIN, "trajectory", src, "-o", out, "--error-model", "A001Mc",
-                    "--ref-b-total", str(FIELD["b_total"]), "--ref-dip", str(FIELD["dip"]),
-                    "--declination", str(FIELD["declination"])], check=True,
-                   )
+    run = subprocess.run([BIN, "trajectory", src, "-o", out, "--error-model", "A001Mc",
+                          "--ref-b-total", str(FIELD["b_total"]), "--ref-dip", str(FIELD["dip"]),
+                          "--declination", str(FIELD["declination"])],
+                         capture_output=True, text=True)
+    if run.returncode != 0:
+        sys.exit("boresight failed: " + run.stderr)
     with open(out) as f:
         rows = list(csv.DictReader(f))
     return np.array([[float(r[k]) for k in ("nn", "ee", "vv", "ne", "nv", "ev")] for r in rows])

@@ -322,3 +322,45 @@ fn plot_draws_the_ellipses() {
         "ellipses drawn: {a} polylines without, {b} with"
     );
 }
+
+/// `--at` rows carry the covariance of a survey station there: at a station, the
+/// station's; between two, the same as a survey cut there with the row as its last
+/// station.
+#[test]
+fn rows_at_chosen_mds_are_stations_there() {
+    let dir = tempfile::tempdir().unwrap();
+    let (_, listing) = workbook_3();
+    let survey = survey_file(dir.path(), &listing, 1.0);
+    let run = |survey: &str, extra: &[&str]| -> Csv {
+        let out = boresight()
+            .args(["trajectory", survey, "-o", "-", "--error-model", "A001Mc"])
+            .args(FIELD_3)
+            .args(extra)
+            .assert()
+            .success();
+        Csv::parse(&String::from_utf8_lossy(&out.get_output().stdout))
+    };
+    let stations = run(&survey, &[]);
+    let at = run(&survey, &["--at", "1110,2017.3"]);
+    // 1110 is a station of the listing.
+    let k = stations.col("md").iter().position(|m| *m == 1110.0).unwrap();
+    for name in COV {
+        assert_eq!(at.col(name)[0], stations.col(name)[k], "{name} at a station");
+    }
+    // 2017.3 is not: cut the survey there.
+    let md = listing.col("md");
+    let (inc, azi) = (listing.col("inc_deg"), listing.col("azi_true_deg"));
+    let mut text = String::from("md,inc,azi\n");
+    for i in (0..md.len()).filter(|&i| md[i] < 2017.3) {
+        text += &format!("{},{},{}\n", md[i], inc[i], azi[i]);
+    }
+    text += &format!("2017.3,{},{}\n", at.col("inc")[1], at.col("azi")[1]);
+    let cut = dir.path().join("cut.csv");
+    std::fs::write(&cut, text).unwrap();
+    let cut = run(&cut.display().to_string(), &[]);
+    let last = cut.col("md").len() - 1;
+    for name in COV {
+        let (a, b) = (at.col(name)[1], cut.col(name)[last]);
+        assert!((a - b).abs() <= 1e-9 * b.abs().max(1.0), "{name}: {a} vs {b}");
+    }
+}

@@ -6,8 +6,8 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use boresight_pipeline::{
-    ClearanceRow, ErrorModel, Field, NoiseFloor, OffsetClearance, PositionUncertainty, Processed,
-    SolvedReading, SolvedStation,
+    ClearanceRow, Covariance, ErrorModel, Field, NoiseFloor, OffsetClearance, PositionUncertainty,
+    Processed, SolvedReading, SolvedStation,
 };
 use boresight_sim::SurveyRun;
 use boresight_solver::forward::Attitude;
@@ -496,20 +496,30 @@ pub fn trajectory_summary(t: &Trajectory, units: Units) -> String {
 /// (hole frame), `sigma_h sigma_l sigma_a` (1σ) and the horizontal ellipse at `sigma` σ
 /// (`ellipse_azi` in degrees from the survey's north).
 pub fn uncertainty_columns(t: &Trajectory, u: &PositionUncertainty, sigma: f64) -> Table {
-    let mut table = Table::default();
     let stations = t.stations();
     let to_rad = |v: f64| match stations.unit() {
         AngleUnit::Radians => v,
         AngleUnit::Degrees => v.to_radians(),
     };
-    let n = u.covariances.len();
-    let hla: Vec<[f64; 6]> = u
-        .covariances
+    let inc: Vec<f64> = stations.inc().iter().map(|&v| to_rad(v)).collect();
+    let azi: Vec<f64> = stations.azi().iter().map(|&v| to_rad(v)).collect();
+    covariance_columns(&u.covariances, &inc, &azi, sigma)
+}
+
+/// [`uncertainty_columns`] for any rows: their covariances and directions (radians).
+pub fn covariance_columns(
+    covariances: &[Covariance],
+    inc: &[f64],
+    azi: &[f64],
+    sigma: f64,
+) -> Table {
+    let mut table = Table::default();
+    let hla: Vec<[f64; 6]> = covariances
         .iter()
         .enumerate()
-        .map(|(k, c)| c.hla_terms(to_rad(stations.inc()[k]), to_rad(stations.azi()[k])))
+        .map(|(k, c)| c.hla_terms(inc[k], azi[k]))
         .collect();
-    let nev: Vec<[f64; 6]> = u.covariances.iter().map(|c| c.nev_terms()).collect();
+    let nev: Vec<[f64; 6]> = covariances.iter().map(|c| c.nev_terms()).collect();
     for (i, name) in ["nn", "ee", "vv", "ne", "nv", "ev"].into_iter().enumerate() {
         table.push(name, Values::F64(nev.iter().map(|v| v[i]).collect()));
     }
@@ -522,8 +532,7 @@ pub fn uncertainty_columns(t: &Trajectory, u: &PositionUncertainty, sigma: f64) 
             Values::F64(hla.iter().map(|v| v[i].max(0.0).sqrt()).collect()),
         );
     }
-    let ellipses: Vec<(f64, f64, f64)> = u
-        .covariances
+    let ellipses: Vec<(f64, f64, f64)> = covariances
         .iter()
         .map(|c| c.horizontal_ellipse(sigma))
         .collect();
@@ -539,7 +548,6 @@ pub fn uncertainty_columns(t: &Trajectory, u: &PositionUncertainty, sigma: f64) 
         "ellipse_azi",
         Values::F64(ellipses.iter().map(|e| e.2.to_degrees()).collect()),
     );
-    debug_assert_eq!(n, stations.len());
     table
 }
 

@@ -54,5 +54,5 @@ pub use process::{
 pub use solve::{QcSummary, SolvedReading, StationReading, solve_readings, summarize};
 pub use uncertainty::{
     PositionUncertainty, SourceShare, UncertaintySettings, position_uncertainty,
-    position_uncertainty_at,
+    position_uncertainty_at, uncertainty_at_points,
 };

@@ -112,3 +112,43 @@ pub fn position_uncertainty_at(
         at_points,
     ))
 }
+
+/// The covariance at points of the trajectory's arc (`Trajectory::at_mds`,
+/// `with_step`): at a station, the station's; between two, that of a survey station
+/// there. Also the stations' own.
+pub fn uncertainty_at_points(
+    trajectory: &Trajectory,
+    units: Units,
+    settings: &UncertaintySettings,
+    points: &[boresight_survey::Point],
+) -> Result<(PositionUncertainty, Vec<Covariance>), PipelineError> {
+    let md = trajectory.stations().md();
+    // Row k of `points` is station `at[k]`, or the `between` virtual point `at[k]`.
+    let mut at = Vec::with_capacity(points.len());
+    let mut between = Vec::new();
+    for p in points {
+        // The last station at or above the point.
+        let k = md.partition_point(|&m| m <= p.md).saturating_sub(1);
+        if md[k] == p.md || k + 1 >= md.len() {
+            at.push(Err(k));
+        } else {
+            at.push(Ok(between.len()));
+            between.push(Virtual {
+                interval: k,
+                md: p.md,
+                inc: p.inc,
+                azi: p.azi,
+                tvd: p.tvd,
+            });
+        }
+    }
+    let (u, at_points) = position_uncertainty_at(trajectory, units, settings, &between)?;
+    let rows = at
+        .iter()
+        .map(|r| match r {
+            Ok(i) => at_points[*i],
+            Err(k) => u.covariances[*k],
+        })
+        .collect();
+    Ok((u, rows))
+}

@@ -2,13 +2,14 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Result, anyhow, bail};
+use anyhow::{Result, anyhow};
 use boresight_formats::render::{
-    RowKinds, error_sources_table, station_rows, trajectory_metadata, trajectory_summary,
-    trajectory_table, uncertainty_columns, uncertainty_metadata,
+    RowKinds, covariance_columns as covariance_columns_of, error_sources_table, station_rows,
+    trajectory_metadata, trajectory_summary, trajectory_table, uncertainty_columns,
+    uncertainty_metadata,
 };
 use boresight_formats::write_table;
-use boresight_pipeline::{Units, position_uncertainty};
+use boresight_pipeline::{Units, position_uncertainty, uncertainty_at_points};
 
 use crate::args::{ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, finite, positive};
 use crate::{Outcome, survey_input};
@@ -74,38 +75,51 @@ pub fn run(args: &Args) -> Result<Outcome> {
         args.field.ref_dip,
         args.field.ref_gravity,
     )?;
+    let points = match (&args.at, args.step) {
+        (Some(mds), _) => Some(t.at_mds(&mds.0).map_err(|e| anyhow!("--at: {e}"))?),
+        (None, Some(step)) => Some(t.with_step(step).map_err(|e| anyhow!("--step: {e}"))?),
+        (None, None) => None,
+    };
     let mut covariance_columns = None;
     if let Some(settings) = &uncertainty {
-        if interpolated {
-            bail!(
-                "--error-model gives the covariance at the stations; --at and --step rows \
-                 are not stations (not supported together yet)"
-            );
-        }
-        let u = position_uncertainty(&t, units, settings)?;
-        if let Some(path) = &args.error_model.error_sources {
-            write_table(
-                error_sources_table(&t, &u, &settings.model),
-                path,
-                args.precision,
-            )?;
-        }
-        covariance_columns = Some(uncertainty_columns(&t, &u, args.error_model.sigma));
+        let sigma = args.error_model.sigma;
+        let columns = match &points {
+            // Rows on the arc: each one's covariance as that of a station there.
+            Some(points) => {
+                let (u, rows) = uncertainty_at_points(&t, units, settings, points)?;
+                if let Some(path) = &args.error_model.error_sources {
+                    write_table(
+                        error_sources_table(&t, &u, &settings.model),
+                        path,
+                        args.precision,
+                    )?;
+                }
+                let inc: Vec<f64> = points.iter().map(|p| p.inc).collect();
+                let azi: Vec<f64> = points.iter().map(|p| p.azi).collect();
+                covariance_columns_of(&rows, &inc, &azi, sigma)
+            }
+            None => {
+                let u = position_uncertainty(&t, units, settings)?;
+                if let Some(path) = &args.error_model.error_sources {
+                    write_table(
+                        error_sources_table(&t, &u, &settings.model),
+                        path,
+                        args.precision,
+                    )?;
+                }
+                uncertainty_columns(&t, &u, sigma)
+            }
+        };
+        covariance_columns = Some(columns);
         metadata.extend(uncertainty_metadata(
             &settings.model,
             &settings.field,
-            args.error_model.sigma,
+            sigma,
         ));
     }
-    let mut table = match (&args.at, args.step) {
-        (Some(mds), _) => {
-            trajectory_table(&t.at_mds(&mds.0).map_err(|e| anyhow!("--at: {e}"))?, units)
-        }
-        (None, Some(step)) => trajectory_table(
-            &t.with_step(step).map_err(|e| anyhow!("--step: {e}"))?,
-            units,
-        ),
-        (None, None) => station_rows(t, units),
+    let mut table = match points {
+        Some(points) => trajectory_table(&points, units),
+        None => station_rows(t, units),
     };
     if let Some(extra) = covariance_columns {
         table.columns.extend(extra.columns);
