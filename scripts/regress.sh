@@ -30,6 +30,11 @@ run iscwsa3 fixtures/golden/iscwsa3.csv --tol-pos 0.04 -- \
   trajectory fixtures/reference/iscwsa3_mwd_rev5_wellpath_cov.csv
 run clearance fixtures/golden/clearance-reference.csv --tol-pos 0.05 -- \
   trajectory fixtures/reference/clearance_set_reference_well.csv
+# Position uncertainty: the ISCWSA Rev 5.1 workbook #3 (A001Mc), every covariance within the
+# ISCWSA conformance tolerance (5e-5 m² or 1e-4), NEV and HLA.
+run iscwsa3-cov fixtures/reference/iscwsa3_mwd_rev5_wellpath_cov.csv --tol-pos 0.04 -- \
+  trajectory fixtures/reference/iscwsa3_mwd_rev5_wellpath_cov.csv --error-model A001Mc \
+  --ref-b-total 61000 --ref-dip -70 --declination 13
 # Station readings of a tilted-fluxgate probe made by an independent implementation.
 run solve-tilted fixtures/solve/truth.csv --tol-angle 1e-9 -- \
   solve fixtures/solve/stations.csv --calibration fixtures/solve/probe.toml --declination 3.5

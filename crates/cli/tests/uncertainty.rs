@@ -343,9 +343,17 @@ fn rows_at_chosen_mds_are_stations_there() {
     let stations = run(&survey, &[]);
     let at = run(&survey, &["--at", "1110,2017.3"]);
     // 1110 is a station of the listing.
-    let k = stations.col("md").iter().position(|m| *m == 1110.0).unwrap();
+    let k = stations
+        .col("md")
+        .iter()
+        .position(|m| *m == 1110.0)
+        .unwrap();
     for name in COV {
-        assert_eq!(at.col(name)[0], stations.col(name)[k], "{name} at a station");
+        assert_eq!(
+            at.col(name)[0],
+            stations.col(name)[k],
+            "{name} at a station"
+        );
     }
     // 2017.3 is not: cut the survey there.
     let md = listing.col("md");
@@ -361,6 +369,9 @@ fn rows_at_chosen_mds_are_stations_there() {
     let last = cut.col("md").len() - 1;
     for name in COV {
         let (a, b) = (at.col(name)[1], cut.col(name)[last]);
-        assert!((a - b).abs() <= 1e-9 * b.abs().max(1.0), "{name}: {a} vs {b}");
+        assert!(
+            (a - b).abs() <= 1e-9 * b.abs().max(1.0),
+            "{name}: {a} vs {b}"
+        );
     }
 }

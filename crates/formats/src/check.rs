@@ -15,6 +15,29 @@ const ANGLES: [(&str, bool); 6] = [
     ("dip", false),
 ];
 
+/// Columns compared as covariances (units²), when both files have them: within an
+/// absolute or a relative tolerance, the ISCWSA conformance rule (5e-5 m² or 1e-4). A
+/// golden file may name them in capitals (the ISCWSA workbooks' `NN`, `HH`, ...).
+const COVARIANCES: [&str; 12] = [
+    "nn", "ee", "vv", "ne", "nv", "ev", "hh", "ll", "aa", "hl", "ha", "la",
+];
+
+/// The covariance tolerances: a difference passes within either.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CovarianceTolerance {
+    pub absolute: f64,
+    pub relative: f64,
+}
+
+impl Default for CovarianceTolerance {
+    fn default() -> Self {
+        CovarianceTolerance {
+            absolute: 5e-5,
+            relative: 1e-4,
+        }
+    }
+}
+
 /// One difference between the two files.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Difference {
@@ -60,6 +83,25 @@ pub fn compare(
     tol_angle: f64,
     min_inc_azi: f64,
 ) -> Result<Comparison, String> {
+    compare_with(
+        out,
+        golden,
+        tol_pos,
+        tol_angle,
+        min_inc_azi,
+        CovarianceTolerance::default(),
+    )
+}
+
+/// [`compare`], with the covariance columns' tolerance.
+pub fn compare_with(
+    out: &Table,
+    golden: &Table,
+    tol_pos: f64,
+    tol_angle: f64,
+    min_inc_azi: f64,
+    tol_cov: CovarianceTolerance,
+) -> Result<Comparison, String> {
     let out_md =
         numbers(out, "md").ok_or_else(|| "the result has no numeric md column".to_string())?;
     let gold_md = numbers(golden, "md")
@@ -77,11 +119,41 @@ pub fn compare(
     };
     let mut cmp = Comparison::default();
     let mut matched = vec![false; out_md.len()];
-    let columns: Vec<(&str, f64, bool)> = POSITIONS
+    // (result's column, golden's column, tolerance, wraps at 360, relative tolerance).
+    let golden_name = |c: &str| -> Option<String> {
+        golden
+            .columns
+            .iter()
+            .map(|(n, _)| n)
+            .find(|n| n.as_str() == c)
+            .or_else(|| {
+                golden
+                    .columns
+                    .iter()
+                    .map(|(n, _)| n)
+                    .find(|n| n.eq_ignore_ascii_case(c))
+            })
+            .cloned()
+    };
+    let columns: Vec<(&str, String, f64, bool, f64)> = POSITIONS
         .iter()
-        .map(|c| (*c, tol_pos, false))
-        .chain(ANGLES.iter().map(|(c, wrap)| (*c, tol_angle, *wrap)))
-        .filter(|(c, _, _)| out.column(c).is_some() && golden.column(c).is_some())
+        .map(|c| (*c, tol_pos, false, 0.0))
+        .chain(ANGLES.iter().map(|(c, wrap)| (*c, tol_angle, *wrap, 0.0)))
+        .chain(
+            COVARIANCES
+                .iter()
+                .map(|c| (*c, tol_cov.absolute, false, tol_cov.relative)),
+        )
+        .filter(|(c, ..)| out.column(c).is_some())
+        .filter_map(|(c, tol, wrap, rel)| {
+            let exact = golden.column(c).is_some();
+            let g = if exact || COVARIANCES.contains(&c) {
+                golden_name(c)?
+            } else {
+                return None;
+            };
+            Some((c, g, tol, wrap, rel))
+        })
         .collect();
     // A compared column must be numbers in both files: text in one is an error that names
     // it, never a column dropped or an index past the end.
@@ -103,10 +175,10 @@ pub fn compare(
         }
     };
     let mut values: Vec<(Vec<f64>, Vec<f64>)> = Vec::with_capacity(columns.len());
-    for (c, _, _) in &columns {
+    for (c, g, ..) in &columns {
         let (a, b) = (
             numeric(out, c, "the result's")?,
-            numeric(golden, c, "the golden file's")?,
+            numeric(golden, g, "the golden file's")?,
         );
         if a.len() != out_md.len() || b.len() != gold_md.len() {
             return Err(format!("column '{c}' is shorter than md"));
@@ -140,7 +212,7 @@ pub fn compare(
             detail: format!("{} vs {}", out_md[o], md),
         });
         let near_vertical = golden_inc.as_ref().is_some_and(|inc| inc[g] < min_inc_azi);
-        for ((name, tol, wrap), (a, b)) in columns.iter().zip(&values) {
+        for ((name, _, tol, wrap, rel), (a, b)) in columns.iter().zip(&values) {
             if *wrap && near_vertical {
                 continue;
             }
@@ -157,7 +229,7 @@ pub fn compare(
                 md,
                 column: (*name).into(),
                 delta,
-                tolerance: *tol,
+                tolerance: tol.max(rel * y.abs()),
                 detail: format!("{x} vs {y}"),
             });
         }
@@ -272,5 +344,26 @@ mod tests {
         );
         let same = compare(&out, &out, 0.01, 0.01, 0.5).expect("numbers"); // ok: test
         assert!(same.differences.iter().all(|d| !d.is_failure()));
+    }
+
+    #[test]
+    fn covariances_pass_within_either_tolerance_and_match_capitals() {
+        let out = table(vec![
+            ("md", Values::F64(vec![0.0, 10.0, 20.0])),
+            ("nn", Values::F64(vec![0.0, 1000.05, 0.00012])),
+        ]);
+        let golden = table(vec![
+            ("md", Values::F64(vec![0.0, 10.0, 20.0])),
+            ("NN", Values::F64(vec![0.0, 1000.0, 0.0])),
+        ]);
+        let cmp = compare(&out, &golden, 0.01, 0.01, 0.5).expect("numbers"); // ok: test
+        let failed: Vec<f64> = cmp
+            .differences
+            .iter()
+            .filter(|d| d.is_failure())
+            .map(|d| d.md)
+            .collect();
+        // 0.05 in 1000 is within 1e-4 relative; 1.2e-4 on 0 is beyond 5e-5 absolute.
+        assert_eq!(failed, vec![20.0]);
     }
 }
