@@ -38,7 +38,7 @@ CASES = [
         "demo_ros2",
         ["process", str(ROOT / "fixtures/logs/demo_ros2.mcap"),
          "--calibration", str(ROOT / "fixtures/solve/probe.toml"), "--declination", "3.5",
-         "--ref-b-total", "50000", "--ref-dip", "65"],
+         "--ref-b-total", "50000", "--ref-dip", "65", "--error-model", "A001Mc"],
         "m",
     ),
 ]
@@ -66,6 +66,11 @@ for s in doc.trajectory[0].trajectoryStation:
         row["b_total"] = float(s.valid.magTotalFieldCalc.value())
     if s.rawData is not None:
         row["gz"] = float(s.rawData.gravAxialRaw.value())
+    if s.matrixCov is not None:
+        c = s.matrixCov
+        row["cov"] = {k: [float(getattr(c, v).value()), str(getattr(c, v).uom)] for k, v in
+                      [("nn", "varianceNN"), ("ne", "varianceNE"), ("nv", "varianceNVert"),
+                       ("ee", "varianceEE"), ("ev", "varianceEVert"), ("vv", "varianceVertVert")]}
     out.append(row)
 print(json.dumps(out))
 """ % ([p[0] for p in PAIRS],)
@@ -143,8 +148,22 @@ def main():
                     if name == "demo_ros2" and i > 0 and "b_total" not in s:
                         print(f"{name}: station {i + 1} has no valid/magTotalFieldCalc")
                         failures += 1
+                    # The error model's covariance, as matrixCov in m2.
+                    if "nn" in r:
+                        cov = s.get("cov")
+                        if cov is None:
+                            print(f"{name}: station {i + 1} has no matrixCov")
+                            failures += 1
+                            continue
+                        for column, (value, uom) in cov.items():
+                            want = number(r[column])
+                            if uom != f"{length}2" or abs(value - want) > 1e-12 * max(1.0, abs(want)):
+                                print(f"{name}: station {i + 1} matrixCov {column} {value} {uom} != CSV {want}")
+                                failures += 1
+                covs = sum(1 for s in stations if "cov" in s)
                 print(f"{name}: WITSML parsed by komle-plus {kind} bindings, {len(stations)} stations, "
-                      f"largest difference from the CSV {worst:.3g}")
+                      f"largest difference from the CSV {worst:.3g}"
+                      + (f", matrixCov on {covs} of them equal to the CSV's nn..vv" if "nn" in rows[0] else ""))
 
             import lasio
             las = lasio.read(str(outs["las"]))
@@ -152,7 +171,10 @@ def main():
             if las.curves[0].mnemonic != "MD" or las.well["NULL"].value != -999.25:
                 print(f"{name}: LAS index {las.curves[0].mnemonic}, NULL {las.well['NULL'].value}")
                 failures += 1
-            for column in ("md", "inc", "azi", "tvd", "north", "east", "dls", "vsec"):
+            columns = ["md", "inc", "azi", "tvd", "north", "east", "dls", "vsec"]
+            if "nn" in rows[0]:
+                columns += ["nn", "ee", "vv", "ne", "nv", "ev", "sigma_h", "sigma_l", "sigma_a"]
+            for column in columns:
                 curve = las[column.upper()]
                 for i, r in enumerate(rows):
                     want, value = number(r[column]), float(curve[i])

@@ -3,7 +3,9 @@
 //! The models are the industry's own JSON exchange files (iscwsa/error-models): a library
 //! of terms with their weighting functions as formula strings, and models (the OWSG tool
 //! codes) that pick terms and give their magnitudes. [`ErrorModel`] reads and checks one,
-//! refusing by name anything it cannot evaluate; [`propagate`] evaluates it along a survey.
+//! refusing by name anything it cannot evaluate; [`propagate`] evaluates it along a survey
+//! (and [`propagate_with`] at points between stations too). [`clearance`] finds the closest
+//! approach of an offset well and the separation factor (domain.md §11).
 //! No I/O beyond reading a model file, no terminal, no table library.
 
 mod bundled_files;
