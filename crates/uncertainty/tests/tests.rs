@@ -1,4 +1,5 @@
 //! The engine against the published ISCWSA material (domain.md §10).
 
 mod clearance_sigmas;
+mod properties;
 mod workbooks;
