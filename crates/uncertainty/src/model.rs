@@ -570,6 +570,33 @@ mod tests {
     }
 
     #[test]
+    fn every_file_of_the_models_folder_is_bundled() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
+        let mut files = Vec::new();
+        for dir in ["generic_iscwsa", "boresight", "library/iscwsa"] {
+            for entry in std::fs::read_dir(root.join(dir)).unwrap() {
+                let path = entry.unwrap().path();
+                if path.extension().is_some_and(|e| e == "json") {
+                    files.push(path.file_stem().unwrap().to_string_lossy().to_string());
+                }
+            }
+        }
+        let bundled: Vec<String> = MODELS
+            .iter()
+            .map(|(stem, _)| stem.to_string())
+            .chain(
+                LIBRARIES
+                    .iter()
+                    .map(|(id, _)| id.trim_start_matches("iscwsa:").to_string()),
+            )
+            .collect();
+        files.sort();
+        let mut sorted = bundled.clone();
+        sorted.sort();
+        assert_eq!(files, sorted);
+    }
+
+    #[test]
     fn a001mc_terms_and_units() {
         let m = ErrorModel::bundled("A001Mc").unwrap();
         assert_eq!(m.id, "generic_iscwsa:A001Mc");
