@@ -159,38 +159,24 @@ fn per_source_covariances_add_up_to_the_total() {
 #[test]
 fn parquet_names_the_model_and_process_takes_one() {
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("run.parquet");
-    boresight()
-        .args(["process", &fixture("logs/demo_ros2.mcap")])
-        .args(["--calibration", &fixture("solve/probe.toml")])
-        .args([
-            "--declination",
-            "3.5",
-            "--ref-b-total",
-            "48000",
-            "--ref-dip",
-            "67",
-        ])
-        .args(["--error-model", "A001Mc", "-o"])
-        .arg(&out)
-        .assert()
-        .success();
-    let csv = dir.path().join("run.csv");
-    boresight()
-        .args(["process", &fixture("logs/demo_ros2.mcap")])
-        .args(["--calibration", &fixture("solve/probe.toml")])
-        .args([
-            "--declination",
-            "3.5",
-            "--ref-b-total",
-            "48000",
-            "--ref-dip",
-            "67",
-        ])
-        .args(["--error-model", "A001Mc", "-o"])
-        .arg(&csv)
-        .assert()
-        .success();
+    let (out, csv) = (dir.path().join("run.parquet"), dir.path().join("run.csv"));
+    for path in [&out, &csv] {
+        boresight()
+            .args(["process", &fixture("logs/demo_ros2.mcap")])
+            .args(["--calibration", &fixture("solve/probe.toml")])
+            .args([
+                "--declination",
+                "3.5",
+                "--ref-b-total",
+                "48000",
+                "--ref-dip",
+                "67",
+            ])
+            .args(["--error-model", "A001Mc", "-o"])
+            .arg(path)
+            .assert()
+            .success();
+    }
     let table = Csv::read(&csv);
     let sigma_l = table.col("sigma_l");
     assert_eq!(sigma_l[0], 0.0, "the tie-in is exact");

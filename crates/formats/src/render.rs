@@ -497,13 +497,12 @@ pub fn trajectory_summary(t: &Trajectory, units: Units) -> String {
 /// (`ellipse_azi` in degrees from the survey's north).
 pub fn uncertainty_columns(t: &Trajectory, u: &PositionUncertainty, sigma: f64) -> Table {
     let stations = t.stations();
-    let to_rad = |v: f64| match stations.unit() {
-        AngleUnit::Radians => v,
-        AngleUnit::Degrees => v.to_radians(),
-    };
-    let inc: Vec<f64> = stations.inc().iter().map(|&v| to_rad(v)).collect();
-    let azi: Vec<f64> = stations.azi().iter().map(|&v| to_rad(v)).collect();
-    covariance_columns(&u.covariances, &inc, &azi, sigma)
+    covariance_columns(
+        &u.covariances,
+        &stations.inc_radians(),
+        &stations.azi_radians(),
+        sigma,
+    )
 }
 
 /// [`uncertainty_columns`] for any rows: their covariances and directions (radians).

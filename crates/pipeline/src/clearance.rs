@@ -2,7 +2,7 @@
 //! position uncertainty from the same error model; the closest approach, pedal-curve radii
 //! and separation factor at every reference station.
 
-use boresight_survey::{AngleUnit, Stations, TieIn, Trajectory};
+use boresight_survey::{Station, Stations, TieIn, Trajectory};
 use boresight_types::Units;
 use boresight_uncertainty::Covariance;
 use boresight_uncertainty::clearance::{
@@ -66,16 +66,10 @@ struct Columns {
 impl Columns {
     fn of(t: &Trajectory, covariance: Vec<Covariance>) -> Self {
         let s = t.stations();
-        let radians = |c: &[f64]| -> Vec<f64> {
-            match s.unit() {
-                AngleUnit::Radians => c.to_vec(),
-                AngleUnit::Degrees => c.iter().map(|v| v.to_radians()).collect(),
-            }
-        };
         Columns {
             md: s.md().to_vec(),
-            inc: radians(s.inc()),
-            azi: radians(s.azi()),
+            inc: s.inc_radians(),
+            azi: s.azi_radians(),
             covariance,
         }
     }
@@ -102,17 +96,11 @@ fn below(reference: &Trajectory, kick_off: f64) -> Result<Trajectory, PipelineEr
     };
     let at = reference.at_md(kick_off).map_err(survey)?;
     let s = reference.stations();
-    let to_rad = |v: f64| match s.unit() {
-        AngleUnit::Radians => v,
-        AngleUnit::Degrees => v.to_radians(),
-    };
-    let rows: Vec<usize> = (0..s.len()).filter(|&k| s.md()[k] > kick_off).collect();
-    let stations = Stations::new(
-        rows.iter().map(|&k| s.md()[k]).collect(),
-        rows.iter().map(|&k| to_rad(s.inc()[k])).collect(),
-        rows.iter().map(|&k| to_rad(s.azi()[k])).collect(),
-    )
-    .map_err(survey)?;
+    let below: Vec<Station> = (0..s.len())
+        .filter_map(|k| s.get(k))
+        .filter(|st| st.md > kick_off)
+        .collect();
+    let stations = Stations::from(below);
     let tie_in = TieIn {
         md: at.md,
         inc: at.inc,

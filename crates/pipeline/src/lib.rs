@@ -38,7 +38,7 @@ mod window;
 
 pub use boresight_reader::{Log, ReadError, ReadOptions, ReadReport};
 pub use boresight_stations::{NoiseFloor, RawStation, StationConfig};
-pub use boresight_types::{STANDARD_GRAVITY, Sample, Units};
+pub use boresight_types::{M_PER_IN, STANDARD_GRAVITY, Sample, Units};
 pub use boresight_uncertainty::clearance::{Approach, SeparationRule};
 pub use boresight_uncertainty::{
     Covariance, ErrorModel, Field, ModelError, RunVar, UncertaintyError, bundled_names,

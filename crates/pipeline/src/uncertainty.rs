@@ -1,7 +1,7 @@
 //! Position uncertainty of a computed trajectory (domain.md §10): the survey's stations in
 //! the engine's units (metres, radians), the covariances back in the run's units².
 
-use boresight_survey::{AngleUnit, Trajectory};
+use boresight_survey::Trajectory;
 use boresight_types::Units;
 use boresight_uncertainty::{Covariance, ErrorModel, Field, Virtual};
 
@@ -55,14 +55,8 @@ pub fn position_uncertainty_at(
     let to_m = 1.0 / units.per_metre();
     let md: Vec<f64> = stations.md().iter().map(|v| v * to_m).collect();
     let tvd: Vec<f64> = trajectory.tvd().iter().map(|v| v * to_m).collect();
-    let radians = |column: &[f64]| -> Vec<f64> {
-        match stations.unit() {
-            AngleUnit::Radians => column.to_vec(),
-            AngleUnit::Degrees => column.iter().map(|v| v.to_radians()).collect(),
-        }
-    };
-    let inc = radians(stations.inc());
-    let azi = radians(stations.azi());
+    let inc = stations.inc_radians();
+    let azi = stations.azi_radians();
     let survey = boresight_uncertainty::Survey {
         md: &md,
         inc: &inc,

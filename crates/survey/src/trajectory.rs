@@ -151,6 +151,26 @@ impl Stations {
         &self.azi
     }
 
+    /// Inclinations in radians (a copy, converted as [`Stations::get`] converts).
+    pub fn inc_radians(&self) -> Vec<f64> {
+        self.radians(&self.inc)
+    }
+
+    /// Azimuths in radians (a copy, converted as [`Stations::get`] converts).
+    pub fn azi_radians(&self) -> Vec<f64> {
+        self.radians(&self.azi)
+    }
+
+    fn radians(&self, column: &[f64]) -> Vec<f64> {
+        match self.unit {
+            AngleUnit::Radians => column.to_vec(),
+            AngleUnit::Degrees => {
+                let k = self.unit.radians_per_unit();
+                column.iter().map(|v| v * k).collect()
+            }
+        }
+    }
+
     /// Puts a station (radians) in front.
     fn insert_first(&mut self, s: Station) {
         self.md.insert(0, s.md);

@@ -26,6 +26,9 @@ pub const STANDARD_GRAVITY: f64 = 9.80665;
 /// Metres per international foot: logs record MD in metres; `Units::Ft` reports feet.
 pub const M_PER_FT: f64 = 0.3048;
 
+/// Metres per inch: hole diameters are given in inches.
+pub const M_PER_IN: f64 = 0.0254;
+
 /// The length unit of depths and positions in a survey and its outputs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Units {

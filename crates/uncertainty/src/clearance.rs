@@ -490,18 +490,18 @@ mod tests {
         let phi = 30f64.to_radians();
         let on = [100.0 * (1.0 - phi.cos()), 0.0, 100.0 * phi.sin()];
         let q = [on[0], 10.0, on[2]];
-        let (k, s, x, d) = index.closest(q).unwrap();
+        let (k, s, x, d) = index.closest(q).unwrap(); // ok: test
         assert_eq!(k, 0);
         assert!((s - 100.0 * phi).abs() < 1e-9, "{s}");
         assert!((d - 10.0).abs() < 1e-9 && norm(sub(x, on)) < 1e-9);
         // Outward from the circle, in its plane, at 60°.
         let phi = 60f64.to_radians();
         let q = [100.0 - 150.0 * phi.cos(), 0.0, 150.0 * phi.sin()];
-        let (k, s, _, d) = index.closest(q).unwrap();
+        let (k, s, _, d) = index.closest(q).unwrap(); // ok: test
         assert_eq!(k, 1);
         assert!((md[1] + s - 100.0 * phi).abs() < 1e-9 && (d - 50.0).abs() < 1e-9);
         // Beyond the end: the end station.
-        let (k, s, _, _) = index.closest([200.0, 0.0, 200.0]).unwrap();
+        let (k, s, _, _) = index.closest([200.0, 0.0, 200.0]).unwrap(); // ok: test
         assert_eq!((k, s), (1, md[2] - md[1]));
     }
 
@@ -529,7 +529,7 @@ mod tests {
                 20.0 * (t * 0.11).cos(),
                 60.0 + 30.0 * (t * 0.23).sin(),
             ];
-            let (_, _, _, d) = index.closest(q).unwrap();
+            let (_, _, _, d) = index.closest(q).unwrap(); // ok: test
             let brute = index
                 .arcs
                 .iter()

@@ -152,21 +152,10 @@ impl Covariance {
     }
 }
 
-/// A column of station values a compiled formula reads.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Col {
-    Inc,
-    /// Inc, with vertical stations moved to [`POSITION_DIRECT_VERTICAL_INC`].
-    IncNearVertical,
-    AzT,
-    AzM,
-    Az,
-    Md,
-    Tvd,
-    MdPrev,
-    IncPrev,
-    AzPrev,
-}
+/// The block's columns: one per [`StationVar`] (at `StationVar as usize`), then
+/// [`INC_NEAR_VERTICAL`].
+const INC_NEAR_VERTICAL: usize = 9;
+const _: () = assert!(StationVar::AzPrev as usize + 1 == INC_NEAR_VERTICAL);
 
 const COLUMNS: usize = 10;
 
@@ -176,14 +165,14 @@ const COLUMNS: usize = 10;
 const ALL_COLUMNS: usize = COLUMNS * 4;
 
 /// The column holding `f` of station column `c`.
-fn derived(c: Col, f: Fun1) -> Option<usize> {
+fn derived(c: usize, f: Fun1) -> Option<usize> {
     let k = match f {
         Fun1::Sin => 0,
         Fun1::Cos => 1,
         Fun1::Tan => 2,
         _ => return None,
     };
-    Some(COLUMNS + 3 * c as usize + k)
+    Some(COLUMNS + 3 * c + k)
 }
 
 /// A formula bound to a run: only station values remain.
@@ -215,16 +204,9 @@ impl Node {
                     },
                 }),
                 Var::Station(s) => Expr::Leaf(match s {
-                    StationVar::Inc if near_vertical => Col::IncNearVertical,
-                    StationVar::Inc => Col::Inc,
-                    StationVar::AzT => Col::AzT,
-                    StationVar::AzM => Col::AzM,
-                    StationVar::Az => Col::Az,
-                    StationVar::Md => Col::Md,
-                    StationVar::Tvd => Col::Tvd,
-                    StationVar::MdPrev => Col::MdPrev,
-                    StationVar::IncPrev => Col::IncPrev,
-                    StationVar::AzPrev => Col::AzPrev,
+                    // Inc, with vertical stations moved to POSITION_DIRECT_VERTICAL_INC.
+                    StationVar::Inc if near_vertical => INC_NEAR_VERTICAL,
+                    s => s as usize,
                 }),
             })
             .folded();
@@ -234,10 +216,10 @@ impl Node {
         Ok(Node::from_expr(&bound))
     }
 
-    fn from_expr(e: &Expr<Col>) -> Node {
+    fn from_expr(e: &Expr<usize>) -> Node {
         match e {
             Expr::Num(x) => Node::Num(*x),
-            Expr::Leaf(c) => Node::Col(*c as usize),
+            Expr::Leaf(c) => Node::Col(*c),
             Expr::Call1(f, a) => {
                 if let Expr::Leaf(c) = &**a
                     && let Some(d) = derived(*c, *f)
@@ -634,6 +616,24 @@ fn direction(inc: f64, azi: f64) -> ([f64; 3], [f64; 3], [f64; 3]) {
 }
 
 impl Levers {
+    /// The tie-in's levers for its own error (domain of [`TieOn`]): its attitude error
+    /// over a leg of `leg`, without a depth part, and nothing for the position-direct terms
+    /// (no leg of its own).
+    fn tie(field: &Field, inc: f64, azi: f64, leg: f64) -> Levers {
+        let (_, dt_di, dt_da) = direction(inc, azi);
+        Levers {
+            a_depth: [0.0; 3],
+            ab_depth: [0.0; 3],
+            dt_di,
+            dt_da,
+            near_vertical: (dt_di, dt_da),
+            half_arm: 0.5 * leg,
+            half_both: 0.5 * leg,
+            d_md: 0.0,
+            vertical: inc < field.vertical_inc_limit,
+        }
+    }
+
     /// A station at (`md`, `inc`, `azi`) whose leg starts at `prev` (md, inc, azi) and
     /// whose next leg, if any, ends at `next`. `first`: the first station below a tie-in
     /// at the surface, which gets the slot allowance.
@@ -818,27 +818,8 @@ impl Walk<'_> {
     /// The tie-in station's attitude error over a leg of `leg` below it (no depth part:
     /// depth errors are carried from the datum), from its weights `w`.
     fn tie_vector(&self, b: &Bound, w: [f64; 6], leg: f64) -> Result<[f64; 3], Bad> {
-        if b.position_direct {
-            return Ok([0.0; 3]);
-        }
-        let (inc, azi) = (self.survey.inc[0], self.survey.azi[0]);
-        let (_, dt_di, dt_da) = direction(inc, azi);
-        let turn: [f64; 3] = if inc < self.field.vertical_inc_limit && b.singular.is_some() {
-            let s = [w[3], w[4], w[5]];
-            if !s.iter().all(|x| x.is_finite()) {
-                return Err(Bad::Singular);
-            }
-            s
-        } else {
-            if !w[1].is_finite() {
-                return Err(Bad::Field(1));
-            }
-            if !w[2].is_finite() {
-                return Err(Bad::Field(2));
-            }
-            std::array::from_fn(|i| w[1] * dt_di[i] + w[2] * dt_da[i])
-        };
-        Ok(std::array::from_fn(|i| b.sigma * 0.5 * leg * turn[i]))
+        let levers = Levers::tie(self.field, self.survey.inc[0], self.survey.azi[0], leg);
+        error_vectors(b, w, &levers).map(|(e_star, _)| e_star)
     }
 
     /// The tie-in's own error ([`TieOn`]), added once to the running sums.
@@ -999,26 +980,26 @@ fn push_row(cols: &mut [Vec<f64>], field: &Field, here: [f64; 4], prev: [f64; 3]
     let [md, inc, azi, tvd] = here;
     let azt = wrap_turn(azi + field.convergence);
     let azt_prev = wrap_turn(prev[2] + field.convergence);
-    cols[Col::Inc as usize].push(inc);
-    cols[Col::IncNearVertical as usize].push(if inc < field.vertical_inc_limit {
+    cols[StationVar::Inc as usize].push(inc);
+    cols[INC_NEAR_VERTICAL].push(if inc < field.vertical_inc_limit {
         POSITION_DIRECT_VERTICAL_INC
     } else {
         inc
     });
-    cols[Col::AzT as usize].push(azt);
-    cols[Col::AzM as usize].push(wrap_turn(azt - field.declination));
-    cols[Col::Az as usize].push(azi);
-    cols[Col::Md as usize].push(md);
-    cols[Col::Tvd as usize].push(tvd);
-    cols[Col::MdPrev as usize].push(prev[0]);
-    cols[Col::IncPrev as usize].push(prev[1]);
+    cols[StationVar::AzT as usize].push(azt);
+    cols[StationVar::AzM as usize].push(wrap_turn(azt - field.declination));
+    cols[StationVar::Az as usize].push(azi);
+    cols[StationVar::Md as usize].push(md);
+    cols[StationVar::Tvd as usize].push(tvd);
+    cols[StationVar::MdPrev as usize].push(prev[0]);
+    cols[StationVar::IncPrev as usize].push(prev[1]);
     // From a vertical station the azimuth did not change: its azimuth is arbitrary.
     let turn = if prev[1] < field.vertical_inc_limit {
         0.0
     } else {
         wrap_half_turn(azt - azt_prev)
     };
-    cols[Col::AzPrev as usize].push(azt - turn);
+    cols[StationVar::AzPrev as usize].push(azt - turn);
 }
 
 fn fill_columns(cols: &mut [Vec<f64>], s: &Survey<'_>, field: &Field, start: usize, end: usize) {
@@ -1027,12 +1008,8 @@ fn fill_columns(cols: &mut [Vec<f64>], s: &Survey<'_>, field: &Field, start: usi
     }
     for k in start..end {
         let p = k.saturating_sub(1);
-        push_row(
-            cols,
-            field,
-            [s.md[k], s.inc[k], s.azi[k], s.tvd[k]],
-            [s.md[p], s.inc[p], s.azi[p]],
-        );
+        let prev = [s.md[p], s.inc[p], s.azi[p]];
+        push_row(cols, field, [s.md[k], s.inc[k], s.azi[k], s.tvd[k]], prev);
     }
 }
 

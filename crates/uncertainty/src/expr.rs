@@ -436,7 +436,7 @@ mod tests {
                 Err(format!("unknown variable '{n}'"))
             }
         })
-        .unwrap();
+        .unwrap(); // ok: test
         e.map_leaves(&mut |_| Expr::<()>::Num(x)).folded().num()
     }
 

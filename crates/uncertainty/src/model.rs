@@ -46,7 +46,8 @@ impl Propagation {
     }
 }
 
-/// A name in a formula that takes its value per station.
+/// A name in a formula that takes its value per station (the engine keeps them in columns
+/// in this order).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum StationVar {
     /// Inclination (rad).
@@ -287,21 +288,15 @@ impl ErrorModel {
                 s.iter().for_each(|e| e.leaves(&mut leaves));
             }
         }
-        let mut out: Vec<RunVar> = leaves
-            .into_iter()
-            .filter_map(|v| match v {
-                Var::Run(r) => Some(r),
-                Var::Station(_) => None,
-            })
-            .collect();
-        out.dedup();
-        let mut unique = Vec::new();
-        for r in out {
-            if !unique.contains(&r) {
-                unique.push(r);
+        let mut out: Vec<RunVar> = Vec::new();
+        for v in leaves {
+            if let Var::Run(r) = v
+                && !out.contains(&r)
+            {
+                out.push(r);
             }
         }
-        unique
+        out
     }
 }
 
@@ -554,7 +549,7 @@ mod tests {
             match ErrorModel::bundled(&id) {
                 Ok(m) => {
                     assert!(!m.terms.is_empty() || id == "A030Ua", "{id}");
-                    assert_eq!(ErrorModel::bundled(&short).unwrap().id, m.id);
+                    assert_eq!(ErrorModel::bundled(&short).unwrap().id, m.id); // ok: test
                 }
                 Err(e) => {
                     let text = e.to_string();
@@ -574,10 +569,11 @@ mod tests {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
         let mut files = Vec::new();
         for dir in ["generic_iscwsa", "boresight", "library/iscwsa"] {
-            for entry in std::fs::read_dir(root.join(dir)).unwrap() {
-                let path = entry.unwrap().path();
+            let entries = std::fs::read_dir(root.join(dir)).unwrap(); // ok: test
+            for entry in entries {
+                let path = entry.unwrap().path(); // ok: test
                 if path.extension().is_some_and(|e| e == "json") {
-                    files.push(path.file_stem().unwrap().to_string_lossy().to_string());
+                    files.push(path.file_stem().unwrap().to_string_lossy().to_string()); // ok: test
                 }
             }
         }
@@ -598,13 +594,13 @@ mod tests {
 
     #[test]
     fn a001mc_terms_and_units() {
-        let m = ErrorModel::bundled("A001Mc").unwrap();
+        let m = ErrorModel::bundled("A001Mc").unwrap(); // ok: test
         assert_eq!(m.id, "generic_iscwsa:A001Mc");
         assert_eq!(m.terms.len(), 35);
-        let dec = m.terms.iter().find(|t| t.name == "DEC-OH").unwrap();
+        let dec = m.terms.iter().find(|t| t.name == "DEC-OH").unwrap(); // ok: test
         assert!((dec.magnitude - 0.21f64.to_radians()).abs() < 1e-18);
         assert_eq!(dec.propagation, Propagation::Global);
-        let xcla = m.terms.iter().find(|t| t.name == "XCLA").unwrap();
+        let xcla = m.terms.iter().find(|t| t.name == "XCLA").unwrap(); // ok: test
         assert!(xcla.position_direct);
         assert_eq!(
             m.declared_hash.as_deref(),

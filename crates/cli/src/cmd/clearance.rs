@@ -6,15 +6,12 @@ use std::path::{Path, PathBuf};
 use anyhow::{Result, anyhow, bail};
 use boresight_formats::render::{clearance_summary, clearance_table, tool};
 use boresight_formats::{read_slot, write_bytes, write_table};
-use boresight_pipeline::{OffsetWell, SeparationRule, Units, clearance};
+use boresight_pipeline::{M_PER_IN, OffsetWell, SeparationRule, Units, clearance};
 use boresight_survey::{TieIn, Trajectory};
 
 use crate::args::{ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, finite, positive, stem};
 use crate::plot::{Bands, SfSeries, Trace, render};
 use crate::{Outcome, survey_input};
-
-/// Metres per inch, for the hole diameters.
-const M_PER_IN: f64 = 0.0254;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
