@@ -207,3 +207,24 @@ fn clearance_plots_the_wells_and_the_separation_factor() {
             .contains("Separation factor")
     );
 }
+
+/// A sidetrack under a Rev 5 model: the tie-on's own error (carried uncorrelated) is
+/// evaluated with the first leg's length as its own, so the terms whose weight depends on
+/// the course length (XYM3E, XYM4E) have a value there.
+#[test]
+fn a_sidetrack_under_a_rev5_model() {
+    let out = boresight()
+        .arg("clearance")
+        .arg(fixture("clearance/reference_well.csv"))
+        .arg("--offset")
+        .arg(fixture("clearance/offset_10_well.csv"))
+        .args(["--error-model", "A001Mc", "--ref-b-total", "50000"])
+        .args(["--ref-dip", "70", "--declination", "0", "-o", "-"])
+        .assert()
+        .success();
+    let got = Csv::parse(&String::from_utf8_lossy(&out.get_output().stdout));
+    let (md, sf, pcr) = (got.col("ref_md"), got.col("sf"), got.col("offset_pcr"));
+    assert_eq!(md[0], 900.0);
+    assert!(sf[0] < 0.0 && pcr[0] == 0.0 && pcr[1] > 0.0);
+    assert!(sf.iter().all(|v| v.is_finite()));
+}

@@ -1007,8 +1007,16 @@ fn fill_columns(cols: &mut [Vec<f64>], s: &Survey<'_>, field: &Field, start: usi
         c.clear();
     }
     for k in start..end {
-        let p = k.saturating_sub(1);
-        let prev = [s.md[p], s.inc[p], s.azi[p]];
+        // The tie-in has no station above: its weights (used for its own error, TieOn)
+        // are those of a station whose leg above is as long as the first leg below, in its
+        // own direction.
+        let prev = match k {
+            0 => {
+                let leg = s.md.get(1).map_or(0.0, |m| m - s.md[0]);
+                [s.md[0] - leg, s.inc[0], s.azi[0]]
+            }
+            _ => [s.md[k - 1], s.inc[k - 1], s.azi[k - 1]],
+        };
         push_row(cols, field, [s.md[k], s.inc[k], s.azi[k], s.tvd[k]], prev);
     }
 }
