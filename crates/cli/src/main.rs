@@ -1,8 +1,9 @@
 //! `boresight`: borehole survey probe logs to well trajectories.
 //!
 //! The binary only wires the library crates together: it parses options, shows progress,
-//! draws plots and maps failures to exit codes (interface.md, "Exit codes and errors").
-//! The pipeline is `boresight-pipeline`'s, the file formats `boresight-formats`'.
+//! draws plots and maps failures to exit codes (docs/reference/exit-codes.md). The run's
+//! set-up and the pipeline are `boresight-pipeline`'s, the shapes of the outputs
+//! `boresight-render`'s, the file formats `boresight-formats`'.
 
 use std::process::ExitCode;
 
@@ -16,6 +17,7 @@ static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 mod args;
 mod cmd;
+mod hints;
 mod plot;
 mod survey_input;
 
@@ -98,22 +100,26 @@ fn main() -> ExitCode {
         Ok(Outcome::Differences) => ExitCode::from(1),
         Ok(Outcome::Flagged) => ExitCode::from(3),
         Err(e) => {
-            // One line: the context chain joined by ": ", a cause that its error's own
-            // message already says left out (errors that print their source).
-            let mut message = String::new();
-            for cause in e.chain() {
-                let text = cause.to_string();
-                if message.contains(&text) {
-                    continue;
-                }
-                if !message.is_empty() {
-                    message.push_str(": ");
-                }
-                message.push_str(&text);
-            }
-            let message = message.replace(['\n', '\r'], " ");
-            eprintln!("boresight: error: {message}");
+            eprintln!("boresight: error: {}", one_line(&e));
             ExitCode::from(2)
         }
     }
+}
+
+/// An error as one line: the context chain joined by ": ", each library error in this
+/// command line's words ([`hints`]), a cause that its error's own message already says left
+/// out (errors that print their source).
+pub fn one_line(e: &anyhow::Error) -> String {
+    let mut message = String::new();
+    for cause in e.chain() {
+        let text = hints::in_cli_words(cause).unwrap_or_else(|| cause.to_string());
+        if message.contains(&text) {
+            continue;
+        }
+        if !message.is_empty() {
+            message.push_str(": ");
+        }
+        message.push_str(&text);
+    }
+    message.replace(['\n', '\r'], " ")
 }

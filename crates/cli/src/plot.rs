@@ -6,6 +6,8 @@
 
 use anyhow::{Result, anyhow, bail};
 use boresight_formats::Table;
+use boresight_pipeline::ReferenceField;
+use boresight_solver::QcLimits;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -15,7 +17,7 @@ use crate::args::positive;
 #[derive(Debug, Clone, clap::Args)]
 pub struct Bands {
     /// Reference gravity, g (band ± --tol-g).
-    #[arg(long = "plot-ref-gravity", value_name = "G", value_parser = positive, default_value = "1.0")]
+    #[arg(long = "plot-ref-gravity", value_name = "G", value_parser = positive, default_value_t = ReferenceField::DEFAULT_GRAVITY_G)]
     pub ref_gravity: f64,
     /// Reference total field, nT (band ± --tol-b).
     #[arg(long = "plot-ref-b-total", value_name = "NT", value_parser = positive)]
@@ -23,11 +25,11 @@ pub struct Bands {
     /// Reference dip, degrees (band ± --tol-dip).
     #[arg(long = "plot-ref-dip", value_name = "DEG", value_parser = crate::args::finite, allow_hyphen_values = true)]
     pub ref_dip: Option<f64>,
-    #[arg(long = "plot-tol-g", value_name = "G", value_parser = positive, default_value = "0.003")]
+    #[arg(long = "plot-tol-g", value_name = "G", value_parser = positive, default_value_t = QcLimits::DEFAULT_TOL_GRAVITY_G)]
     pub tol_g: f64,
-    #[arg(long = "plot-tol-b", value_name = "NT", value_parser = positive, default_value = "300")]
+    #[arg(long = "plot-tol-b", value_name = "NT", value_parser = positive, default_value_t = QcLimits::DEFAULT_TOL_B_TOTAL_NT)]
     pub tol_b: f64,
-    #[arg(long = "plot-tol-dip", value_name = "DEG", value_parser = positive, default_value = "0.25")]
+    #[arg(long = "plot-tol-dip", value_name = "DEG", value_parser = positive, default_value_t = QcLimits::DEFAULT_TOL_DIP_DEG)]
     pub tol_dip: f64,
 }
 
@@ -69,12 +71,12 @@ impl Trace {
 impl Default for Bands {
     fn default() -> Self {
         Bands {
-            ref_gravity: 1.0,
+            ref_gravity: ReferenceField::DEFAULT_GRAVITY_G,
             ref_b_total: None,
             ref_dip: None,
-            tol_g: 0.003,
-            tol_b: 300.0,
-            tol_dip: 0.25,
+            tol_g: QcLimits::DEFAULT_TOL_GRAVITY_G,
+            tol_b: QcLimits::DEFAULT_TOL_B_TOTAL_NT,
+            tol_dip: QcLimits::DEFAULT_TOL_DIP_DEG,
         }
     }
 }

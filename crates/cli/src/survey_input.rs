@@ -1,27 +1,29 @@
 //! A survey file to a trajectory, shared by the commands that read station lists
-//! (`trajectory`, `clearance`): the file's declared length unit converted to the run's, and
-//! errors naming the file's line.
+//! (`trajectory`, `clearance`): the file's declared length unit converted to the run's
+//! (MDs and slot together), and errors naming the file's line.
 
 use std::path::Path;
 
 use anyhow::{Result, anyhow, bail};
-use boresight_formats::{SurveyColumns, read_survey};
+use boresight_formats::{SurveyColumns, read_slot, read_survey};
 use boresight_pipeline::Units;
 use boresight_survey::{Stations, SurveyError, TieIn, Trajectory};
 
 use crate::args::SurveyArgs;
 
-/// Reads a survey; a file that says its length unit (WITSML, a Parquet file of this tool)
-/// is converted to the run's, with a note on stderr.
-pub fn read(path: &Path, units: Units) -> Result<SurveyColumns> {
+/// Reads a survey (with its slot, the first row's position, when `with_slot`); a file that
+/// says its length unit (WITSML, a Parquet file of this tool) is converted to the run's,
+/// with a note on stderr.
+pub fn read(path: &Path, units: Units, with_slot: bool) -> Result<SurveyColumns> {
     let source = path.display().to_string();
     let mut survey = read_survey(path)?;
     if survey.md.is_empty() {
         bail!("{source}: no stations");
     }
-    if let Some(declared) = survey.units.filter(|u| *u != units) {
-        let factor = units.per_metre() / declared.per_metre();
-        survey.md.iter_mut().for_each(|md| *md *= factor);
+    if with_slot {
+        survey.slot = read_slot(path)?;
+    }
+    if let Some(declared) = survey.convert_to(units) {
         eprintln!(
             "{source}: depths in {}, converted to {} (--units)",
             declared.name(),
@@ -31,8 +33,8 @@ pub fn read(path: &Path, units: Units) -> Result<SurveyColumns> {
     Ok(survey)
 }
 
-/// Computes the trajectory, naming the file's line when a station is at fault. The
-/// survey's columns (degrees) are moved in, not copied or converted.
+/// Computes the trajectory in `units`, naming the file's line when a station is at fault.
+/// The survey's columns (degrees) are moved in, not copied or converted.
 pub fn compute(
     survey: &mut SurveyColumns,
     source: &str,
@@ -44,7 +46,8 @@ pub fn compute(
         take(&mut survey.md),
         take(&mut survey.inc),
         take(&mut survey.azi),
-    )?;
+    )?
+    .in_units(args.units.into());
     let mut t = Trajectory::compute(stations, tie_in, args.method.into())
         .map_err(|e| survey_error(e, survey, source))?;
     t.set_vs_azimuth(args.vs_azimuth.map(f64::to_radians));

@@ -12,7 +12,7 @@
 use std::io::Cursor;
 use std::path::{Path, PathBuf};
 
-use boresight_sim::write::{
+use boresight_formats::log_writer::{
     LogFormat, LogWriter, McapOptions, float64_cdr, imu_cdr, magnetic_field_cdr, temperature_cdr,
 };
 use boresight_types::Sample;

@@ -169,7 +169,7 @@ pub fn write_las(table: &Table, out: &mut dyn Write, path: &Path) -> std::io::Re
         &mut h,
         "SRVC",
         "",
-        &crate::render::tool(),
+        &crate::tool(),
         "SERVICE COMPANY",
     );
     line(&mut h, "DATE", "", "", "LOG DATE");

@@ -1,17 +1,41 @@
-//! Every file format boresight reads and writes, in one place (as ripgrep's `printer` owns
-//! every output format): tables of named columns ([`Table`]) as CSV, JSON and Parquet,
-//! written whole or not at all ([`write_table`]); surveys and station readings read through
-//! the project's one delimited-text reader (`boresight_reader::delimited`); the shapes of
-//! the commands' outputs ([`render`]), the regression check of a result against a golden
-//! one ([`check`]), the inspect report and the calibration file.
+//! Every file format boresight reads and writes, as codecs on plain types (as ripgrep's
+//! `printer` owns every output format, and the mcap crate is a core over bytes):
 //!
-//! Polars lives here (Parquet) and nowhere else but the binary; the maths crates know
-//! nothing of it.
+//! - tables of named columns ([`Table`]) as CSV, JSON, Parquet, WITSML 1.4.1.1 and LAS 2.0,
+//!   written whole or not at all ([`write_table`], [`write_bytes`]) and read back
+//!   ([`read_table`]);
+//! - surveys ([`read_survey`]) and station readings ([`read_station_readings`]) through the
+//!   project's one delimited-text reader (`boresight_reader::delimited`);
+//! - the calibration file ([`read_calibration`], [`calibration_toml`]);
+//! - probe logs written in the three formats the reader reads ([`log_writer`]);
+//! - the regression comparison of two tables ([`check`]).
+//!
+//! It depends on `boresight-types` and the reader's delimited text only: no pipeline, no
+//! maths. Polars lives here (Parquet, behind the default `parquet` feature) and nowhere
+//! else but the binary; the fuzz targets build without it.
+//!
+//! ```
+//! use boresight_formats::{Table, Values};
+//!
+//! let mut table = Table::default();
+//! table.push("md", Values::F64(vec![0.0, 30.0]));
+//! table.push("qc", Values::Str(vec![String::new(), "LOWINC".into()]));
+//! let mut csv = Vec::new();
+//! table.write_csv(&mut csv, None)?;
+//! assert_eq!(String::from_utf8(csv)?, "md,qc\n0.0,\n30.0,LOWINC\n");
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
-pub mod calibration;
+#![warn(missing_docs)]
+
+mod calibration;
 pub mod check;
+mod csv;
+mod durable;
 mod error;
-pub mod inspect;
+mod json;
+mod las;
+pub mod log_writer;
 mod output;
 #[cfg(feature = "parquet")]
 mod parquet;
@@ -39,17 +63,26 @@ mod parquet_table {
         Err(FormatError::invalid(path, NONE))
     }
 }
-mod las;
+mod read;
 mod readings;
-pub mod render;
 mod survey;
 mod table;
 mod witsml;
 
+pub use calibration::{calibration_from_toml, calibration_toml, read_calibration};
+pub use csv::csv_table;
+pub use durable::{persist, temp_beside, write_bytes};
 pub use error::{FormatError, Result};
 pub use las::write_las;
-pub use output::{persist, temp_beside, write_bytes, write_table};
+pub use output::write_table;
+pub use read::{read_table, table_from_bytes};
 pub use readings::{read_station_readings, station_readings};
 pub use survey::{RowSource, SurveyColumns, read_slot, read_survey, survey_from_bytes};
-pub use table::{Format, Table, Values, csv_table, read_table, table_from_bytes};
+pub use table::{Table, TableFormat, Values};
 pub use witsml::{witsml_table, write_witsml};
+
+/// `boresight <version>`: what the exchange formats name as the program that wrote them
+/// (WITSML's `sourceName`, LAS's `SRVC`), and the `tool` key of every output's metadata.
+pub fn tool() -> String {
+    format!("boresight {}", env!("CARGO_PKG_VERSION"))
+}

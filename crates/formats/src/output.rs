@@ -1,11 +1,12 @@
-//! Writing results: the format from the extension, `-` for CSV on standard output, and
-//! never a partial file: a temporary file beside the target is renamed over it at the end.
+//! Writing a table: the format from the extension, `-` for CSV on standard output, and
+//! never a partial file (the durable write of `durable`).
 
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
+use crate::durable::{EarlySync, persist, temp_beside};
 use crate::error::{FormatError, Result};
-use crate::table::{Format, Table};
+use crate::table::{Table, TableFormat};
 
 /// Writes `table` to `path` (or CSV to standard output for `-`). Takes the table by value:
 /// Parquet columns are handed to polars without a copy.
@@ -19,13 +20,13 @@ pub fn write_table(table: Table, path: &Path, precision: Option<usize>) -> Resul
             .map_err(|e| FormatError::io("standard output", e))?;
         return Ok(());
     }
-    let format = Format::from_path(path)?;
+    let format = TableFormat::from_path(path)?;
     let mut tmp = temp_beside(path)?;
     let mut file = EarlySync::new(tmp.as_file_mut());
     match format {
-        Format::Csv | Format::Json => {
+        TableFormat::Csv | TableFormat::Json => {
             let mut out = BufWriter::with_capacity(1 << 20, &mut file);
-            let written = if format == Format::Csv {
+            let written = if format == TableFormat::Csv {
                 table.write_csv(&mut out, precision)
             } else {
                 table.write_json(&mut out, precision)
@@ -34,10 +35,10 @@ pub fn write_table(table: Table, path: &Path, precision: Option<usize>) -> Resul
                 .and_then(|()| out.flush())
                 .map_err(|e| FormatError::io(path, e))?;
         }
-        Format::Parquet => crate::parquet_table::write_table(table, &mut file, path)?,
-        Format::Witsml | Format::Las => {
+        TableFormat::Parquet => crate::parquet_table::write_table(table, &mut file, path)?,
+        TableFormat::Witsml | TableFormat::Las => {
             let mut out = BufWriter::with_capacity(1 << 20, &mut file);
-            let written = if format == Format::Witsml {
+            let written = if format == TableFormat::Witsml {
                 crate::witsml::write_witsml(&table, &mut out, path)
             } else {
                 crate::las::write_las(&table, &mut out, path)
@@ -49,220 +50,4 @@ pub fn write_table(table: Table, path: &Path, precision: Option<usize>) -> Resul
     }
     file.finish();
     persist(tmp, path)
-}
-
-/// Bytes handed to the disk while a file is still being written: the final fsync of
-/// [`persist`] then waits for the last few MB only, not for the whole file.
-const SYNC_EVERY: u64 = 8 << 20;
-
-/// A file writer that has a helper thread flush what has been written so far (fdatasync)
-/// every [`SYNC_EVERY`] bytes, so that the disk writes the file while the table is still
-/// being encoded. Measured on the 1M-station trajectory (README, Performance): the promise
-/// of a file that survives a crash cost 90 ms of a 180 ms run with one fsync at the end.
-struct EarlySync<'a> {
-    file: &'a mut std::fs::File,
-    since: u64,
-    kick: Option<std::sync::mpsc::SyncSender<()>>,
-    worker: Option<std::thread::JoinHandle<()>>,
-}
-
-impl<'a> EarlySync<'a> {
-    fn new(file: &'a mut std::fs::File) -> Self {
-        // Without a second handle (or a thread) the file is still written, and flushed
-        // once at the end.
-        let (kick, worker) = match file.try_clone() {
-            Ok(clone) => {
-                let (tx, rx) = std::sync::mpsc::sync_channel::<()>(1);
-                let worker = std::thread::Builder::new()
-                    .name("boresight-sync".into())
-                    .spawn(move || {
-                        while rx.recv().is_ok() {
-                            let _ = clone.sync_data();
-                        }
-                    })
-                    .ok();
-                (worker.as_ref().map(|_| tx), worker)
-            }
-            Err(_) => (None, None),
-        };
-        Self {
-            file,
-            since: 0,
-            kick,
-            worker,
-        }
-    }
-
-    /// Stops the helper (its last flush done); the caller's fsync covers the rest.
-    fn finish(mut self) {
-        self.kick = None;
-        if let Some(worker) = self.worker.take() {
-            let _ = worker.join();
-        }
-    }
-}
-
-impl Write for EarlySync<'_> {
-    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
-        let n = self.file.write(buf)?;
-        self.since += n as u64;
-        if self.since >= SYNC_EVERY {
-            self.since = 0;
-            if let Some(kick) = &self.kick {
-                // A flush still running takes this one's bytes too.
-                let _ = kick.try_send(());
-            }
-        }
-        Ok(n)
-    }
-
-    fn flush(&mut self) -> std::io::Result<()> {
-        self.file.flush()
-    }
-}
-
-impl std::fmt::Debug for EarlySync<'_> {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("EarlySync")
-            .field("since", &self.since)
-            .finish()
-    }
-}
-
-/// A temporary file in the target's folder (so that the final rename stays on one file
-/// system); it disappears if the run fails before [`persist`].
-pub fn temp_beside(path: &Path) -> Result<tempfile::NamedTempFile> {
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    tempfile::Builder::new()
-        .prefix(".boresight-")
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(|e| {
-            FormatError::invalid(
-                path,
-                format!("cannot create a file in {}: {e}", dir.display()),
-            )
-        })
-}
-
-/// Writes `bytes` to `path` whole, or not at all.
-pub fn write_bytes(path: &Path, bytes: &[u8]) -> Result<()> {
-    let mut tmp = temp_beside(path)?;
-    tmp.write_all(bytes).map_err(|e| FormatError::io(path, e))?;
-    persist(tmp, path)
-}
-
-/// Puts a finished temporary file at `path` so that a reader of `path` sees the old file or
-/// the new one, never none and never part of one, also after a crash just after the tool
-/// reports success: the new file gets its final permissions (those an ordinary new file
-/// gets, as a temporary file is private, or those of the file it replaces), is flushed to
-/// disk (`fsync`), renamed over the old one (atomic on POSIX), and the folder is flushed so
-/// that the rename itself survives a power cut.
-///
-/// The fsync costs time on large outputs (measured on the 1M-station trajectory, see the
-/// README's performance table); an earlier version renamed the old file aside to avoid
-/// ext4's implicit flush, but that left a moment with no file at `path`.
-pub fn persist(tmp: tempfile::NamedTempFile, path: &Path) -> Result<()> {
-    let existing = std::fs::metadata(path)
-        .ok()
-        .filter(std::fs::Metadata::is_file)
-        .map(|m| m.permissions());
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        let mode = existing.map_or(0o644, |p| p.mode() & 0o7777);
-        tmp.as_file()
-            .set_permissions(std::fs::Permissions::from_mode(mode))
-            .map_err(|e| FormatError::io(path, e))?;
-    }
-    #[cfg(not(unix))]
-    let _ = existing;
-    tmp.as_file()
-        .sync_all()
-        .map_err(|e| FormatError::io(path, e))?;
-    let dir = tmp
-        .path()
-        .parent()
-        .map(Path::to_path_buf)
-        .unwrap_or_else(|| ".".into());
-    tmp.persist(path)
-        .map_err(|e| FormatError::io(path, e.error))?;
-    sync_dir(&dir).map_err(|e| FormatError::io(&dir, e))
-}
-
-/// Flushes a folder's entries (the rename just made) to disk. Opening a directory to fsync
-/// it is a POSIX idiom; other systems have no such call and get nothing.
-fn sync_dir(dir: &Path) -> std::io::Result<()> {
-    #[cfg(unix)]
-    std::fs::File::open(dir)?.sync_all()?;
-    #[cfg(not(unix))]
-    let _ = dir;
-    Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn names(dir: &Path) -> Vec<String> {
-        let mut names: Vec<String> = std::fs::read_dir(dir)
-            .expect("dir") // ok: test
-            .filter_map(|e| e.ok())
-            .map(|e| e.file_name().to_string_lossy().into_owned())
-            .collect();
-        names.sort();
-        names
-    }
-
-    #[test]
-    fn a_file_is_replaced_whole_and_nothing_is_left_beside_it() {
-        let dir = tempfile::tempdir().expect("tempdir"); // ok: test
-        let path = dir.path().join("out.csv");
-        write_bytes(&path, b"first").expect("write"); // ok: test
-        #[cfg(unix)]
-        {
-            use std::os::unix::fs::PermissionsExt;
-            std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o600)).expect("chmod"); // ok: test
-        }
-        write_bytes(&path, b"second").expect("write"); // ok: test
-        assert_eq!(std::fs::read(&path).expect("read"), b"second"); // ok: test
-        assert_eq!(names(dir.path()), vec!["out.csv".to_string()]);
-        #[cfg(unix)]
-        {
-            use std::os::unix::fs::PermissionsExt;
-            let mode = std::fs::metadata(&path).expect("meta").permissions().mode(); // ok: test
-            assert_eq!(mode & 0o777, 0o600);
-        }
-        // A directory in the way is not moved aside: the rename fails and says so.
-        let blocked = dir.path().join("blocked");
-        std::fs::create_dir(&blocked).expect("mkdir"); // ok: test
-        std::fs::write(blocked.join("inside"), b"x").expect("write"); // ok: test
-        assert!(write_bytes(&blocked, b"data").is_err());
-        assert!(blocked.join("inside").exists());
-        assert_eq!(
-            names(dir.path()),
-            vec!["blocked".to_string(), "out.csv".to_string()]
-        );
-    }
-
-    #[test]
-    fn a_table_larger_than_the_flush_step_is_written_whole() {
-        let dir = tempfile::tempdir().expect("tempdir"); // ok: test
-        let path = dir.path().join("big.csv");
-        let n = 1_500_000;
-        let mut table = Table::default();
-        table.push(
-            "md",
-            crate::Values::F64((0..n).map(|i| f64::from(i) * 0.1 + 1e-3).collect()),
-        );
-        write_table(table.clone(), &path, None).expect("write"); // ok: test
-        let bytes = std::fs::read(&path).expect("read"); // ok: test
-        assert!(bytes.len() as u64 > 2 * SYNC_EVERY, "{} bytes", bytes.len());
-        let back = crate::csv_table(&path, &bytes).expect("table"); // ok: test
-        assert_eq!(back, table);
-        assert_eq!(names(dir.path()), vec!["big.csv".to_string()]);
-    }
 }

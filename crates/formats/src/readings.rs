@@ -3,9 +3,8 @@
 
 use std::path::Path;
 
-use boresight_pipeline::StationReading;
 use boresight_reader::delimited::Delimited;
-use boresight_solver::Vector3;
+use boresight_types::StationReading;
 
 use crate::error::{FormatError, Result};
 
@@ -48,8 +47,8 @@ pub fn station_readings(path: &Path, bytes: &[u8], accel_to_g: f64) -> Result<Ve
             let [md, gx, gy, gz, bx, by, bz] = v;
             stations.push(StationReading {
                 md,
-                accel: Vector3::new(gx, gy, gz) * accel_to_g,
-                mag: Vector3::new(bx, by, bz),
+                accel: [gx * accel_to_g, gy * accel_to_g, gz * accel_to_g],
+                mag: [bx, by, bz],
                 temp: temp.map_or(Ok(None), |i| row.optional_number(i))?,
             });
             Ok(())
@@ -75,7 +74,7 @@ mod tests {
             (got[0].md, got[0].temp, got[1].temp),
             (100.0, None, Some(41.5))
         );
-        assert_eq!(got[1].accel, Vector3::new(0.0, 0.1, 1.0));
+        assert_eq!(got[1].accel, [0.0, 0.1, 1.0]);
         let e = station_readings(p, b"md,gx,gy,gz,bx,by,bz\n1,0,0,1,abc,0,0\n", 1.0)
             .expect_err("bad cell");
         assert_eq!(

@@ -1,4 +1,4 @@
-//! Reading a station list (md, inc, azi) for `trajectory` (interface.md, "Survey input").
+//! Reading a station list (md, inc, azi) for `trajectory` (docs/reference/formats.md#surveys-trajectory-clearance-checks-golden-file).
 //!
 //! CSV goes through the project's one delimited-text reader
 //! ([`boresight_reader::delimited`]): mapped whole, cut into pieces at line ends and read
@@ -11,20 +11,27 @@ use boresight_reader::delimited::Delimited;
 use boresight_types::Units;
 
 use crate::error::{FormatError, Result};
-use crate::table::{Format, Table, Values, read_table, table_from_bytes};
+use crate::read::{read_table, table_from_bytes};
+use crate::table::{Table, TableFormat, Values};
 
-/// The three columns, in degrees and the file's length unit.
+/// The three columns, in degrees and the file's length unit, and where the well starts.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct SurveyColumns {
+    /// Measured depths.
     pub md: Vec<f64>,
+    /// Inclinations, degrees.
     pub inc: Vec<f64>,
+    /// Azimuths, degrees.
     pub azi: Vec<f64>,
     /// Where the rows came from, to name a row's line in an error.
     pub rows: RowSource,
     /// The length unit the file declares (WITSML's `uom`, the `units` metadata of a
     /// Parquet file this tool wrote); `None` for CSV and JSON, whose numbers are taken to
-    /// be in the run's `--units`.
+    /// be in the run's unit.
     pub units: Option<Units>,
+    /// The first station's TVD, north and east, when asked for ([`read_slot`]) and the
+    /// file lists them: where the well is tied in. In the same unit as `md`.
+    pub slot: Option<[f64; 3]>,
 }
 
 /// How row numbers map to lines of the file, worked out only when an error needs it
@@ -39,6 +46,20 @@ pub enum RowSource {
 }
 
 impl SurveyColumns {
+    /// Converts the MDs and the slot together, from the unit the file declares to `units`
+    /// (the one conversion path of a survey's lengths); the declared unit when there was
+    /// something to convert.
+    pub fn convert_to(&mut self, units: Units) -> Option<Units> {
+        let declared = self.units.filter(|u| *u != units)?;
+        let factor = declared.factor_to(units);
+        self.md.iter_mut().for_each(|md| *md *= factor);
+        if let Some(slot) = &mut self.slot {
+            slot.iter_mut().for_each(|v| *v *= factor);
+        }
+        self.units = Some(units);
+        Some(declared)
+    }
+
     /// "line N" (CSV) or "record N" of row `r`.
     pub fn place_of_row(&self, r: usize) -> String {
         let line = match &self.rows {
@@ -132,7 +153,7 @@ fn find_columns(path: &Path, names: &[String]) -> Result<[usize; 3]> {
 /// Reads a survey: CSV, JSON (a list of records) or Parquet, by extension.
 pub fn read_survey(path: &Path) -> Result<SurveyColumns> {
     match survey_format(path)? {
-        Format::Csv => {
+        TableFormat::Csv => {
             let map = boresight_reader::map_file_populated(path)?;
             parse_csv(path, map.as_deref().unwrap_or(&[]))
         }
@@ -144,13 +165,13 @@ pub fn read_survey(path: &Path) -> Result<SurveyColumns> {
 /// it in errors). No I/O: what the fuzz targets call.
 pub fn survey_from_bytes(path: &Path, bytes: Vec<u8>) -> Result<SurveyColumns> {
     match survey_format(path)? {
-        Format::Csv => parse_csv(path, &bytes),
+        TableFormat::Csv => parse_csv(path, &bytes),
         _ => from_table(path, table_from_bytes(path, bytes)?),
     }
 }
 
-fn survey_format(path: &Path) -> Result<Format> {
-    Format::from_path(path).map_err(|_| {
+fn survey_format(path: &Path) -> Result<TableFormat> {
+    TableFormat::from_path(path).map_err(|_| {
         FormatError::invalid(
             path,
             "unknown survey format (a .csv, .parquet, .json or .xml (WITSML) file)",
@@ -187,6 +208,7 @@ fn from_table(path: &Path, table: Table) -> Result<SurveyColumns> {
         azi: column(2)?,
         rows: RowSource::Records,
         units,
+        slot: None,
     })
 }
 
@@ -241,6 +263,7 @@ fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
         azi,
         rows: RowSource::Csv(path.to_path_buf()),
         units: None,
+        slot: None,
     })
 }
 
@@ -289,6 +312,24 @@ mod tests {
     }
 
     #[test]
+    fn the_slot_converts_with_the_mds() {
+        let mut s = SurveyColumns {
+            md: vec![0.0, 1000.0],
+            inc: vec![0.0, 1.0],
+            azi: vec![0.0, 2.0],
+            units: Some(Units::Ft),
+            slot: Some([100.0, 10.0, -20.0]),
+            ..SurveyColumns::default()
+        };
+        assert_eq!(s.convert_to(Units::Ft), None);
+        assert_eq!(s.convert_to(Units::M), Some(Units::Ft));
+        let f = Units::Ft.factor_to(Units::M);
+        assert_eq!(s.md, vec![0.0, 1000.0 * f]);
+        assert_eq!(s.slot, Some([100.0 * f, 10.0 * f, -20.0 * f]));
+        assert_eq!(s.units, Some(Units::M));
+    }
+
+    #[test]
     fn separators_and_a_byte_order_mark_are_taken_from_the_header() {
         let want = SurveyColumns {
             md: vec![0.0, 100.0],
@@ -296,6 +337,7 @@ mod tests {
             azi: vec![0.0, 45.25],
             rows: RowSource::Csv("s.csv".into()),
             units: None,
+            slot: None,
         };
         for text in [
             "\u{feff}MD,Incl,Azim\r\n0,0,0\r\n100,5.5,45.25\r\n",

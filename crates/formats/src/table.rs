@@ -1,11 +1,8 @@
-//! Tables of named columns: what every command writes (CSV, JSON, Parquet) and what
-//! `check` reads back. No maths here: the numbers come from the library crates.
+//! Tables of named columns: what every command writes and what `check` reads back, and the
+//! table formats named by a file's extension. No maths here: the numbers come from the
+//! library crates.
 
-use std::fmt::Write as _;
-use std::io::Write;
 use std::path::Path;
-
-use boresight_reader::delimited::Delimited;
 
 use crate::error::{FormatError, Result};
 
@@ -59,7 +56,7 @@ impl Values {
     }
 
     /// The value of row `i` as CSV text: shortest round-trip form, or `precision` decimals.
-    fn text(&self, i: usize, precision: Option<usize>) -> String {
+    pub(crate) fn text(&self, i: usize, precision: Option<usize>) -> String {
         let number = |x: f64| match precision {
             _ if !x.is_finite() => {
                 if x.is_nan() {
@@ -93,7 +90,7 @@ pub struct Table {
 
 /// Output formats, from the file's extension.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Format {
+pub enum TableFormat {
     Csv,
     Json,
     Parquet,
@@ -103,7 +100,7 @@ pub enum Format {
     Las,
 }
 
-impl Format {
+impl TableFormat {
     pub fn from_path(path: &Path) -> Result<Self> {
         match path
             .extension()
@@ -111,11 +108,11 @@ impl Format {
             .map(str::to_ascii_lowercase)
             .as_deref()
         {
-            Some("csv") => Ok(Format::Csv),
-            Some("json") => Ok(Format::Json),
-            Some("parquet") | Some("pq") => Ok(Format::Parquet),
-            Some("xml") => Ok(Format::Witsml),
-            Some("las") => Ok(Format::Las),
+            Some("csv") => Ok(TableFormat::Csv),
+            Some("json") => Ok(TableFormat::Json),
+            Some("parquet") | Some("pq") => Ok(TableFormat::Parquet),
+            Some("xml") => Ok(TableFormat::Witsml),
+            Some("las") => Ok(TableFormat::Las),
             _ => Err(FormatError::invalid(
                 path,
                 "unknown output format (use a .csv, .json, .parquet, .xml (WITSML) or .las file name, or - for CSV on standard output)",
@@ -147,188 +144,4 @@ impl Table {
             .find(|(n, _)| n.eq_ignore_ascii_case(name))
             .map(|(_, v)| v)
     }
-
-    /// CSV with a header; numbers at full precision unless `precision` says otherwise.
-    pub fn write_csv(&self, out: &mut dyn Write, precision: Option<usize>) -> std::io::Result<()> {
-        let mut line = String::with_capacity(256);
-        let names: Vec<&str> = self.columns.iter().map(|(n, _)| n.as_str()).collect();
-        writeln!(out, "{}", names.join(","))?;
-        for i in 0..self.rows() {
-            line.clear();
-            for (k, (_, values)) in self.columns.iter().enumerate() {
-                if k > 0 {
-                    line.push(',');
-                }
-                match values {
-                    Values::F64(v) if precision.is_none() && v[i].is_finite() => {
-                        line.push_str(ryu::Buffer::new().format_finite(v[i]));
-                    }
-                    Values::Str(v) => push_csv_text(&mut line, &v[i]),
-                    _ => line.push_str(&values.text(i, precision)),
-                }
-            }
-            line.push('\n');
-            out.write_all(line.as_bytes())?;
-        }
-        Ok(())
-    }
-
-    /// A JSON list of records; a missing or non-finite number is `null`.
-    pub fn write_json(&self, out: &mut dyn Write, precision: Option<usize>) -> std::io::Result<()> {
-        let mut line = String::with_capacity(256);
-        out.write_all(b"[")?;
-        for i in 0..self.rows() {
-            line.clear();
-            line.push_str(if i == 0 { "\n  {" } else { ",\n  {" });
-            for (k, (name, values)) in self.columns.iter().enumerate() {
-                if k > 0 {
-                    line.push_str(", ");
-                }
-                let _ = write!(line, "{}: ", json_string(name));
-                let number = |x: Option<f64>| match x {
-                    Some(x) if x.is_finite() => match precision {
-                        Some(p) => format!("{x:.p$}"),
-                        None => ryu::Buffer::new().format_finite(x).to_string(),
-                    },
-                    _ => "null".to_string(),
-                };
-                match values {
-                    Values::F64(v) => line.push_str(&number(Some(v[i]))),
-                    Values::OptF64(v) => line.push_str(&number(v[i])),
-                    Values::U32(v) => {
-                        let _ = write!(line, "{}", v[i]);
-                    }
-                    Values::Str(v) => line.push_str(&json_string(&v[i])),
-                }
-            }
-            line.push('}');
-            out.write_all(line.as_bytes())?;
-        }
-        out.write_all(if self.rows() == 0 { b"]\n" } else { b"\n]\n" })?;
-        Ok(())
-    }
-}
-
-fn push_csv_text(line: &mut String, text: &str) {
-    if text.contains([',', '"', '\n', '\r']) {
-        line.push('"');
-        line.push_str(&text.replace('"', "\"\""));
-        line.push('"');
-    } else {
-        line.push_str(text);
-    }
-}
-
-fn json_string(s: &str) -> String {
-    serde_json::to_string(s).unwrap_or_else(|_| "\"\"".to_string())
-}
-
-/// Reads a table written by this tool or by a user: CSV, JSON (a list of records) or
-/// Parquet, by extension. CSV columns that all parse as numbers (empty = missing) are
-/// numbers, the others text.
-pub fn read_table(path: &Path) -> Result<Table> {
-    let format = table_format(path)?;
-    let bytes = std::fs::read(path).map_err(|e| FormatError::io(path, e))?;
-    parse_table(path, format, bytes)
-}
-
-/// The table held in `bytes`, in the format that `path`'s extension names (`path` names
-/// it in errors). No I/O: what the fuzz targets call.
-pub fn table_from_bytes(path: &Path, bytes: Vec<u8>) -> Result<Table> {
-    parse_table(path, table_format(path)?, bytes)
-}
-
-fn table_format(path: &Path) -> Result<Format> {
-    Format::from_path(path).map_err(|_| {
-        FormatError::invalid(
-            path,
-            "cannot read: unknown format (a .csv, .json, .parquet or .xml (WITSML) file)",
-        )
-    })
-}
-
-fn parse_table(path: &Path, format: Format, bytes: Vec<u8>) -> Result<Table> {
-    match format {
-        Format::Csv => csv_table(path, &bytes),
-        Format::Json => json_table(path, &bytes),
-        Format::Parquet => crate::parquet_table::read_table(path, bytes),
-        Format::Witsml => crate::witsml::witsml_table(path, &bytes),
-        Format::Las => Err(FormatError::invalid(
-            path,
-            "LAS files are written, not read (a .csv, .json, .parquet or .xml (WITSML) file)",
-        )),
-    }
-}
-
-/// The cells of a CSV text, each column typed as numbers when every cell reads as one.
-pub fn csv_table(path: &Path, bytes: &[u8]) -> Result<Table> {
-    let text = |e| FormatError::text(path, e);
-    let Some(reader) = Delimited::new(bytes).map_err(text)? else {
-        return Err(FormatError::invalid(path, "empty file (no header)"));
-    };
-    let names = reader.names().to_vec();
-    let mut cells: Vec<Vec<String>> = vec![Vec::new(); names.len()];
-    reader
-        .for_each_row(&mut |row| {
-            for (k, cell) in cells.iter_mut().enumerate() {
-                cell.push(row.text(k)?.to_string());
-            }
-            Ok(())
-        })
-        .map_err(text)?;
-    let mut table = Table::default();
-    for (name, column) in names.into_iter().zip(cells) {
-        let numbers: Option<Vec<Option<f64>>> = column
-            .iter()
-            .map(|c| {
-                if c.is_empty() {
-                    Some(None)
-                } else {
-                    c.parse().ok().map(Some)
-                }
-            })
-            .collect();
-        let values = match numbers {
-            Some(v) if v.iter().all(Option::is_some) => {
-                Values::F64(v.into_iter().flatten().collect())
-            }
-            Some(v) if v.iter().any(Option::is_some) => Values::OptF64(v),
-            _ => Values::Str(column),
-        };
-        table.push(&name, values);
-    }
-    Ok(table)
-}
-
-/// A JSON table: a list of records, one object per row.
-fn json_table(path: &Path, bytes: &[u8]) -> Result<Table> {
-    let records: Vec<serde_json::Map<String, serde_json::Value>> = serde_json::from_slice(bytes)
-        .map_err(|e| {
-            FormatError::invalid(
-                path,
-                format!("line {}, column {}: {e}", e.line(), e.column()),
-            )
-        })?;
-    let mut table = Table::default();
-    let Some(first) = records.first() else {
-        return Ok(table);
-    };
-    for name in first.keys() {
-        let cells: Vec<&serde_json::Value> = records
-            .iter()
-            .map(|r| r.get(name).unwrap_or(&serde_json::Value::Null))
-            .collect();
-        let values = if cells.iter().all(|c| c.is_number() || c.is_null()) {
-            Values::OptF64(cells.iter().map(|c| c.as_f64()).collect())
-        } else {
-            Values::Str(
-                cells
-                    .iter()
-                    .map(|c| c.as_str().map_or_else(|| c.to_string(), str::to_string))
-                    .collect(),
-            )
-        };
-        table.push(name, values);
-    }
-    Ok(table)
 }

@@ -266,7 +266,7 @@ pub fn write_witsml(table: &Table, out: &mut dyn Write, path: &Path) -> std::io:
         doc.end("trajectoryStation")?;
     }
     doc.start("commonData", &[])?;
-    doc.text("sourceName", &crate::render::tool())?;
+    doc.text("sourceName", &crate::tool())?;
     let settings: Vec<String> = table
         .metadata
         .iter()

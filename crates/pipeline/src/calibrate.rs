@@ -1,4 +1,5 @@
-//! A stand run to the probe's sensor model (domain.md §4): stills found, then fitted.
+//! A stand run to the probe's sensor model (docs/model.md#sensor-model-and-calibration):
+//! stills found, then fitted.
 
 use boresight_reader::{Log, ReadOptions, ReadReport};
 use boresight_solver::calibrate::{Calibration, Reference, Still, calibrate};
@@ -11,7 +12,9 @@ use crate::{PipelineError, find_stations};
 pub struct CalibrationRun {
     /// Stills found and fitted.
     pub stills: usize,
+    /// The fit: the model, residuals, standard errors and correlations.
     pub calibration: Calibration,
+    /// What the read found besides the samples.
     pub report: ReadReport,
 }
 
@@ -40,7 +43,7 @@ pub fn calibrate_log(
         })?;
     if calibration.after.field.0 > 100.0 || calibration.after.dip.0.to_degrees() > 0.5 {
         calibration.warnings.push(format!(
-            "the fit leaves {:.0} nT and {:.2}° rms: check --ref-b-total and --ref-dip, and that the stills are still",
+            "the fit leaves {:.0} nT and {:.2}° rms: check the reference total field and dip, and that the stills are still",
             calibration.after.field.0,
             calibration.after.dip.0.to_degrees()
         ));

@@ -1,9 +1,9 @@
-//! Anti-collision (domain.md §11): a reference well against offset wells, each with its
+//! Anti-collision (docs/model.md#clearance): a reference well against offset wells, each with its
 //! position uncertainty from the same error model; the closest approach, pedal-curve radii
 //! and separation factor at every reference station.
 
 use boresight_survey::{Station, Stations, TieIn, Trajectory};
-use boresight_types::Units;
+use boresight_types::{M_PER_IN, Units};
 use boresight_uncertainty::Covariance;
 use boresight_uncertainty::clearance::{
     Approach, OffsetIndex, SeparationRule, Well, approach, closest,
@@ -13,11 +13,57 @@ use rayon::prelude::*;
 
 use crate::{PipelineError, UncertaintySettings, position_uncertainty, position_uncertainty_at};
 
+/// The separation factor's terms as people give them, whatever the wells' unit: k, the
+/// project-ahead uncertainty and the surface margin in metres, the hole diameters in inches
+/// (docs/model.md#clearance).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClearanceSettings {
+    /// k, the scaling factor.
+    pub k: f64,
+    /// σ_pa, the project-ahead uncertainty, m.
+    pub sigma_pa_m: f64,
+    /// S_m, the surface margin, m.
+    pub surface_margin_m: f64,
+    /// The reference well's hole diameter, inches.
+    pub ref_hole_in: f64,
+    /// The offset wells' hole diameter, inches.
+    pub offset_hole_in: f64,
+}
+
+impl Default for ClearanceSettings {
+    /// The ISCWSA separation rule (SPE 187073): k = 3.5, σ_pa = 0.5 m, S_m = 0.3 m; hole
+    /// diameters 0 until given.
+    fn default() -> Self {
+        Self {
+            k: 3.5,
+            sigma_pa_m: 0.5,
+            surface_margin_m: 0.3,
+            ref_hole_in: 0.0,
+            offset_hole_in: 0.0,
+        }
+    }
+}
+
+impl ClearanceSettings {
+    /// The rule in the wells' length unit: the one conversion of these lengths.
+    pub fn rule(&self, units: Units) -> SeparationRule {
+        let per_m = units.per_metre();
+        SeparationRule {
+            k: self.k,
+            sigma_pa: self.sigma_pa_m * per_m,
+            surface_margin: self.surface_margin_m * per_m,
+            hole_radii: 0.5 * (self.ref_hole_in + self.offset_hole_in) * M_PER_IN * per_m,
+        }
+    }
+}
+
 /// An offset well: its name (for the output's `offset` column) and its trajectory, tied in
 /// at its own slot.
 #[derive(Debug, Clone)]
 pub struct OffsetWell {
+    /// The well's name.
     pub name: String,
+    /// Its trajectory, in the reference's length unit.
     pub trajectory: Trajectory,
 }
 
@@ -25,10 +71,12 @@ pub struct OffsetWell {
 /// sidetrack of the reference).
 #[derive(Debug, Clone)]
 pub struct OffsetClearance {
+    /// The offset's name.
     pub name: String,
     /// A sidetrack of the reference: the MD where it leaves it. Both wells' uncertainty is
     /// taken as zero there, and reference stations above it are not compared.
     pub kick_off: Option<f64>,
+    /// One per reference station compared.
     pub rows: Vec<ClearanceRow>,
 }
 
@@ -44,10 +92,15 @@ impl OffsetClearance {
 /// One reference station against one offset.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ClearanceRow {
+    /// The reference station's MD.
     pub ref_md: f64,
+    /// Its TVD.
     pub ref_tvd: f64,
+    /// Its north coordinate.
     pub ref_north: f64,
+    /// Its east coordinate.
     pub ref_east: f64,
+    /// The closest approach of the offset to it, and the separation factor there.
     pub approach: Approach,
 }
 
@@ -100,7 +153,7 @@ fn below(reference: &Trajectory, kick_off: f64) -> Result<Trajectory, PipelineEr
         .filter_map(|k| s.get(k))
         .filter(|st| st.md > kick_off)
         .collect();
-    let stations = Stations::from(below);
+    let stations = Stations::from(below).in_units(reference.units());
     let tie_in = TieIn {
         md: at.md,
         inc: at.inc,
@@ -113,15 +166,24 @@ fn below(reference: &Trajectory, kick_off: f64) -> Result<Trajectory, PipelineEr
 }
 
 /// The clearance of every offset from the reference, offsets and stations in parallel.
-/// Covariances in `units`² and the rule's lengths in `units`.
+/// Every well is in the reference's length unit (refused otherwise), and so are the rule's
+/// lengths; covariances are in that unit².
 pub fn clearance(
     reference: &Trajectory,
     offsets: &[OffsetWell],
-    units: Units,
     uncertainty: &UncertaintySettings,
     rule: &SeparationRule,
 ) -> Result<Vec<OffsetClearance>, PipelineError> {
-    let ref_cov = position_uncertainty(reference, units, uncertainty)?.covariances;
+    for o in offsets {
+        if o.trajectory.units() != reference.units() {
+            return Err(PipelineError::MixedUnits {
+                name: o.name.clone(),
+                expected: reference.units().name(),
+                found: o.trajectory.units().name(),
+            });
+        }
+    }
+    let ref_cov = position_uncertainty(reference, uncertainty)?.covariances;
     let ref_columns = Columns::of(reference, ref_cov);
     offsets
         .par_iter()
@@ -160,7 +222,7 @@ pub fn clearance(
                 Some(kop) => {
                     sub = below(reference, kop)?;
                     let cov =
-                        position_uncertainty(&sub, units, &with_tie(TieOn::Station))?.covariances;
+                        position_uncertainty(&sub, &with_tie(TieOn::Station))?.covariances;
                     sub_columns = Columns::of(&sub, cov);
                     (&sub, &sub_columns)
                 }
@@ -189,7 +251,7 @@ pub fn clearance(
                     }
                 })
                 .collect();
-            let (o_unc, at_points) = position_uncertainty_at(o, units, &offset_settings, &points)?;
+            let (o_unc, at_points) = position_uncertainty_at(o, &offset_settings, &points)?;
             let mut point_cov = vec![None; approaches.len()];
             for (&i, c) in between.iter().zip(at_points) {
                 point_cov[i] = Some(c);

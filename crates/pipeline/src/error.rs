@@ -1,30 +1,100 @@
 use std::path::PathBuf;
 
+use boresight_formats::FormatError;
 use boresight_reader::ReadError;
+use boresight_solver::ModelError;
 use boresight_solver::calibrate::CalibrationError;
 use boresight_solver::msa::MsaError;
 use boresight_survey::SurveyError;
 
-/// What stops a pipeline run, naming the log (and the station) at fault.
+use crate::setup::SetupError;
+
+/// What stops a pipeline run, naming the log (and the station) at fault. The messages
+/// name what is wrong, never a front end's option: the binary adds those hints.
 #[derive(Debug, thiserror::Error)]
 pub enum PipelineError {
+    /// The log could not be read.
     #[error(transparent)]
     Read(#[from] ReadError),
-    #[error("{}: no stations found (no still of at least the --min-still duration)", path.display())]
-    NoStations { path: PathBuf },
-    #[error("{}: the log has no depth, so its stations have no MD (a stand run? see `boresight calibrate`)", path.display())]
-    NoDepth { path: PathBuf },
-    #[error("{}: two stations at MD {md:.3} (the second from t = {t_s:.3} s): survey each depth once", path.display())]
-    DuplicateMd { path: PathBuf, md: f64, t_s: f64 },
+    /// A file the run needs (a calibration, a survey) could not be read.
+    #[error(transparent)]
+    Format(#[from] FormatError),
+    /// The run's set-up is incomplete or out of range.
+    #[error(transparent)]
+    Setup(#[from] SetupError),
+    /// The calibration file describes no usable probe.
     #[error("{}: {source}", path.display())]
-    Survey { path: PathBuf, source: SurveyError },
-    #[error("{}: --msa: {source}", path.display())]
-    Msa { path: PathBuf, source: MsaError },
-    #[error("--error-model: {0}")]
+    Probe {
+        /// The calibration file.
+        path: PathBuf,
+        /// What is wrong with its values.
+        source: ModelError,
+    },
+    /// No still lasted the shortest duration a station needs.
+    #[error("{}: no stations found (no still of at least the minimum still duration)", path.display())]
+    NoStations {
+        /// The log.
+        path: PathBuf,
+    },
+    /// The log has no depth channel.
+    #[error("{}: the log has no depth, so its stations have no MD (a stand run? see `boresight calibrate`)", path.display())]
+    NoDepth {
+        /// The log.
+        path: PathBuf,
+    },
+    /// Two stations at one MD.
+    #[error("{}: two stations at MD {md:.3} (the second from t = {t_s:.3} s): survey each depth once", path.display())]
+    DuplicateMd {
+        /// The log.
+        path: PathBuf,
+        /// The MD, in the run's unit.
+        md: f64,
+        /// Where the second station starts on the log's clock, s.
+        t_s: f64,
+    },
+    /// The trajectory could not be computed.
+    #[error("{}: {source}", path.display())]
+    Survey {
+        /// The log or survey.
+        path: PathBuf,
+        /// The station at fault.
+        source: SurveyError,
+    },
+    /// The multi-station analysis could not determine its terms.
+    #[error("{}: multi-station analysis: {source}", path.display())]
+    Msa {
+        /// The log.
+        path: PathBuf,
+        /// Why.
+        source: MsaError,
+    },
+    /// The error model could not be evaluated on the survey.
+    #[error("error model: {0}")]
     Uncertainty(boresight_uncertainty::UncertaintyError),
+    /// The error model could not be evaluated on a log's stations.
+    #[error("{}: error model: {source}", path.display())]
+    LogUncertainty {
+        /// The log.
+        path: PathBuf,
+        /// Why.
+        source: boresight_uncertainty::UncertaintyError,
+    },
+    /// The stand run could not be fitted.
     #[error("{}: {source}", path.display())]
     Calibration {
+        /// The stand run's log.
         path: PathBuf,
+        /// Why.
         source: CalibrationError,
+    },
+    /// Wells of a clearance run in different length units.
+    #[error("{name}: its lengths are in {found}, the reference's in {expected}")]
+    MixedUnits {
+        /// The well.
+        name: String,
+        /// The reference's unit.
+        expected: &'static str,
+        /// The well's unit.
+        found: &'static str,
     },
 }

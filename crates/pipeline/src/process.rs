@@ -1,6 +1,7 @@
-//! A probe log to a trajectory: samples -> stations -> angles -> QC -> minimum curvature.
+//! A probe log to a trajectory: samples -> stations -> angles -> QC -> minimum curvature
+//! -> (optionally) position uncertainty.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use boresight_reader::{Log, ReadOptions, ReadReport};
 use boresight_solver::msa::{MsaFit, MsaStation};
@@ -11,15 +12,17 @@ use boresight_stations::{
 
 use crate::solve::solve_bodies;
 use crate::window::ToolfaceFree;
-use boresight_survey::{Method, Station, TieIn, Trajectory};
+use boresight_survey::{Method, Station, Stations, TieIn, Trajectory};
 use boresight_types::{Sample, Units};
 
+use crate::uncertainty::{PositionUncertainty, UncertaintySettings, position_uncertainty};
 use crate::PipelineError;
 
-/// Where stations come from (domain.md §7).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Where stations come from (docs/model.md#stations).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum StationMode {
     /// Where the tool stood still.
+    #[default]
     Stops,
     /// One per this many metres of depth while the tool moves.
     Every(f64),
@@ -28,19 +31,32 @@ pub enum StationMode {
 /// Everything that is the same for every log of a run. Angles in radians.
 #[derive(Debug, Clone)]
 pub struct Settings {
+    /// The sensor model and north reference.
     pub solver: Solver,
+    /// Where the probe model came from (its calibration file), for the outputs' metadata;
+    /// `None`: an ideal orthogonal probe.
+    pub calibration: Option<PathBuf>,
+    /// QC: the reference field and tolerances.
     pub limits: QcLimits,
+    /// How the log is read.
     pub read: ReadOptions,
+    /// How stills are found.
     pub detect: StationConfig,
+    /// Stills or depth bins.
     pub mode: StationMode,
+    /// The known point the trajectory starts from.
     pub tie_in: TieIn,
     /// Vertical-section azimuth; None: the closure azimuth at TD.
     pub vs_azimuth: Option<f64>,
+    /// The length unit of MDs and positions.
     pub units: Units,
+    /// How the path between stations is modelled.
     pub method: Method,
-    /// Correct the field by multi-station analysis (domain.md §12) against the reference
-    /// of `limits`.
+    /// Correct the field by multi-station analysis (docs/model.md#multi-station-analysis)
+    /// against the reference of `limits`.
     pub msa: bool,
+    /// Evaluate an error model along the trajectory.
+    pub uncertainty: Option<UncertaintySettings>,
 }
 
 impl Settings {
@@ -49,6 +65,7 @@ impl Settings {
     pub fn new(solver: Solver) -> Settings {
         Settings {
             solver,
+            calibration: None,
             limits: QcLimits::default(),
             read: ReadOptions::default(),
             detect: StationConfig::default(),
@@ -58,6 +75,7 @@ impl Settings {
             units: Units::M,
             method: Method::MinimumCurvature,
             msa: false,
+            uncertainty: None,
         }
     }
 }
@@ -65,7 +83,9 @@ impl Settings {
 /// A station with its solution and its QC flags.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolvedStation {
+    /// The averaged raw readings.
     pub raw: RawStation,
+    /// What QC flagged.
     pub flags: QcFlags,
     /// The solution of the corrected field when multi-station analysis is on.
     pub solution: StationSolution,
@@ -77,11 +97,17 @@ pub struct SolvedStation {
 /// when that was inserted above the first station (it then has no station).
 #[derive(Debug)]
 pub struct Processed {
+    /// The stations, in MD order.
     pub stations: Vec<SolvedStation>,
+    /// Their trajectory (the tie-in first when it was inserted).
     pub trajectory: Trajectory,
+    /// What the read found besides the samples.
     pub report: ReadReport,
     /// The multi-station fit, when `Settings::msa` asked for one.
     pub msa: Option<MsaFit>,
+    /// The covariance of every row of the trajectory, when `Settings::uncertainty` asked
+    /// for an error model.
+    pub uncertainty: Option<PositionUncertainty>,
 }
 
 impl Processed {
@@ -120,7 +146,7 @@ pub fn detect_stations(
     settings: &Settings,
     progress: &mut dyn FnMut(u64),
 ) -> Result<(Vec<RawStation>, ReadReport), PipelineError> {
-    // Stations that do not depend on toolface (domain.md §7a): every depth bin, and a still
+    // Stations that do not depend on toolface (docs/model.md#stations-while-moving): every depth bin, and a still
     // in which the tool turned.
     let estimator: std::sync::Arc<dyn WindowEstimator> =
         std::sync::Arc::new(ToolfaceFree::new(settings.solver.clone()));
@@ -144,13 +170,16 @@ pub fn detect_stations(
 /// The stations of a run, solved and flagged, and their trajectory.
 #[derive(Debug)]
 pub struct Surveyed {
+    /// The stations, in MD order.
     pub stations: Vec<SolvedStation>,
+    /// Their trajectory.
     pub trajectory: Trajectory,
+    /// The multi-station fit, when asked for.
     pub msa: Option<MsaFit>,
 }
 
 /// Solves the stations (ordered by MD: a run out of the hole surveys upward), corrects
-/// their field by multi-station analysis when asked (domain.md §12: one fit over the run,
+/// their field by multi-station analysis when asked (docs/model.md#multi-station-analysis: one fit over the run,
 /// applied to every station, flagged ones too), flags them, and computes the trajectory
 /// in the settings' units. `path` names the log in errors.
 pub fn solve_and_survey(
@@ -219,13 +248,13 @@ pub fn solve_and_survey(
             uncorrected,
         });
     }
-    let mut t =
-        Trajectory::compute(&survey, &settings.tie_in, settings.method).map_err(|source| {
-            PipelineError::Survey {
-                path: path_buf(),
-                source,
-            }
-        })?;
+    let stations = Stations::from(survey).in_units(settings.units);
+    let mut t = Trajectory::compute(stations, &settings.tie_in, settings.method).map_err(
+        |source| PipelineError::Survey {
+            path: path_buf(),
+            source,
+        },
+    )?;
     t.set_vs_azimuth(settings.vs_azimuth);
     Ok(Surveyed {
         stations: solved,
@@ -234,7 +263,7 @@ pub fn solve_and_survey(
     })
 }
 
-/// One log through the whole pipeline.
+/// One log through the whole pipeline, the error model too when the settings name one.
 pub fn process_log(
     log: &Log,
     settings: &Settings,
@@ -242,10 +271,23 @@ pub fn process_log(
 ) -> Result<Processed, PipelineError> {
     let (raw, report) = detect_stations(log, settings, progress)?;
     let surveyed = solve_and_survey(log.path(), raw, settings)?;
+    let uncertainty = match &settings.uncertainty {
+        Some(u) => Some(
+            position_uncertainty(&surveyed.trajectory, u).map_err(|e| match e {
+                PipelineError::Uncertainty(source) => PipelineError::LogUncertainty {
+                    path: log.path().to_path_buf(),
+                    source,
+                },
+                e => e,
+            })?,
+        ),
+        None => None,
+    };
     Ok(Processed {
         stations: surveyed.stations,
         trajectory: surveyed.trajectory,
         report,
         msa: surveyed.msa,
+        uncertainty,
     })
 }

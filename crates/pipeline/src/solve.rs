@@ -2,17 +2,7 @@
 
 use boresight_solver::msa::{self, MsaError, MsaFit, MsaSettings, MsaStation};
 use boresight_solver::{QcFlag, QcFlags, QcLimits, SolveModel, Solver, StationSolution, Vector3};
-
-/// One station's averaged raw readings, as `boresight solve` reads them.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct StationReading {
-    pub md: f64,
-    /// g.
-    pub accel: Vector3<f64>,
-    /// nT.
-    pub mag: Vector3<f64>,
-    pub temp: Option<f64>,
-}
+use boresight_types::StationReading;
 
 /// A reading with its solution and flags.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -37,7 +27,7 @@ pub struct QcSummary {
 }
 
 /// Solves every reading and counts the flags; with `msa`, corrects the field by one
-/// multi-station fit over all the readings first (domain.md §12).
+/// multi-station fit over all the readings first (docs/model.md#multi-station-analysis).
 pub fn solve_readings(
     readings: &[StationReading],
     solver: &Solver,
@@ -47,7 +37,7 @@ pub fn solve_readings(
     let body: Vec<MsaStation> = readings
         .iter()
         .map(|r| {
-            let (g, m) = solver.body_vectors(&r.accel, &r.mag);
+            let (g, m) = solver.body_vectors(&Vector3::from(r.accel), &Vector3::from(r.mag));
             MsaStation { g, m, skip: false }
         })
         .collect();
@@ -58,7 +48,7 @@ pub fn solve_readings(
         .zip(solutions)
         .map(|(r, (solution, uncorrected))| {
             if solver.model() != SolveModel::Exact {
-                let d = solver.azimuth_error_vs_exact(&r.accel, &r.mag).abs();
+                let d = solver.azimuth_error_vs_exact(&Vector3::from(r.accel), &Vector3::from(r.mag)).abs();
                 if worst.is_none_or(|(w, _)| d > w) {
                     worst = Some((d, r.md));
                 }
@@ -79,7 +69,7 @@ pub fn solve_readings(
 pub(crate) type Solutions = (StationSolution, Option<StationSolution>);
 
 /// Solves stations from their body vectors; with `msa`, fits one multi-station correction
-/// over them first (domain.md §12) and solves the corrected field, keeping the uncorrected
+/// over them first (docs/model.md#multi-station-analysis) and solves the corrected field, keeping the uncorrected
 /// solution beside it. Shared by `solve_readings` and `process`'s `solve_and_survey`.
 pub(crate) fn solve_bodies(
     body: &[MsaStation],

@@ -1,27 +1,35 @@
-//! Position uncertainty of a computed trajectory (domain.md §10): the survey's stations in
-//! the engine's units (metres, radians), the covariances back in the run's units².
+//! Position uncertainty of a computed trajectory (docs/model.md#position-uncertainty): the
+//! survey's stations in the engine's units (metres, radians), the covariances back in the
+//! trajectory's own units².
 
 use boresight_survey::Trajectory;
-use boresight_types::Units;
 use boresight_uncertainty::{Covariance, ErrorModel, Field, Virtual};
 
 use crate::PipelineError;
 
-/// What to evaluate: the model, the reference field it is evaluated in, and whether to
-/// keep every source's share (the ISCWSA diagnostics' per-source covariances).
+/// What to evaluate: the model, the reference field it is evaluated in, whether to keep
+/// every source's share (the ISCWSA diagnostics' per-source covariances), and the σ of the
+/// ellipses reported. Made by [`UncertaintySettings::new`] from the run's reference field.
 #[derive(Debug, Clone)]
 pub struct UncertaintySettings {
+    /// The error model.
     pub model: ErrorModel,
+    /// The field and frame it is evaluated in.
     pub field: Field,
+    /// Keep every source's share at every station.
     pub per_source: bool,
+    /// The horizontal ellipse is reported at this many σ.
+    pub ellipse_sigma: f64,
 }
 
 /// One source's covariance at one station, in the run's units².
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SourceShare {
+    /// The trajectory's row.
     pub row: usize,
     /// Index into the model's terms.
     pub term: usize,
+    /// NN, EE, VV, NE, NV, EV.
     pub nev: [f64; 6],
 }
 
@@ -29,7 +37,9 @@ pub struct SourceShare {
 /// ft²), and, when asked for, every source's share.
 #[derive(Debug, Clone)]
 pub struct PositionUncertainty {
+    /// One per row of the trajectory.
     pub covariances: Vec<Covariance>,
+    /// Every source's share at every row, when asked for.
     pub sources: Vec<SourceShare>,
 }
 
@@ -37,21 +47,20 @@ pub struct PositionUncertainty {
 /// exact, errors start below it).
 pub fn position_uncertainty(
     trajectory: &Trajectory,
-    units: Units,
     settings: &UncertaintySettings,
 ) -> Result<PositionUncertainty, PipelineError> {
-    position_uncertainty_at(trajectory, units, settings, &[]).map(|(u, _)| u)
+    position_uncertainty_at(trajectory, settings, &[]).map(|(u, _)| u)
 }
 
 /// [`position_uncertainty`], and the covariance at points between the rows (MD and TVD in
-/// the run's units, angles in radians), as at a survey station there.
+/// the trajectory's units, angles in radians), as at a survey station there.
 pub fn position_uncertainty_at(
     trajectory: &Trajectory,
-    units: Units,
     settings: &UncertaintySettings,
     points: &[Virtual],
 ) -> Result<(PositionUncertainty, Vec<Covariance>), PipelineError> {
     let stations = trajectory.stations();
+    let units = trajectory.units();
     let to_m = 1.0 / units.per_metre();
     let md: Vec<f64> = stations.md().iter().map(|v| v * to_m).collect();
     let tvd: Vec<f64> = trajectory.tvd().iter().map(|v| v * to_m).collect();
@@ -112,7 +121,6 @@ pub fn position_uncertainty_at(
 /// there. Also the stations' own.
 pub fn uncertainty_at_points(
     trajectory: &Trajectory,
-    units: Units,
     settings: &UncertaintySettings,
     points: &[boresight_survey::Point],
 ) -> Result<(PositionUncertainty, Vec<Covariance>), PipelineError> {
@@ -136,7 +144,7 @@ pub fn uncertainty_at_points(
             });
         }
     }
-    let (u, at_points) = position_uncertainty_at(trajectory, units, settings, &between)?;
+    let (u, at_points) = position_uncertainty_at(trajectory, settings, &between)?;
     let rows = at
         .iter()
         .map(|r| match r {

@@ -1,4 +1,4 @@
-//! A station estimate that does not depend on toolface (domain.md §7a): for a depth bin of a
+//! A station estimate that does not depend on toolface (docs/model.md#stations-while-moving): for a depth bin of a
 //! moving, spinning tool, and for a still in which the tool turned.
 //!
 //! The plain mean of body-frame vectors that rotate about the tool axis shrinks their
@@ -31,7 +31,7 @@ const STILL_TURN: f64 = 0.5 * PI / 180.0;
 /// A sample's body vectors: gravity (g) and field (nT).
 type Body = (Vector3<f64>, Vector3<f64>);
 
-/// The toolface-free estimator of domain.md §7a, around the run's sensor model.
+/// The toolface-free estimator of docs/model.md#stations-while-moving, around the run's sensor model.
 #[derive(Debug, Clone)]
 pub struct ToolfaceFree {
     solver: Solver,

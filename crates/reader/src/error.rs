@@ -29,7 +29,7 @@ pub enum ReadError {
         message: String,
     },
     #[error(
-        "{path}: chunk at byte {offset}: CRC mismatch (stored {stored:#010x}, computed {computed:#010x}); --skip-corrupt goes on without it"
+        "{path}: chunk at byte {offset}: CRC mismatch (stored {stored:#010x}, computed {computed:#010x}); a read that skips corrupt chunks goes on without it"
     )]
     Crc {
         path: PathBuf,
@@ -55,6 +55,17 @@ pub enum ReadError {
         path: PathBuf,
         what: &'static str,
         available: Vec<String>,
+    },
+    /// A chunk that cannot be decompressed or parsed; a read that skips corrupt chunks
+    /// (`ReadOptions::skip_corrupt`) goes on without it.
+    #[error("{path}: byte {offset}: {message} (a read that skips corrupt chunks goes on without it)")]
+    Corrupt {
+        /// The log.
+        path: PathBuf,
+        /// The chunk's byte offset.
+        offset: u64,
+        /// What is wrong with it.
+        message: String,
     },
     #[error("{path}: {message}")]
     Other { path: PathBuf, message: String },

@@ -95,7 +95,7 @@ impl ChannelStats {
 
 /// The two kinds of log.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Format {
+pub enum LogKind {
     Mcap,
     Csv,
 }
@@ -120,7 +120,7 @@ pub struct Truncation {
 /// What a read found besides the samples.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct ReadReport {
-    pub format: Option<Format>,
+    pub format: Option<LogKind>,
     pub channels: Vec<ChannelSummary>,
     /// CSV column names.
     pub columns: Vec<String>,
@@ -173,7 +173,7 @@ enum Bytes {
 pub struct Log {
     path: PathBuf,
     bytes: Bytes,
-    format: Format,
+    format: LogKind,
 }
 
 /// Maps a file read-only. Its pages come in as they are touched (a log is read once, front
@@ -239,12 +239,12 @@ impl Log {
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("mcap"));
         let format = if data[..n] == magic[..n] {
-            Format::Mcap
+            LogKind::Mcap
         } else if is_mcap_name || data.iter().take(4096).any(|b| *b == 0) {
             // Named MCAP without its magic, or binary: not a log this tool reads.
             return Err(ReadError::UnknownFormat { path });
         } else {
-            Format::Csv
+            LogKind::Csv
         };
         Ok(Log {
             path,
@@ -257,7 +257,7 @@ impl Log {
         &self.path
     }
 
-    pub fn format(&self) -> Format {
+    pub fn format(&self) -> LogKind {
         self.format
     }
 
@@ -313,7 +313,7 @@ impl Log {
             }
         };
         match self.format {
-            Format::Csv => {
+            LogKind::Csv => {
                 let (table, layout) = csv_log::layout(&self.path, self.bytes())?;
                 report.columns = layout.names.clone();
                 report.has_depth = layout.has_depth();
@@ -328,7 +328,7 @@ impl Log {
                     &mut |s, _| emit(s),
                 )?;
             }
-            Format::Mcap => self.read_mcap(opts, &mut emit, &mut report)?,
+            LogKind::Mcap => self.read_mcap(opts, &mut emit, &mut report)?,
         }
         report.samples = guard.admitted;
         report.first_ns = guard.first;

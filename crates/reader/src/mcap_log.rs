@@ -12,6 +12,7 @@ use rayon::prelude::*;
 
 use crate::assemble::Reading;
 use crate::mcap_records::{
+    RecordRef, chunk_head, next_record, u16_at, u64_at,
     self, ChunkIndex, OP_CHANNEL, OP_CHUNK, OP_DATA_END, OP_FOOTER, OP_HEADER, OP_MESSAGE,
     OP_SCHEMA, Summary,
 };
@@ -247,77 +248,6 @@ fn decode(w: &Wanted, t_ns: i64, data: &[u8], opts: &ReadOptions) -> Result<Read
     } else {
         Err("a value is NaN or infinite".into())
     }
-}
-
-fn u16_at(b: &[u8], at: usize) -> Option<u16> {
-    b.get(at..at + 2).map(|s| u16::from_le_bytes([s[0], s[1]]))
-}
-
-fn u32_at(b: &[u8], at: usize) -> Option<u32> {
-    b.get(at..at + 4)
-        .map(|s| u32::from_le_bytes([s[0], s[1], s[2], s[3]]))
-}
-
-fn u64_at(b: &[u8], at: usize) -> Option<u64> {
-    b.get(at..at + 8)
-        .map(|s| u64::from_le_bytes([s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7]]))
-}
-
-/// A record: opcode, body, and the offset of the opcode in the file (or in the chunk).
-struct RecordRef<'a> {
-    op: u8,
-    body: &'a [u8],
-    offset: usize,
-}
-
-/// Walks records from `pos`; `Err(offset)` where a record runs past the end of `bytes`.
-fn next_record(bytes: &[u8], pos: usize) -> Option<Result<RecordRef<'_>, usize>> {
-    if pos >= bytes.len() {
-        return None;
-    }
-    let Some(len) = u64_at(bytes, pos + 1) else {
-        return Some(Err(pos));
-    };
-    let start = pos + 9;
-    match usize::try_from(len).ok().and_then(|l| start.checked_add(l)) {
-        Some(end) if end <= bytes.len() => Some(Ok(RecordRef {
-            op: bytes[pos],
-            body: &bytes[start..end],
-            offset: pos,
-        })),
-        _ => Some(Err(pos)),
-    }
-}
-
-/// A chunk record's header fields and the byte range of its (compressed) records.
-struct ChunkHead<'a> {
-    uncompressed_size: u64,
-    uncompressed_crc: u32,
-    compression: &'a str,
-    records: &'a [u8],
-    /// False when the chunk is cut short: `records` is then only its start.
-    complete: bool,
-}
-
-fn chunk_head(body: &[u8]) -> Option<ChunkHead<'_>> {
-    let uncompressed_size = u64_at(body, 16)?;
-    let uncompressed_crc = u32_at(body, 24)?;
-    let clen = u32_at(body, 28)? as usize;
-    let compression = std::str::from_utf8(body.get(32..32 + clen)?).ok()?;
-    let rlen = u64_at(body, 32 + clen)?;
-    let start = 40 + clen;
-    let available = body.len().saturating_sub(start);
-    let (records, complete) = match usize::try_from(rlen) {
-        Ok(n) if n <= available => (&body[start..start + n], true),
-        _ => (body.get(start..)?, false),
-    };
-    Some(ChunkHead {
-        uncompressed_size,
-        uncompressed_crc,
-        compression,
-        records,
-        complete,
-    })
 }
 
 /// The most one chunk may decompress to. Recorders write chunks of about 1 MiB (the
@@ -714,10 +644,11 @@ impl McapLog<'_> {
                 .push(format!("chunk at byte {offset}: {message}, skipped"));
             Ok(())
         } else {
-            Err(self.mcap_error(
-                offset,
-                format!("{message} (--skip-corrupt goes on without it)"),
-            ))
+            Err(ReadError::Corrupt {
+                path: self.path.to_path_buf(),
+                offset: offset as u64,
+                message,
+            })
         }
     }
 }

@@ -182,20 +182,91 @@ pub(crate) fn summary(bytes: &[u8]) -> Option<Summary<'_>> {
     let section = &bytes[summary_start..end];
     let mut out = Summary::default();
     let mut pos = 0;
-    while pos < section.len() {
-        let mut f = Fields::new(&section[pos..]);
-        let op = f.bytes(1)?[0];
-        let len = usize::try_from(f.u64()?).ok()?;
-        let body = f.bytes(len)?;
-        match op {
-            OP_SCHEMA => out.schemas.push(schema(body).ok()?),
-            OP_CHANNEL => out.channels.push(channel(body).ok()?),
-            OP_CHUNK_INDEX => out.chunk_indexes.push(chunk_index(body)?),
+    while let Some(record) = next_record(section, pos) {
+        let record = record.ok()?;
+        match record.op {
+            OP_SCHEMA => out.schemas.push(schema(record.body).ok()?),
+            OP_CHANNEL => out.channels.push(channel(record.body).ok()?),
+            OP_CHUNK_INDEX => out.chunk_indexes.push(chunk_index(record.body)?),
             _ => {}
         }
-        pos += 9 + len;
+        pos = record.offset + 9 + record.body.len();
     }
     Some(out)
+}
+
+// Record framing: opcode (1), length (8), body; shared by the summary above and the
+// reader's walk over a file or a chunk.
+
+pub(crate) fn u16_at(b: &[u8], at: usize) -> Option<u16> {
+    b.get(at..at + 2).map(|s| u16::from_le_bytes([s[0], s[1]]))
+}
+
+pub(crate) fn u32_at(b: &[u8], at: usize) -> Option<u32> {
+    b.get(at..at + 4)
+        .map(|s| u32::from_le_bytes([s[0], s[1], s[2], s[3]]))
+}
+
+pub(crate) fn u64_at(b: &[u8], at: usize) -> Option<u64> {
+    b.get(at..at + 8)
+        .map(|s| u64::from_le_bytes([s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7]]))
+}
+
+/// A record: opcode, body, and the offset of the opcode in the file (or in the chunk).
+pub(crate) struct RecordRef<'a> {
+    pub(crate) op: u8,
+    pub(crate) body: &'a [u8],
+    pub(crate) offset: usize,
+}
+
+/// Walks records from `pos`; `Err(offset)` where a record runs past the end of `bytes`.
+pub(crate) fn next_record(bytes: &[u8], pos: usize) -> Option<Result<RecordRef<'_>, usize>> {
+    if pos >= bytes.len() {
+        return None;
+    }
+    let Some(len) = u64_at(bytes, pos + 1) else {
+        return Some(Err(pos));
+    };
+    let start = pos + 9;
+    match usize::try_from(len).ok().and_then(|l| start.checked_add(l)) {
+        Some(end) if end <= bytes.len() => Some(Ok(RecordRef {
+            op: bytes[pos],
+            body: &bytes[start..end],
+            offset: pos,
+        })),
+        _ => Some(Err(pos)),
+    }
+}
+
+/// A chunk record's header fields and the byte range of its (compressed) records.
+pub(crate) struct ChunkHead<'a> {
+    pub(crate) uncompressed_size: u64,
+    pub(crate) uncompressed_crc: u32,
+    pub(crate) compression: &'a str,
+    pub(crate) records: &'a [u8],
+    /// False when the chunk is cut short: `records` is then only its start.
+    pub(crate) complete: bool,
+}
+
+pub(crate) fn chunk_head(body: &[u8]) -> Option<ChunkHead<'_>> {
+    let uncompressed_size = u64_at(body, 16)?;
+    let uncompressed_crc = u32_at(body, 24)?;
+    let clen = u32_at(body, 28)? as usize;
+    let compression = std::str::from_utf8(body.get(32..32 + clen)?).ok()?;
+    let rlen = u64_at(body, 32 + clen)?;
+    let start = 40 + clen;
+    let available = body.len().saturating_sub(start);
+    let (records, complete) = match usize::try_from(rlen) {
+        Ok(n) if n <= available => (&body[start..start + n], true),
+        _ => (body.get(start..)?, false),
+    };
+    Some(ChunkHead {
+        uncompressed_size,
+        uncompressed_crc,
+        compression,
+        records,
+        complete,
+    })
 }
 
 #[cfg(test)]

@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 use std::io::Cursor;
 
 use boresight_reader::ReadOptions;
-use boresight_sim::write::{LogFormat, McapOptions};
+use boresight_formats::log_writer::{LogFormat, McapOptions};
 use proptest::prelude::*;
 
 use crate::common::{Dir, read, samples, write_log};

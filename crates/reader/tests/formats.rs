@@ -2,7 +2,7 @@
 
 use boresight_reader::ReadOptions;
 use boresight_reader::Sample;
-use boresight_sim::write::{LogFormat, McapOptions};
+use boresight_formats::log_writer::{LogFormat, McapOptions};
 
 use crate::common::{Dir, read, samples, write_log};
 

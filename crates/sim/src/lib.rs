@@ -1,10 +1,10 @@
 //! Synthetic probe logs, for fixtures, tests and demos: a survey run along a well plan
 //! ([`survey_run`]) or a stand run of many still orientations ([`simulate::stand_run`]),
-//! through the forward sensor model of `boresight-solver`, and the writer of the three
-//! log formats the reader reads ([`write::LogWriter`]). Nothing here reads a log.
+//! through the forward sensor model of `boresight-solver`, with the truth of each. The
+//! samples are written as a log by `boresight_formats::log_writer`; nothing here reads or
+//! writes a file.
 
 pub mod simulate;
-pub mod write;
 
 use boresight_solver::{EarthField, ProbeModel};
 use boresight_survey::{Method, Station, SurveyError, TieIn, Trajectory};

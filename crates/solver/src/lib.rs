@@ -17,7 +17,7 @@
 
 pub mod angle;
 pub mod calibrate;
-mod calibration_file;
+mod calibration_spec;
 mod error;
 pub mod forward;
 pub mod msa;
@@ -27,11 +27,10 @@ pub mod rotation;
 mod sensor;
 mod solve;
 
-pub use calibration_file::CalibrationFileError;
 pub use error::ModelError;
 pub use forward::{Attitude, EarthField};
 pub use nalgebra::{Matrix3, Vector3};
 pub use north::{NorthReference, SiteField, WmmError, wmm_field};
 pub use qc::{QcFlag, QcFlags, QcLimits};
-pub use sensor::{MountingAngles, ProbeModel, TriadModel};
+pub use sensor::{MountingAngles, ProbeModel, TriadModel, mounting_axes, mounting_from_axes};
 pub use solve::{BodyAngles, SolveModel, Solver, StationSolution, angles_from_body, paper_eq10};

@@ -179,9 +179,7 @@ pub enum MsaError {
     AxialUndetermined { sigma: f64, tol: f64 },
     #[error("the fit did not converge ({0})")]
     NoConvergence(String),
-    #[error(
-        "multi-station analysis needs the reference field: --ref-b-total and --ref-dip, or --site and --date"
-    )]
+    #[error("multi-station analysis needs the reference field (total field and dip)")]
     NoReference,
 }
 

@@ -126,18 +126,31 @@ pub struct QcLimits {
     pub east_west: f64,
 }
 
+impl QcLimits {
+    /// Default gravity tolerance, g (3 mg).
+    pub const DEFAULT_TOL_GRAVITY_G: f64 = 0.003;
+    /// Default total-field tolerance, nT (ISCWSA eBook §22-1).
+    pub const DEFAULT_TOL_B_TOTAL_NT: f64 = 300.0;
+    /// Default dip tolerance, degrees (ISCWSA eBook §22-1).
+    pub const DEFAULT_TOL_DIP_DEG: f64 = 0.25;
+    /// Default inclination below which azimuth and toolface are flagged `LOWINC`, degrees.
+    pub const DEFAULT_LOW_INC_DEG: f64 = 0.5;
+    /// Default angle from horizontal magnetic east-west flagged `EW`, degrees.
+    pub const DEFAULT_EAST_WEST_DEG: f64 = 15.0;
+}
+
 impl Default for QcLimits {
-    /// 1 g, 3 mg, 300 nT, 0.25° (ISCWSA eBook §22-1), `LOWINC` below 0.5°.
+    /// 1 g, 3 mg, 300 nT, 0.25° (ISCWSA eBook §22-1), `LOWINC` below 0.5°, `EW` within 15°.
     fn default() -> Self {
         Self {
             gravity: 1.0,
             b_total: None,
             dip: None,
-            tol_gravity: 0.003,
-            tol_b_total: 300.0,
-            tol_dip: 0.25f64.to_radians(),
-            low_inclination: 0.5f64.to_radians(),
-            east_west: 15f64.to_radians(),
+            tol_gravity: Self::DEFAULT_TOL_GRAVITY_G,
+            tol_b_total: Self::DEFAULT_TOL_B_TOTAL_NT,
+            tol_dip: Self::DEFAULT_TOL_DIP_DEG.to_radians(),
+            low_inclination: Self::DEFAULT_LOW_INC_DEG.to_radians(),
+            east_west: Self::DEFAULT_EAST_WEST_DEG.to_radians(),
         }
     }
 }

@@ -2,6 +2,8 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+pub use boresight_types::calibration::MountingAngles;
+
 use crate::ModelError;
 use crate::rotation::{rot_x, rot_y, rot_z};
 
@@ -10,68 +12,35 @@ use crate::rotation::{rot_x, rot_y, rot_z};
 /// thousand: no calibration rescues that.
 pub const MAX_CONDITION: f64 = 1e3;
 
-/// The paper's mounting and error angles of the three fluxgates (domain.md §3), radians.
-///
-/// `beta1`, `beta2`: the design tilt of Fx in the x-z plane and of Fy in the y-z plane;
-/// `delta_beta1`, `delta_beta2`: their errors; `delta_x`, `delta_y`: the turn of Fx and Fy
-/// out of those planes, about z; `lambda`, `epsilon`: the tilt of Fz about x and about y.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct MountingAngles {
-    pub beta1: f64,
-    pub delta_beta1: f64,
-    pub delta_x: f64,
-    pub beta2: f64,
-    pub delta_beta2: f64,
-    pub delta_y: f64,
-    pub lambda: f64,
-    pub epsilon: f64,
+/// The sensitivity axes as rows of S (the paper's k, l, n coefficients):
+/// Fx = row 1 of `Ay(β1+Δβ1)·Az(δx)`, Fy = row 2 of `Ax(β2+Δβ2)·Az(δy)`,
+/// Fz = row 3 of `Ax(λ)·Ay(ε)` (docs/model.md#tilted-fluxgates).
+pub fn mounting_axes(m: &MountingAngles) -> Matrix3<f64> {
+    let fx = rot_y(m.beta1 + m.delta_beta1) * rot_z(m.delta_x);
+    let fy = rot_x(m.beta2 + m.delta_beta2) * rot_z(m.delta_y);
+    let fz = rot_x(m.lambda) * rot_y(m.epsilon);
+    Matrix3::from_rows(&[
+        fx.row(0).clone_owned(),
+        fy.row(1).clone_owned(),
+        fz.row(2).clone_owned(),
+    ])
 }
 
-impl MountingAngles {
-    /// The sensitivity axes as rows of S (the paper's k, l, n coefficients):
-    /// Fx = row 1 of `Ay(β1+Δβ1)·Az(δx)`, Fy = row 2 of `Ax(β2+Δβ2)·Az(δy)`,
-    /// Fz = row 3 of `Ax(λ)·Ay(ε)` (domain.md §3).
-    pub fn axes(&self) -> Matrix3<f64> {
-        let fx = rot_y(self.beta1 + self.delta_beta1) * rot_z(self.delta_x);
-        let fy = rot_x(self.beta2 + self.delta_beta2) * rot_z(self.delta_y);
-        let fz = rot_x(self.lambda) * rot_y(self.epsilon);
-        Matrix3::from_rows(&[
-            fx.row(0).clone_owned(),
-            fy.row(1).clone_owned(),
-            fz.row(2).clone_owned(),
-        ])
-    }
-
-    /// The paper's angles of an axes matrix whose rows are unit vectors (every unit row
-    /// has that form): the design tilt and its error are not separable, so β carries
-    /// both and Δβ is 0. Inverse of [`MountingAngles::axes`] up to that split.
-    pub fn from_axes(axes: &Matrix3<f64>) -> Self {
-        let row = |r: usize| axes.row(r).transpose().normalize();
-        let (fx, fy, fz) = (row(0), row(1), row(2));
-        Self {
-            beta1: (-fx.z).clamp(-1.0, 1.0).asin(),
-            delta_beta1: 0.0,
-            delta_x: fx.y.atan2(fx.x),
-            beta2: fy.z.clamp(-1.0, 1.0).asin(),
-            delta_beta2: 0.0,
-            delta_y: (-fy.x).atan2(fy.y),
-            lambda: (-fz.y).clamp(-1.0, 1.0).asin(),
-            epsilon: fz.x.atan2(fz.z),
-        }
-    }
-
-    /// The values with the names the calibration file gives them, for error messages.
-    pub(crate) fn named(&self) -> [(&'static str, f64); 8] {
-        [
-            ("beta1", self.beta1),
-            ("delta_beta1", self.delta_beta1),
-            ("delta_x", self.delta_x),
-            ("beta2", self.beta2),
-            ("delta_beta2", self.delta_beta2),
-            ("delta_y", self.delta_y),
-            ("lambda", self.lambda),
-            ("epsilon", self.epsilon),
-        ]
+/// The paper's angles of an axes matrix whose rows are unit vectors (every unit row has
+/// that form): the design tilt and its error are not separable, so β carries both and Δβ
+/// is 0. Inverse of [`mounting_axes`] up to that split.
+pub fn mounting_from_axes(axes: &Matrix3<f64>) -> MountingAngles {
+    let row = |r: usize| axes.row(r).transpose().normalize();
+    let (fx, fy, fz) = (row(0), row(1), row(2));
+    MountingAngles {
+        beta1: (-fx.z).clamp(-1.0, 1.0).asin(),
+        delta_beta1: 0.0,
+        delta_x: fx.y.atan2(fx.x),
+        beta2: fy.z.clamp(-1.0, 1.0).asin(),
+        delta_beta2: 0.0,
+        delta_y: (-fy.x).atan2(fy.y),
+        lambda: (-fz.y).clamp(-1.0, 1.0).asin(),
+        epsilon: fz.x.atan2(fz.z),
     }
 }
 
@@ -153,7 +122,7 @@ impl TriadModel {
         for (name, value) in mounting.named() {
             check_finite(&format!("{key}.{name}"), [value].iter())?;
         }
-        let mut triad = Self::new(key, mounting.axes(), bias, scale)?;
+        let mut triad = Self::new(key, mounting_axes(&mounting), bias, scale)?;
         triad.mounting = Some(mounting);
         Ok(triad)
     }
@@ -276,10 +245,10 @@ mod tests {
             -m.lambda.sin(),
             m.lambda.cos() * m.epsilon.cos(),
         );
-        assert!((m.axes() - expected).abs().max() < 1e-15);
+        assert!((mounting_axes(&m) - expected).abs().max() < 1e-15);
         // The rows are unit vectors: each is the sensitivity direction of one fluxgate.
         for r in 0..3 {
-            assert!((m.axes().row(r).norm() - 1.0).abs() < 1e-15);
+            assert!((mounting_axes(&m).row(r).norm() - 1.0).abs() < 1e-15);
         }
     }
 
@@ -294,7 +263,7 @@ mod tests {
             epsilon: deg(-0.2),
             ..Default::default()
         };
-        let back = MountingAngles::from_axes(&m.axes());
+        let back = mounting_from_axes(&mounting_axes(&m));
         for ((_, a), (_, b)) in m.named().iter().zip(back.named()) {
             assert!((a - b).abs() < 1e-14, "{a} {b}");
         }

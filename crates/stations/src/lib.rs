@@ -25,17 +25,58 @@ pub struct StationConfig {
     pub noisy_mag: f64,
 }
 
-impl Default for StationConfig {
-    fn default() -> Self {
+impl StationConfig {
+    /// Default shortest still kept, s (after trimming).
+    pub const DEFAULT_MIN_STILL_S: f64 = 3.0;
+    /// Default trim at each end of a still, s.
+    pub const DEFAULT_TRIM_S: f64 = 0.5;
+    /// Default largest depth change within a still, m.
+    pub const DEFAULT_DEPTH_TOLERANCE_M: f64 = 0.05;
+    /// Default largest accelerometer change within a still, g.
+    pub const DEFAULT_ACCEL_TOLERANCE_G: f64 = 0.02;
+    /// Default largest fluxgate change within a still, nT.
+    pub const DEFAULT_MAG_TOLERANCE_NT: f64 = 300.0;
+    /// Default accelerometer scatter above which a station is `NOISY`, g (1σ, worst axis).
+    pub const DEFAULT_NOISY_ACCEL_G: f64 = 0.003;
+    /// Default fluxgate scatter above which a station is `NOISY`, nT.
+    pub const DEFAULT_NOISY_MAG_NT: f64 = 60.0;
+
+    /// The configuration with durations in seconds (as people give them) and the other
+    /// limits in their units; a negative trim is none.
+    pub fn with_seconds(
+        min_still_s: f64,
+        trim_s: f64,
+        depth_tolerance: f64,
+        accel_tolerance: f64,
+        mag_tolerance: f64,
+        noisy_accel: f64,
+        noisy_mag: f64,
+    ) -> Self {
         Self {
-            min_duration_ns: 3_000_000_000,
-            trim_ns: 500_000_000,
-            depth_tolerance: 0.05,
-            accel_tolerance: 0.02,
-            mag_tolerance: 300.0,
-            noisy_accel: 0.003,
-            noisy_mag: 60.0,
+            min_duration_ns: (min_still_s * 1e9) as i64,
+            trim_ns: (trim_s.max(0.0) * 1e9) as i64,
+            depth_tolerance,
+            accel_tolerance,
+            mag_tolerance,
+            noisy_accel,
+            noisy_mag,
         }
+    }
+}
+
+impl Default for StationConfig {
+    /// 3 s stills trimmed by 0.5 s, 0.05 m, 0.02 g and 300 nT of change; `NOISY` above
+    /// 0.003 g and 60 nT.
+    fn default() -> Self {
+        Self::with_seconds(
+            Self::DEFAULT_MIN_STILL_S,
+            Self::DEFAULT_TRIM_S,
+            Self::DEFAULT_DEPTH_TOLERANCE_M,
+            Self::DEFAULT_ACCEL_TOLERANCE_G,
+            Self::DEFAULT_MAG_TOLERANCE_NT,
+            Self::DEFAULT_NOISY_ACCEL_G,
+            Self::DEFAULT_NOISY_MAG_NT,
+        )
     }
 }
 

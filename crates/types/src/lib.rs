@@ -3,6 +3,20 @@
 //! them, and the solver applies the model. Plain arrays, so that a log reader needs no
 //! linear-algebra crate (the maths crates turn them into `nalgebra::Vector3` where they
 //! compute).
+//!
+//! ```
+//! use boresight_types::Units;
+//!
+//! // A survey's MDs in feet, taken to metres along the one conversion path.
+//! let to_m = Units::Ft.factor_to(Units::M);
+//! assert!((1000.0 * to_m - 304.8).abs() < 1e-9);
+//! assert_eq!(Units::Ft.dls_course(), 100.0);
+//! ```
+
+#![warn(missing_docs)]
+
+pub mod angle;
+pub mod calibration;
 
 /// The probe's readings at one instant, in the tool's units: accelerations in g (gravity
 /// convention: +1 g on an axis pointing down), fields in nT, depth in m. Raw: the sensor
@@ -17,6 +31,22 @@ pub struct Sample {
     pub mag: [f64; 3],
     /// Measured depth, when the log has it (a stand run has none).
     pub md: Option<f64>,
+    /// Probe temperature, °C, when the log has it.
+    pub temp: Option<f64>,
+}
+
+/// One station's averaged raw readings, as `boresight solve` reads them and `process
+/// --stations-out` writes them: accelerations in g, fields in nT, the sensor model not yet
+/// applied.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StationReading {
+    /// Measured depth, in the run's length unit.
+    pub md: f64,
+    /// Accelerometer x, y, z (g).
+    pub accel: [f64; 3],
+    /// Fluxgate x, y, z (nT).
+    pub mag: [f64; 3],
+    /// Probe temperature, °C, when known.
     pub temp: Option<f64>,
 }
 
@@ -32,8 +62,10 @@ pub const M_PER_IN: f64 = 0.0254;
 /// The length unit of depths and positions in a survey and its outputs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Units {
+    /// Metres (the default; logs record MD in metres).
     #[default]
     M,
+    /// International feet (0.3048 m).
     Ft,
 }
 
@@ -59,6 +91,22 @@ impl Units {
         match self {
             Units::M => 1.0,
             Units::Ft => 1.0 / M_PER_FT,
+        }
+    }
+
+    /// The factor a length in this unit is multiplied by to be in `to`: the one
+    /// conversion path of depths and positions between units (a survey's MDs and its slot
+    /// convert together through it).
+    pub fn factor_to(self, to: Units) -> f64 {
+        to.per_metre() / self.per_metre()
+    }
+
+    /// The unit of a symbol as files write it (`m`, `ft`, any case; `f`, `feet`, `metres`).
+    pub fn from_symbol(symbol: &str) -> Option<Units> {
+        match symbol.trim().to_ascii_lowercase().as_str() {
+            "m" | "metre" | "metres" | "meter" | "meters" => Some(Units::M),
+            "ft" | "f" | "feet" | "foot" => Some(Units::Ft),
+            _ => None,
         }
     }
 }

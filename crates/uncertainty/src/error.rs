@@ -62,11 +62,13 @@ pub enum ModelError {
 pub enum UncertaintyError {
     #[error("the survey's columns have different lengths")]
     Lengths,
-    #[error("model {model}: its formulas use {what}; give it ({hint})")]
+    /// A run value the formulas use (the latitude) was not given.
+    #[error("model {model}: its formulas use {what}, and the run does not give it")]
     MissingRunValue {
+        /// The model's id.
         model: String,
+        /// The value: `latitude`.
         what: &'static str,
-        hint: &'static str,
     },
     #[error("{what} is not a finite number ({value})")]
     Field { what: &'static str, value: f64 },

@@ -1,18 +1,17 @@
 //! `boresight calibrate LOG -o PROBE.toml`: a stand run -> the probe's sensor model
-//! (domain.md §4). Finds the stills by itself, fits, writes the calibration file in the
+//! (docs/guide/calibrate.md, docs/model.md#sensor-model-and-calibration). Finds the stills by itself, fits, writes the calibration file in the
 //! `axes` form, and prints the residuals before and after and how well each parameter was
 //! determined.
 
 use std::path::PathBuf;
 
-use anyhow::{Result, anyhow};
-use boresight_formats::calibration::{calibration_file, calibration_report};
+use anyhow::Result;
 use boresight_formats::write_bytes;
-use boresight_pipeline::{Log, calibrate_log};
-use boresight_solver::calibrate::Reference;
+use boresight_pipeline::{Log, ReferenceField, calibrate_log};
+use boresight_render::{calibration_file, calibration_report};
 
 use crate::Outcome;
-use crate::args::{AccelUnit, DetectArgs, LogArgs, NorthArgs, finite, positive};
+use crate::args::{AccelUnit, DetectArgs, LogArgs, NorthArgs, finite, positive, setup_error};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -23,7 +22,7 @@ pub struct Args {
     #[arg(short, long, value_name = "PROBE.toml")]
     pub output: PathBuf,
     /// Reference gravity, g.
-    #[arg(long, value_name = "G", value_parser = positive, default_value = "1.0")]
+    #[arg(long, value_name = "G", value_parser = positive, default_value_t = ReferenceField::DEFAULT_GRAVITY_G)]
     pub ref_gravity: f64,
     /// Reference total field, nT (or --site/--date for WMM).
     #[arg(long, value_name = "NT", value_parser = positive)]
@@ -43,23 +42,10 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
-    let site = args.north.site_field()?;
-    let b_total = args
-        .ref_b_total
-        .or(site.map(|s| s.b_total))
-        .ok_or_else(|| anyhow!("calibrate needs the stand's field: --ref-b-total and --ref-dip, or --site and --date"))?;
-    let dip = args
-        .ref_dip
-        .map(f64::to_radians)
-        .or(site.map(|s| s.dip))
-        .ok_or_else(|| {
-            anyhow!("calibrate needs the stand's dip: --ref-dip, or --site and --date")
-        })?;
-    let reference = Reference {
-        gravity: args.ref_gravity,
-        b_total,
-        dip,
-    };
+    let field = args
+        .north
+        .reference(args.ref_gravity, args.ref_b_total, args.ref_dip)?;
+    let reference = field.stand().map_err(|e| setup_error(e, None))?;
     let log = Log::open(&args.log)?;
     let run = calibrate_log(
         &log,

@@ -25,7 +25,7 @@ pub struct Args {
     #[arg(long, value_name = "DEG", value_parser = positive, default_value = "0.01")]
     pub tol_angle: f64,
     /// Azimuths and toolfaces are not compared where the golden inclination is below this
-    /// (degrees): they are undefined for a vertical tool (domain.md §2).
+    /// (degrees): they are undefined for a vertical tool (docs/model.md#the-orthogonal-probe).
     #[arg(long, value_name = "DEG", default_value = "0.5", value_parser = crate::args::finite)]
     pub min_inc_azi: f64,
     /// Covariance columns (nn .. la, any case): a difference passes within this (units²)...

@@ -1,15 +1,17 @@
 //! `boresight clearance REF --offset OFF... --error-model M -o OUT`: anti-collision of a
-//! reference well against offset wells (interface.md, "Clearance"; domain.md §11).
+//! reference well against offset wells (docs/guide/clearance.md, docs/model.md#clearance).
 
 use std::path::{Path, PathBuf};
 
-use anyhow::{Result, anyhow, bail};
-use boresight_formats::render::{clearance_summary, clearance_table, tool};
-use boresight_formats::{read_slot, write_bytes, write_table};
-use boresight_pipeline::{M_PER_IN, OffsetWell, SeparationRule, Units, clearance};
+use anyhow::{Result, bail};
+use boresight_formats::{write_bytes, write_table};
+use boresight_pipeline::{ClearanceSettings, OffsetWell, Units, clearance};
+use boresight_render::{ClearanceRun, clearance_metadata, clearance_summary, clearance_table};
 use boresight_survey::{TieIn, Trajectory};
 
-use crate::args::{ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, finite, positive, stem};
+use crate::args::{
+    ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, finite, non_negative, positive, stem,
+};
 use crate::plot::{Bands, SfSeries, Trace, render};
 use crate::{Outcome, survey_input};
 
@@ -35,19 +37,19 @@ pub struct Args {
     #[command(flatten)]
     pub north: NorthArgs,
     /// Hole diameter of the reference well, inches.
-    #[arg(long, value_name = "IN", value_parser = non_negative, default_value = "0")]
+    #[arg(long, value_name = "IN", value_parser = non_negative, default_value_t = ClearanceSettings::default().ref_hole_in)]
     pub ref_hole: f64,
     /// Hole diameter of the offset wells, inches.
-    #[arg(long, value_name = "IN", value_parser = non_negative, default_value = "0")]
+    #[arg(long, value_name = "IN", value_parser = non_negative, default_value_t = ClearanceSettings::default().offset_hole_in)]
     pub offset_hole: f64,
     /// The separation factor's scaling factor k.
-    #[arg(long, value_name = "K", value_parser = positive, default_value = "3.5")]
+    #[arg(long, value_name = "K", value_parser = positive, default_value_t = ClearanceSettings::default().k)]
     pub k: f64,
     /// Project-ahead uncertainty σ_pa, m.
-    #[arg(long, value_name = "M", value_parser = non_negative, default_value = "0.5")]
+    #[arg(long, value_name = "M", value_parser = non_negative, default_value_t = ClearanceSettings::default().sigma_pa_m)]
     pub sigma_pa: f64,
     /// Surface margin S_m, m.
-    #[arg(long, value_name = "M", value_parser = non_negative, default_value = "0.3")]
+    #[arg(long, value_name = "M", value_parser = non_negative, default_value_t = ClearanceSettings::default().surface_margin_m)]
     pub surface_margin: f64,
     /// Report every offset whose separation factor falls below S (exit 3 with --strict).
     #[arg(long, value_name = "S", value_parser = finite, allow_hyphen_values = true)]
@@ -64,18 +66,11 @@ pub struct Args {
     pub plot: Option<PathBuf>,
 }
 
-fn non_negative(text: &str) -> Result<f64, String> {
-    match finite(text)? {
-        v if v >= 0.0 => Ok(v),
-        _ => Err(format!("'{text}' must not be negative")),
-    }
-}
-
 /// A survey file to its trajectory, tied in at its first row's position when it has one.
 fn well(path: &Path, units: Units, args: &SurveyArgs) -> Result<Trajectory> {
     let source = path.display().to_string();
-    let mut survey = survey_input::read(path, units)?;
-    let tie_in = match read_slot(path)? {
+    let mut survey = survey_input::read(path, units, true)?;
+    let tie_in = match survey.slot {
         Some([tvd, north, east]) => TieIn {
             md: survey.md[0],
             inc: survey.inc[0].to_radians(),
@@ -91,15 +86,8 @@ fn well(path: &Path, units: Units, args: &SurveyArgs) -> Result<Trajectory> {
 
 pub fn run(args: &Args) -> Result<Outcome> {
     let units: Units = args.survey.units.into();
-    let site = args.north.site_field()?;
-    let Some(uncertainty) = args.error_model.settings(
-        &args.north,
-        site.as_ref(),
-        args.field.ref_b_total,
-        args.field.ref_dip,
-        args.field.ref_gravity,
-    )?
-    else {
+    let reference_field = args.field.reference(&args.north)?;
+    let Some(uncertainty) = args.error_model.settings(&reference_field)? else {
         bail!("clearance needs --error-model (the wells' position uncertainty)");
     };
     if args.error_model.error_sources.is_some() {
@@ -126,15 +114,14 @@ pub fn run(args: &Args) -> Result<Outcome> {
             })
         })
         .collect::<Result<Vec<_>>>()?;
-    let per_m = units.per_metre();
-    let rule = SeparationRule {
+    let settings = ClearanceSettings {
         k: args.k,
-        sigma_pa: args.sigma_pa * per_m,
-        surface_margin: args.surface_margin * per_m,
-        hole_radii: 0.5 * (args.ref_hole + args.offset_hole) * M_PER_IN * per_m,
+        sigma_pa_m: args.sigma_pa,
+        surface_margin_m: args.surface_margin,
+        ref_hole_in: args.ref_hole,
+        offset_hole_in: args.offset_hole,
     };
-    let results =
-        clearance(&reference, &offsets, units, &uncertainty, &rule).map_err(|e| anyhow!("{e}"))?;
+    let results = clearance(&reference, &offsets, &uncertainty, &settings.rule(units))?;
     if let Some(path) = &args.plot {
         let mut traces = vec![Trace::from_trajectory(&stem(&args.reference), &reference)];
         traces.extend(
@@ -153,23 +140,12 @@ pub fn run(args: &Args) -> Result<Outcome> {
         write_bytes(path, svg.as_bytes())?;
     }
     let mut table = clearance_table(&results);
-    table.metadata = vec![
-        ("tool".into(), tool()),
-        ("reference".into(), args.reference.display().to_string()),
-        ("units".into(), units.name().into()),
-        ("k".into(), args.k.to_string()),
-        ("sigma_pa_m".into(), args.sigma_pa.to_string()),
-        ("surface_margin_m".into(), args.surface_margin.to_string()),
-        ("ref_hole_in".into(), args.ref_hole.to_string()),
-        ("offset_hole_in".into(), args.offset_hole.to_string()),
-    ];
-    table
-        .metadata
-        .extend(boresight_formats::render::uncertainty_metadata(
-            &uncertainty.model,
-            &uncertainty.field,
-            1.0,
-        ));
+    table.metadata = clearance_metadata(&ClearanceRun {
+        reference: &args.reference.display().to_string(),
+        units,
+        settings: &settings,
+        uncertainty: &uncertainty,
+    });
     write_table(table, &args.output, args.precision)?;
     eprint!("{}", clearance_summary(&results, units));
     if args.ref_hole == 0.0 && args.offset_hole == 0.0 {

@@ -4,8 +4,8 @@
 use std::path::PathBuf;
 
 use anyhow::Result;
-use boresight_formats::inspect::{inspect_json, inspect_text};
 use boresight_pipeline::{Log, inspect_log};
+use boresight_render::{inspect_json, inspect_text};
 
 use crate::Outcome;
 use crate::args::{AccelUnit, DetectArgs, LogArgs};

@@ -1,20 +1,17 @@
 //! `boresight process LOG... -o OUT`: raw probe log(s) -> stations -> angles -> QC ->
-//! trajectory (interface.md), by `boresight_pipeline::process_log`, one streaming pass per
-//! log. Several logs run in parallel, one output each in the `-o` folder; one bad log is
-//! reported and the others still finish. This module wires options, progress and files.
+//! trajectory (docs/guide/process.md), by `boresight_pipeline::process_log`, one streaming
+//! pass per log, shaped by `boresight_render::process_output`. Several logs run in
+//! parallel, one output each in the `-o` folder; one bad log is reported and the others
+//! still finish. This module wires options, progress and files.
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use anyhow::{Result, anyhow, bail};
-use boresight_formats::render::{
-    RowKinds, error_sources_table, msa_metadata, msa_report, process_table, reference_metadata,
-    stations_table, trajectory_metadata, trajectory_summary, uncertainty_columns,
-    uncertainty_metadata,
-};
-use boresight_formats::{Format, write_bytes, write_table};
-use boresight_pipeline::{
-    Log, Processed, Settings, StationMode, Units, position_uncertainty, process_log, summarize,
+use boresight_formats::{TableFormat, write_bytes, write_table};
+use boresight_pipeline::{Log, Processed, Settings, process_log, summarize};
+use boresight_render::{
+    error_sources_table, msa_report, process_output, stations_table, trajectory_summary,
 };
 use boresight_solver::{QcFlags, Solver};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -93,15 +90,16 @@ pub struct Args {
     pub error_model: ErrorModelArgs,
 }
 
-/// The pipeline's settings from the options (degrees to radians here, at the edge).
+/// The pipeline's settings from the options, the run's set-up resolved once (degrees to
+/// radians here, at the edge).
 fn settings(args: &Args) -> Result<Settings> {
     let probe = args.sensor.probe()?;
-    let site = args.north.site_field()?;
-    let north = args.north.north(site.as_ref());
-    let limits = args.qc.limits(site.as_ref())?;
-    let solver = Solver::new(probe, args.sensor.model.into(), north)?;
+    let reference = args.qc.reference(&args.north)?;
+    let limits = args.qc.limits(&reference);
+    let solver = Solver::new(probe, args.sensor.model.into(), reference.north())?;
     Ok(Settings {
         solver,
+        calibration: args.sensor.calibration.clone(),
         limits,
         read: args.log.options(args.sensor.accel_unit),
         detect: args.detect.config(),
@@ -111,46 +109,17 @@ fn settings(args: &Args) -> Result<Settings> {
         units: args.survey.units.into(),
         method: args.survey.method.into(),
         msa: args.msa,
+        uncertainty: args.error_model.settings(&reference)?,
     })
 }
 
-fn metadata(
-    args: &Args,
-    settings: &Settings,
-    input: &Path,
-    p: &Processed,
-) -> Vec<(String, String)> {
-    let rows = RowKinds {
-        tie_in_rows: p.tie_in_rows(),
-        station_type: "magnetic multi-shot",
-    };
-    let mut m = trajectory_metadata(
-        &p.trajectory,
-        settings.units,
-        &settings.tie_in,
-        &input.display().to_string(),
-        rows,
-    );
-    m.extend(args.sensor.metadata(&settings.solver));
-    m.extend(reference_metadata(&settings.limits));
-    m.extend(msa_metadata(p.msa.as_ref()));
-    m.push((
-        "stations".into(),
-        match settings.mode {
-            StationMode::Stops => "stops".into(),
-            StationMode::Every(m) => format!("every:{m}"),
-        },
-    ));
-    m
-}
-
 /// The summary line of a processed log.
-fn summary(p: &Processed, units: Units) -> String {
+fn summary(p: &Processed) -> String {
     let flags: Vec<QcFlags> = p.stations.iter().map(|s| s.flags).collect();
     format!(
         "{}; {}",
         summarize(&flags, None).line(),
-        trajectory_summary(&p.trajectory, units)
+        trajectory_summary(&p.trajectory)
     )
 }
 
@@ -193,10 +162,6 @@ fn unique_stems(logs: &[PathBuf]) -> Vec<String> {
         .collect()
 }
 
-fn one_line(e: &anyhow::Error) -> String {
-    format!("{e:#}").replace('\n', " ")
-}
-
 /// A file written beside each log's output (`--stations-out`, `--error-sources`): the
 /// path given, or with several logs, the log's name with that path's extension.
 fn side_file(given: &Path, name: &str, several: bool) -> PathBuf {
@@ -212,20 +177,12 @@ fn side_file(given: &Path, name: &str, several: bool) -> PathBuf {
 
 pub fn run(args: &Args) -> Result<Outcome> {
     let settings = settings(args)?;
-    let site = args.north.site_field()?;
-    let uncertainty = args.error_model.settings(
-        &args.north,
-        site.as_ref(),
-        args.qc.ref_b_total,
-        args.qc.ref_dip,
-        args.qc.ref_gravity,
-    )?;
     let several = args.logs.len() > 1;
     if several {
         std::fs::create_dir_all(&args.output)
             .map_err(|e| anyhow!("{}: {e}", args.output.display()))?;
     } else if args.output != Path::new("-") {
-        Format::from_path(&args.output)?;
+        TableFormat::from_path(&args.output)?;
     }
     let progress = spinner();
     let results: Vec<(PathBuf, Result<Processed>)> = args
@@ -249,7 +206,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
             Err(e) if !several => return Err(e),
             Err(e) => {
                 failed += 1;
-                eprintln!("boresight: error: {}", one_line(&e));
+                eprintln!("boresight: error: {}", crate::one_line(&e));
                 continue;
             }
         };
@@ -268,33 +225,28 @@ pub fn run(args: &Args) -> Result<Outcome> {
         } else {
             args.output.clone()
         };
-        eprintln!(
-            "process: {}: {}",
-            path.display(),
-            summary(&p, settings.units)
-        );
+        eprintln!("process: {}: {}", path.display(), summary(&p));
         if let Some(fit) = &p.msa {
             let offset = p.tie_in_rows();
             let mds: Vec<f64> = p.trajectory.stations().md()[offset..].to_vec();
             eprint!("{}", msa_report(fit, &mds, Some(settings.units)));
         }
-        let mut table = process_table(&p, settings.units);
-        table.metadata = metadata(args, &settings, &path, &p);
-        if let Some(u) = &uncertainty {
-            let covariance = position_uncertainty(&p.trajectory, settings.units, u)
-                .map_err(|e| anyhow!("{}: {e}", path.display()))?;
-            if let Some(sources) = &args.error_model.error_sources {
-                let target = side_file(sources, name, several);
-                let sources = error_sources_table(&p.trajectory, &covariance, &u.model);
-                write_table(sources, &target, args.precision)?;
+        let table = process_output(&p, &settings, &path);
+        if let (Some(sources), Some(u), Some(covariance)) = (
+            &args.error_model.error_sources,
+            &settings.uncertainty,
+            &p.uncertainty,
+        ) {
+            let target = side_file(sources, name, several);
+            let sources = error_sources_table(&p.trajectory, covariance, &u.model);
+            if let Err(e) = write_table(sources, &target, args.precision) {
+                if !several {
+                    return Err(e.into());
+                }
+                failed += 1;
+                eprintln!("boresight: error: {}", crate::one_line(&e.into()));
+                continue;
             }
-            let columns = uncertainty_columns(&p.trajectory, &covariance, args.error_model.sigma);
-            table.columns.extend(columns.columns);
-            table.metadata.extend(uncertainty_metadata(
-                &u.model,
-                &u.field,
-                args.error_model.sigma,
-            ));
         }
         if args.plot.is_some() {
             traces.push(Trace::from_table(name, &table)?);
@@ -307,13 +259,13 @@ pub fn run(args: &Args) -> Result<Outcome> {
                     return Err(e.into());
                 }
                 failed += 1;
-                eprintln!("boresight: error: {}", one_line(&e.into()));
+                eprintln!("boresight: error: {}", crate::one_line(&e.into()));
                 continue;
             }
         }
         if let Err(e) = write_table(table, &out, args.precision) {
             failed += 1;
-            eprintln!("boresight: error: {}", one_line(&e.into()));
+            eprintln!("boresight: error: {}", crate::one_line(&e.into()));
         }
     }
     if let Some(plot) = &args.plot

@@ -6,12 +6,11 @@ use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, anyhow, bail};
-use boresight_formats::render::plan_truth_table;
-use boresight_formats::render::{stand_truth_table, survey_truth_table};
+use boresight_formats::log_writer::{LogFormat, LogWriter, McapOptions};
 use boresight_formats::{persist, read_survey, temp_beside, write_table};
-use boresight_pipeline::Sample;
+use boresight_pipeline::{Sample, load_probe};
+use boresight_render::{plan_truth_table, stand_truth_table, survey_truth_table};
 use boresight_sim::simulate::{RunShape, StandShape, stand_run};
-use boresight_sim::write::{LogFormat, LogWriter, McapOptions};
 use boresight_sim::{demo_plan, survey_run};
 use boresight_solver::{EarthField, ProbeModel};
 use boresight_survey::Station;
@@ -171,7 +170,7 @@ pub fn truth_path(log: &Path) -> PathBuf {
 
 pub fn run(args: &Args) -> Result<Outcome> {
     let probe = match &args.calibration {
-        Some(p) => ProbeModel::load(p)?,
+        Some(p) => load_probe(p)?,
         None => ProbeModel::ideal(),
     };
     let field = EarthField {

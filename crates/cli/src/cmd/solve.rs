@@ -1,11 +1,12 @@
-//! `boresight solve RAW -o OUT`: station readings -> angles and QC (interface.md).
+//! `boresight solve RAW -o OUT`: station readings -> angles and QC
+//! (docs/reference/commands.md).
 
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
-use boresight_formats::render::{msa_metadata, msa_report, solve_table, tool};
 use boresight_formats::{read_station_readings, write_table};
-use boresight_pipeline::solve_readings;
+use boresight_pipeline::{PipelineError, solve_readings};
+use boresight_render::{msa_metadata, msa_report, solve_table, solver_metadata};
 use boresight_solver::Solver;
 
 use crate::Outcome;
@@ -37,25 +38,32 @@ pub struct Args {
 
 pub fn run(args: &Args) -> Result<Outcome> {
     let probe = args.sensor.probe()?;
-    let site = args.north.site_field()?;
-    let north = args.north.north(site.as_ref());
-    let limits = args.qc.limits(site.as_ref())?;
+    let reference = args.qc.reference(&args.north)?;
+    let limits = args.qc.limits(&reference);
     let solver =
-        Solver::new(probe, args.sensor.model.into(), north).with_context(|| {
+        Solver::new(probe, args.sensor.model.into(), reference.north()).with_context(|| {
             match &args.sensor.calibration {
                 Some(p) => p.display().to_string(),
                 None => "--model".to_string(),
             }
         })?;
     let readings = read_station_readings(&args.raw, args.sensor.accel_unit.to_g())?;
-    let (solved, summary, fit) = solve_readings(&readings, &solver, &limits, args.msa)
-        .map_err(|e| anyhow::anyhow!("{}: --msa: {e}", args.raw.display()))?;
+    let (solved, summary, fit) =
+        solve_readings(&readings, &solver, &limits, args.msa).map_err(|source| {
+            PipelineError::Msa {
+                path: args.raw.clone(),
+                source,
+            }
+        })?;
     let mut table = solve_table(&solved);
     table.metadata = vec![
-        ("tool".into(), tool()),
+        ("tool".into(), boresight_formats::tool()),
         ("input".into(), args.raw.display().to_string()),
     ];
-    table.metadata.extend(args.sensor.metadata(&solver));
+    table.metadata.extend(solver_metadata(
+        &solver,
+        args.sensor.calibration.as_deref(),
+    ));
     table.metadata.extend(msa_metadata(fit.as_ref()));
     if let Some(fit) = &fit {
         let mds: Vec<f64> = readings.iter().map(|r| r.md).collect();

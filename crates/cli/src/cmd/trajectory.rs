@@ -1,15 +1,12 @@
-//! `boresight trajectory SURVEY -o OUT`: a station list -> positions (interface.md).
+//! `boresight trajectory SURVEY -o OUT`: a station list -> positions
+//! (docs/reference/commands.md).
 
 use std::path::PathBuf;
 
 use anyhow::{Result, anyhow};
-use boresight_formats::render::{
-    RowKinds, covariance_columns as covariance_columns_of, error_sources_table, station_rows,
-    trajectory_metadata, trajectory_summary, trajectory_table, uncertainty_columns,
-    uncertainty_metadata,
-};
 use boresight_formats::write_table;
 use boresight_pipeline::{Units, position_uncertainty, uncertainty_at_points};
+use boresight_render::{Rows, error_sources_table, trajectory_output, trajectory_summary};
 
 use crate::args::{ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, finite, positive};
 use crate::{Outcome, survey_input};
@@ -56,75 +53,50 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<Outcome> {
     let source = args.survey.display().to_string();
     let units: Units = args.survey_args.units.into();
-    let mut survey = survey_input::read(&args.survey, units)?;
+    let mut survey = survey_input::read(&args.survey, units, false)?;
     let tie_in = args.survey_args.tie_in.unwrap_or_default();
     let stations = survey.md.len();
     let t = survey_input::compute(&mut survey, &source, &tie_in, &args.survey_args)?;
-    let interpolated = args.at.is_some() || args.step.is_some();
-    let rows = RowKinds {
-        tie_in_rows: if interpolated { 0 } else { t.len() - stations },
-        station_type: "unknown",
-    };
-    let mut metadata = trajectory_metadata(&t, units, &tie_in, &source, rows);
-    let summary = trajectory_summary(&t, units);
-    let site = args.north.site_field()?;
-    let uncertainty = args.error_model.settings(
-        &args.north,
-        site.as_ref(),
-        args.field.ref_b_total,
-        args.field.ref_dip,
-        args.field.ref_gravity,
-    )?;
+    let summary = trajectory_summary(&t);
+    let reference = args.field.reference(&args.north)?;
+    let uncertainty = args.error_model.settings(&reference)?;
     let points = match (&args.at, args.step) {
         (Some(mds), _) => Some(t.at_mds(&mds.0).map_err(|e| anyhow!("--at: {e}"))?),
         (None, Some(step)) => Some(t.with_step(step).map_err(|e| anyhow!("--step: {e}"))?),
         (None, None) => None,
     };
-    let mut covariance_columns = None;
-    if let Some(settings) = &uncertainty {
-        let sigma = args.error_model.sigma;
-        let columns = match &points {
-            // Rows on the arc: each one's covariance as that of a station there.
-            Some(points) => {
-                let (u, rows) = uncertainty_at_points(&t, units, settings, points)?;
-                if let Some(path) = &args.error_model.error_sources {
-                    write_table(
-                        error_sources_table(&t, &u, &settings.model),
-                        path,
-                        args.precision,
-                    )?;
-                }
-                let inc: Vec<f64> = points.iter().map(|p| p.inc).collect();
-                let azi: Vec<f64> = points.iter().map(|p| p.azi).collect();
-                covariance_columns_of(&rows, &inc, &azi, sigma)
-            }
-            None => {
-                let u = position_uncertainty(&t, units, settings)?;
-                if let Some(path) = &args.error_model.error_sources {
-                    write_table(
-                        error_sources_table(&t, &u, &settings.model),
-                        path,
-                        args.precision,
-                    )?;
-                }
-                uncertainty_columns(&t, &u, sigma)
-            }
-        };
-        covariance_columns = Some(columns);
-        metadata.extend(uncertainty_metadata(
-            &settings.model,
-            &settings.field,
-            sigma,
-        ));
-    }
-    let mut table = match points {
-        Some(points) => trajectory_table(&points, units),
-        None => station_rows(t, units),
+    // Each row's covariance: at a station the station's, between two that of a survey
+    // station there.
+    let covariance = match (&uncertainty, &points) {
+        (Some(u), Some(points)) => Some(uncertainty_at_points(&t, u, points)?),
+        (Some(u), None) => {
+            let all = position_uncertainty(&t, u)?;
+            Some((all, Vec::new()))
+        }
+        (None, _) => None,
     };
-    if let Some(extra) = covariance_columns {
-        table.columns.extend(extra.columns);
+    if let (Some(path), Some(u), Some((all, _))) =
+        (&args.error_model.error_sources, &uncertainty, &covariance)
+    {
+        write_table(error_sources_table(&t, all, &u.model), path, args.precision)?;
     }
-    table.metadata = metadata;
+    let rows = match &points {
+        Some(points) => Rows::Points(points),
+        None => Rows::Stations {
+            tie_in_rows: t.len() - stations,
+        },
+    };
+    let row_covariances = covariance.as_ref().map(|(all, at_rows)| match points {
+        Some(_) => at_rows.as_slice(),
+        None => all.covariances.as_slice(),
+    });
+    let table = trajectory_output(
+        t,
+        rows,
+        &tie_in,
+        &source,
+        uncertainty.as_ref().zip(row_covariances),
+    );
     write_table(table, &args.output, args.precision)?;
     eprintln!("trajectory: {summary}");
     Ok(Outcome::Success)

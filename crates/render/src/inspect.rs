@@ -3,7 +3,7 @@
 use std::fmt::Write as _;
 
 use boresight_pipeline::Inspection;
-use boresight_reader::Format;
+use boresight_reader::LogKind;
 use serde_json::json;
 
 fn seconds(ns: Option<i64>) -> Option<f64> {
@@ -15,12 +15,12 @@ pub fn inspect_text(path: &str, inspection: &Inspection) -> String {
     let (report, span) = (&inspection.report, &inspection.span);
     let mut s = String::new();
     let format = match report.format {
-        Some(Format::Mcap) => "MCAP",
-        Some(Format::Csv) => "CSV",
+        Some(LogKind::Mcap) => "MCAP",
+        Some(LogKind::Csv) => "CSV",
         None => "?",
     };
     let _ = writeln!(s, "{path}: {format} probe log");
-    if report.format == Some(Format::Mcap) {
+    if report.format == Some(LogKind::Mcap) {
         let _ = writeln!(s, "channels:");
         for c in &report.channels {
             let role = c.info.role.map_or("-", |r| r.name());
@@ -83,7 +83,7 @@ pub fn inspect_json(path: &str, inspection: &Inspection) -> serde_json::Value {
     let (report, span) = (&inspection.report, &inspection.span);
     json!({
         "file": path,
-        "format": match report.format { Some(Format::Mcap) => "mcap", Some(Format::Csv) => "csv", None => "unknown" },
+        "format": match report.format { Some(LogKind::Mcap) => "mcap", Some(LogKind::Csv) => "csv", None => "unknown" },
         "channels": report.channels.iter().map(|c| json!({
             "topic": c.info.topic,
             "schema": c.info.schema_name,

@@ -1,15 +1,22 @@
-//! Options shared by several commands, and their conversion to the libraries' types
-//! (degrees to radians happen here, at the edge).
+//! Options shared by several commands, and their conversion to the pipeline's set-up
+//! (degrees to radians happen here, at the edge). Every default is the library's own
+//! (`QcLimits::DEFAULT_*`, `StationConfig::DEFAULT_*`, ...), never a copy.
+
+mod parse;
 
 use std::path::PathBuf;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, anyhow};
 use boresight_pipeline::{
-    ErrorModel, Field, RunVar, StationConfig, StationMode, UncertaintySettings, Units,
+    ErrorModel, FieldValue, FieldValues, ReadOptions, ReferenceField, SetupError, StationConfig,
+    StationMode, UncertaintyOptions, UncertaintySettings, Units, load_probe,
 };
-use boresight_solver::{NorthReference, ProbeModel, QcLimits, SiteField, SolveModel, wmm_field};
+use boresight_solver::{ProbeModel, QcLimits, SolveModel};
 use boresight_survey::{Method, TieIn};
 use clap::ValueEnum;
+
+pub use parse::{finite, non_negative, positive};
+use parse::{SiteArg, parse_date, parse_site, parse_station_mode, parse_tie_in};
 
 /// Depth and position unit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
@@ -28,7 +35,7 @@ impl From<UnitsArg> for Units {
     }
 }
 
-/// The misalignment solve (domain.md §3).
+/// The misalignment solve (docs/model.md#tilted-fluxgates).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
 pub enum ModelArg {
     #[default]
@@ -60,7 +67,7 @@ impl AccelUnit {
     pub fn to_g(self) -> f64 {
         match self {
             AccelUnit::G => 1.0,
-            AccelUnit::Mps2 => 1.0 / 9.80665,
+            AccelUnit::Mps2 => 1.0 / boresight_pipeline::STANDARD_GRAVITY,
         }
     }
 }
@@ -79,72 +86,11 @@ pub struct SensorArgs {
 }
 
 impl SensorArgs {
-    /// The settings of a solve, for an output file's metadata.
-    pub fn metadata(&self, solver: &boresight_solver::Solver) -> Vec<(String, String)> {
-        boresight_formats::render::solver_metadata(solver, self.calibration.as_deref())
-    }
-
     pub fn probe(&self) -> Result<ProbeModel> {
         match &self.calibration {
-            Some(path) => Ok(ProbeModel::load(path)?),
+            Some(path) => Ok(load_probe(path)?),
             None => Ok(ProbeModel::ideal()),
         }
-    }
-}
-
-/// A site for the World Magnetic Model.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Site {
-    pub latitude: f64,
-    pub longitude: f64,
-    pub altitude_m: f64,
-}
-
-fn parse_site(text: &str) -> Result<Site, String> {
-    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-    let number = |s: &str| {
-        s.parse::<f64>()
-            .ok()
-            .filter(|v| v.is_finite())
-            .ok_or_else(|| format!("'{s}' is not a number"))
-    };
-    match parts.as_slice() {
-        [lat, lon] => Ok(Site {
-            latitude: number(lat)?,
-            longitude: number(lon)?,
-            altitude_m: 0.0,
-        }),
-        [lat, lon, alt] => Ok(Site {
-            latitude: number(lat)?,
-            longitude: number(lon)?,
-            altitude_m: number(alt)?,
-        }),
-        _ => Err("expected LAT,LON or LAT,LON,ALT_M (degrees, metres)".to_string()),
-    }
-}
-
-fn parse_date(text: &str) -> Result<(i32, u8, u8), String> {
-    let bad = || format!("'{text}' is not a date of the form YYYY-MM-DD");
-    let mut it = text.trim().splitn(3, '-');
-    let year = it.next().and_then(|s| s.parse().ok()).ok_or_else(bad)?;
-    let month = it.next().and_then(|s| s.parse().ok()).ok_or_else(bad)?;
-    let day = it.next().and_then(|s| s.parse().ok()).ok_or_else(bad)?;
-    Ok((year, month, day))
-}
-
-/// A finite number (clap's f64 parser accepts NaN and inf).
-pub fn finite(text: &str) -> Result<f64, String> {
-    match text.trim().parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(format!("'{text}' is not a finite number")),
-    }
-}
-
-/// A positive, finite number.
-pub fn positive(text: &str) -> Result<f64, String> {
-    match finite(text)? {
-        v if v > 0.0 => Ok(v),
-        _ => Err(format!("'{text}' must be positive")),
     }
 }
 
@@ -155,7 +101,7 @@ pub struct NorthArgs {
     pub declination: Option<f64>,
     /// Wellhead for the World Magnetic Model: declination, dip and B_total.
     #[arg(long, value_name = "LAT,LON[,ALT_M]", value_parser = parse_site, requires = "date", allow_hyphen_values = true)]
-    pub site: Option<Site>,
+    pub site: Option<SiteArg>,
     /// Survey date for the World Magnetic Model.
     #[arg(long, value_name = "YYYY-MM-DD", value_parser = parse_date, requires = "site")]
     pub date: Option<(i32, u8, u8)>,
@@ -165,33 +111,60 @@ pub struct NorthArgs {
 }
 
 impl NorthArgs {
-    /// The WMM field at the site, when a site was given.
-    pub fn site_field(&self) -> Result<Option<SiteField>> {
-        match (self.site, self.date) {
-            (Some(s), Some(date)) => wmm_field(s.latitude, s.longitude, s.altitude_m, date)
-                .map(Some)
-                .context("--site/--date"),
-            _ => Ok(None),
-        }
-    }
-
-    pub fn north(&self, site: Option<&SiteField>) -> NorthReference {
-        let declination = match (self.declination, site) {
-            (Some(d), _) => d.to_radians(),
-            (None, Some(s)) => s.declination,
-            (None, None) => 0.0,
+    /// The run's reference field from these options and the given field values, resolved
+    /// once (WMM at the site); errors say which option to change.
+    pub fn reference(
+        &self,
+        gravity_g: f64,
+        b_total_nt: Option<f64>,
+        dip_deg: Option<f64>,
+    ) -> Result<ReferenceField> {
+        let values = FieldValues {
+            gravity_g: Some(gravity_g),
+            b_total_nt,
+            dip_deg,
+            declination_deg: self.declination,
+            grid_convergence_deg: self.grid_convergence,
+            site: match (self.site, self.date) {
+                (Some(s), Some(date)) => Some(s.on(date)),
+                _ => None,
+            },
         };
-        NorthReference::new(
-            declination,
-            self.grid_convergence.unwrap_or(0.0).to_radians(),
-        )
+        ReferenceField::resolve(&values).map_err(|e| setup_error(e, None))
+    }
+}
+
+/// A set-up error in the words of this command line: the option that fixes it.
+/// `error_model` is the model as the user named it.
+pub fn setup_error(e: SetupError, error_model: Option<&str>) -> anyhow::Error {
+    let model = error_model.unwrap_or("?");
+    match e {
+        SetupError::DipOutOfRange { dip_deg } => {
+            anyhow!("--ref-dip {dip_deg}: a dip lies within [-90, 90] degrees")
+        }
+        SetupError::Wmm(e) => anyhow!("--site/--date: {e}"),
+        SetupError::StandNeeds(FieldValue::BTotal) => anyhow!(
+            "calibrate needs the stand's field: --ref-b-total and --ref-dip, or --site and --date"
+        ),
+        SetupError::StandNeeds(FieldValue::Dip) => {
+            anyhow!("calibrate needs the stand's dip: --ref-dip, or --site and --date")
+        }
+        SetupError::ModelNeedsField { .. } => anyhow!(
+            "--error-model {model}: the model's terms use the magnetic field; give \
+             --ref-b-total and --ref-dip, or --site and --date"
+        ),
+        SetupError::ModelNeedsDeclination { .. } => anyhow!(
+            "--error-model {model}: the model's terms use the magnetic azimuth; give \
+             --declination (0 if the survey is magnetic), or --site and --date"
+        ),
+        e @ SetupError::NotPositive { .. } => anyhow!("{e}"),
     }
 }
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct QcArgs {
     /// Reference gravity in g.
-    #[arg(long, value_name = "G", value_parser = positive, default_value = "1.0")]
+    #[arg(long, value_name = "G", value_parser = positive, default_value_t = ReferenceField::DEFAULT_GRAVITY_G)]
     pub ref_gravity: f64,
     /// Reference total field in nT (default: WMM at --site, else not checked).
     #[arg(long, value_name = "NT", value_parser = positive)]
@@ -200,20 +173,20 @@ pub struct QcArgs {
     #[arg(long, value_name = "DEG", value_parser = finite, allow_hyphen_values = true)]
     pub ref_dip: Option<f64>,
     /// Gravity tolerance in g.
-    #[arg(long, value_name = "G", value_parser = positive, default_value = "0.003")]
+    #[arg(long, value_name = "G", value_parser = positive, default_value_t = QcLimits::DEFAULT_TOL_GRAVITY_G)]
     pub tol_g: f64,
     /// Total-field tolerance in nT.
-    #[arg(long, value_name = "NT", value_parser = positive, default_value = "300")]
+    #[arg(long, value_name = "NT", value_parser = positive, default_value_t = QcLimits::DEFAULT_TOL_B_TOTAL_NT)]
     pub tol_b: f64,
     /// Dip tolerance in degrees.
-    #[arg(long, value_name = "DEG", value_parser = positive, default_value = "0.25")]
+    #[arg(long, value_name = "DEG", value_parser = positive, default_value_t = QcLimits::DEFAULT_TOL_DIP_DEG)]
     pub tol_dip: f64,
     /// Below this inclination (degrees) azimuth and toolface are flagged LOWINC.
-    #[arg(long, value_name = "DEG", value_parser = finite, default_value = "0.5")]
+    #[arg(long, value_name = "DEG", value_parser = finite, default_value_t = QcLimits::DEFAULT_LOW_INC_DEG)]
     pub low_inc: f64,
     /// Within this angle (degrees) of horizontal magnetic east-west a station is flagged EW
     /// (weak geometry; left out of --msa's fit).
-    #[arg(long, value_name = "DEG", value_parser = positive, default_value = "15")]
+    #[arg(long, value_name = "DEG", value_parser = positive, default_value_t = QcLimits::DEFAULT_EAST_WEST_DEG)]
     pub ew_angle: f64,
     /// Exit with status 3 when any station is flagged.
     #[arg(long)]
@@ -221,44 +194,21 @@ pub struct QcArgs {
 }
 
 impl QcArgs {
-    pub fn limits(&self, site: Option<&SiteField>) -> Result<QcLimits> {
-        if let Some(dip) = self.ref_dip
-            && !(-90.0..=90.0).contains(&dip)
-        {
-            bail!("--ref-dip {dip}: a dip lies within [-90, 90] degrees");
-        }
-        Ok(QcLimits {
-            gravity: self.ref_gravity,
-            b_total: self.ref_b_total.or(site.map(|s| s.b_total)),
-            dip: self.ref_dip.map(f64::to_radians).or(site.map(|s| s.dip)),
+    /// The reference field of a run that is quality-controlled.
+    pub fn reference(&self, north: &NorthArgs) -> Result<ReferenceField> {
+        north.reference(self.ref_gravity, self.ref_b_total, self.ref_dip)
+    }
+
+    /// The QC limits: the reference's values, these tolerances.
+    pub fn limits(&self, reference: &ReferenceField) -> QcLimits {
+        reference.qc_limits(QcLimits {
             tol_gravity: self.tol_g,
             tol_b_total: self.tol_b,
             tol_dip: self.tol_dip.to_radians(),
             low_inclination: self.low_inc.to_radians(),
             east_west: self.ew_angle.to_radians(),
+            ..QcLimits::default()
         })
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn sites_and_dates_parse() {
-        assert_eq!(
-            parse_site("60.5,-3.25"),
-            Ok(Site {
-                latitude: 60.5,
-                longitude: -3.25,
-                altitude_m: 0.0
-            })
-        );
-        assert_eq!(parse_site("1,2,30").map(|s| s.altitude_m), Ok(30.0));
-        assert!(parse_site("1").is_err() && parse_site("a,b").is_err());
-        assert_eq!(parse_date("2026-03-04"), Ok((2026, 3, 4)));
-        assert!(parse_date("2026-03").is_err());
-        assert!(finite("nan").is_err() && finite("inf").is_err() && finite("-2.5") == Ok(-2.5));
     }
 }
 
@@ -283,70 +233,59 @@ pub struct LogArgs {
 }
 
 impl LogArgs {
-    pub fn options(&self, accel: AccelUnit) -> boresight_pipeline::ReadOptions {
-        boresight_pipeline::ReadOptions {
+    pub fn options(&self, accel: AccelUnit) -> ReadOptions {
+        ReadOptions {
             accel_topic: self.accel_topic.clone(),
             mag_topic: self.mag_topic.clone(),
             depth_topic: self.depth_topic.clone(),
             temp_topic: self.temp_topic.clone(),
             accel_to_g: accel.to_g(),
             skip_corrupt: self.skip_corrupt,
-            ..boresight_pipeline::ReadOptions::default()
+            ..ReadOptions::default()
         }
     }
 }
 
-fn parse_station_mode(text: &str) -> Result<StationMode, String> {
-    match text.trim() {
-        "stops" => Ok(StationMode::Stops),
-        t => match t.strip_prefix("every:").map(positive) {
-            Some(Ok(m)) => Ok(StationMode::Every(m)),
-            Some(Err(e)) => Err(e),
-            None => Err("expected 'stops' or 'every:M' (M metres of depth)".into()),
-        },
-    }
-}
-
-/// Station detection (domain.md §7).
+/// Station detection (docs/model.md#stations).
 #[derive(Debug, Clone, clap::Args)]
 pub struct DetectArgs {
     /// stops (where the tool stood still) or every:M (one per M m of depth while moving).
     #[arg(long, value_name = "stops|every:M", value_parser = parse_station_mode, default_value = "stops")]
     pub stations: StationMode,
     /// Shortest still kept, seconds (after trimming).
-    #[arg(long, value_name = "S", value_parser = positive, default_value = "3")]
+    #[arg(long, value_name = "S", value_parser = positive, default_value_t = StationConfig::DEFAULT_MIN_STILL_S)]
     pub min_still: f64,
     /// Seconds trimmed at each end of a still.
-    #[arg(long, value_name = "S", value_parser = finite, default_value = "0.5")]
+    #[arg(long, value_name = "S", value_parser = finite, default_value_t = StationConfig::DEFAULT_TRIM_S)]
     pub trim: f64,
     /// Largest depth change within a still, m.
-    #[arg(long, value_name = "M", value_parser = positive, default_value = "0.05")]
+    #[arg(long, value_name = "M", value_parser = positive, default_value_t = StationConfig::DEFAULT_DEPTH_TOLERANCE_M)]
     pub still_depth: f64,
     /// Largest accelerometer change within a still, g.
-    #[arg(long, value_name = "G", value_parser = positive, default_value = "0.02")]
+    #[arg(long, value_name = "G", value_parser = positive, default_value_t = StationConfig::DEFAULT_ACCEL_TOLERANCE_G)]
     pub still_accel: f64,
     /// Largest fluxgate change within a still, nT.
-    #[arg(long, value_name = "NT", value_parser = positive, default_value = "300")]
+    #[arg(long, value_name = "NT", value_parser = positive, default_value_t = StationConfig::DEFAULT_MAG_TOLERANCE_NT)]
     pub still_mag: f64,
     /// Scatter above which a station is flagged NOISY: accelerometer, g (1σ, worst axis).
-    #[arg(long, value_name = "G", value_parser = positive, default_value = "0.003")]
+    #[arg(long, value_name = "G", value_parser = positive, default_value_t = StationConfig::DEFAULT_NOISY_ACCEL_G)]
     pub noisy_g: f64,
     /// Scatter above which a station is flagged NOISY: fluxgates, nT.
-    #[arg(long, value_name = "NT", value_parser = positive, default_value = "60")]
+    #[arg(long, value_name = "NT", value_parser = positive, default_value_t = StationConfig::DEFAULT_NOISY_MAG_NT)]
     pub noisy_nt: f64,
 }
 
 impl DetectArgs {
     pub fn config(&self) -> StationConfig {
-        StationConfig {
-            min_duration_ns: (self.min_still * 1e9) as i64,
-            trim_ns: (self.trim.max(0.0) * 1e9) as i64,
-            depth_tolerance: self.still_depth,
-            accel_tolerance: self.still_accel,
-            mag_tolerance: self.still_mag,
-            noisy_accel: self.noisy_g,
-            noisy_mag: self.noisy_nt,
-        }
+        StationConfig::with_seconds(
+            self.min_still,
+            self.trim,
+            self.still_depth,
+            self.still_accel,
+            self.still_mag,
+            self.noisy_g,
+            self.noisy_nt,
+        )
     }
 }
 
@@ -369,22 +308,6 @@ impl From<MethodArg> for Method {
             MethodArg::AverageAngle => Method::AverageAngle,
             MethodArg::RadiusOfCurvature => Method::RadiusOfCurvature,
         }
-    }
-}
-
-/// `MD,INC,AZI,TVD,NORTH,EAST`, angles in degrees.
-pub fn parse_tie_in(text: &str) -> Result<TieIn, String> {
-    let v: Vec<f64> = text.split(',').map(finite).collect::<Result<_, _>>()?;
-    match v.as_slice() {
-        [md, inc, azi, tvd, north, east] => Ok(TieIn {
-            md: *md,
-            inc: inc.to_radians(),
-            azi: azi.to_radians(),
-            tvd: *tvd,
-            north: *north,
-            east: *east,
-        }),
-        _ => Err("expected MD,INC,AZI,TVD,NORTH,EAST (six numbers)".into()),
     }
 }
 
@@ -411,7 +334,7 @@ pub struct SurveyArgs {
 #[derive(Debug, Clone, clap::Args)]
 pub struct FieldArgs {
     /// Reference gravity in g, for the error model.
-    #[arg(long, value_name = "G", value_parser = positive, default_value = "1.0")]
+    #[arg(long, value_name = "G", value_parser = positive, default_value_t = ReferenceField::DEFAULT_GRAVITY_G)]
     pub ref_gravity: f64,
     /// Reference total field in nT, for the error model (default: WMM at --site).
     #[arg(long, value_name = "NT", value_parser = positive)]
@@ -421,7 +344,14 @@ pub struct FieldArgs {
     pub ref_dip: Option<f64>,
 }
 
-/// Position uncertainty by an ISCWSA error model (interface.md, "Position uncertainty").
+impl FieldArgs {
+    /// The run's reference field.
+    pub fn reference(&self, north: &NorthArgs) -> Result<ReferenceField> {
+        north.reference(self.ref_gravity, self.ref_b_total, self.ref_dip)
+    }
+}
+
+/// Position uncertainty by an ISCWSA error model (docs/guide/error-model.md).
 #[derive(Debug, Clone, clap::Args)]
 pub struct ErrorModelArgs {
     /// ISCWSA error model: a bundled OWSG tool code by id or short name (A001Mc, MWD+SRGM,
@@ -430,7 +360,7 @@ pub struct ErrorModelArgs {
     #[arg(long, value_name = "NAME|FILE.json")]
     pub error_model: Option<String>,
     /// The ellipse columns at K σ.
-    #[arg(long, value_name = "K", value_parser = positive, default_value = "1")]
+    #[arg(long, value_name = "K", value_parser = positive, default_value_t = UncertaintyOptions::default().ellipse_sigma)]
     pub sigma: f64,
     /// Also write every error source's covariance at every station (md, source, nn..ev;
     /// format from the extension).
@@ -459,64 +389,27 @@ pub enum AllowanceArg {
 }
 
 impl ErrorModelArgs {
-    /// The model and its field, when one was asked for: refused, naming what is missing,
-    /// when the model's formulas need a reference the options do not give.
-    pub fn settings(
-        &self,
-        north: &NorthArgs,
-        site: Option<&SiteField>,
-        b_total: Option<f64>,
-        dip_deg: Option<f64>,
-        gravity_g: f64,
-    ) -> Result<Option<UncertaintySettings>> {
+    /// The model and its field, when one was asked for; refused, naming the options that
+    /// would give it, when the model's formulas need a reference the run does not have.
+    pub fn settings(&self, reference: &ReferenceField) -> Result<Option<UncertaintySettings>> {
         let Some(name) = &self.error_model else {
             return Ok(None);
         };
         let model = ErrorModel::find(name)?;
-        let uses = model.run_vars();
-        let b_total = b_total.or(site.map(|s| s.b_total));
-        let dip = dip_deg.map(f64::to_radians).or(site.map(|s| s.dip));
-        let needs_field = uses.contains(&RunVar::BField) || uses.contains(&RunVar::Dip);
-        let (b_total, dip) = match (b_total, dip) {
-            (Some(b), Some(d)) => (b, d),
-            _ if needs_field => bail!(
-                "--error-model {name}: the model's terms use the magnetic field; give \
-                 --ref-b-total and --ref-dip, or --site and --date"
-            ),
-            _ => (0.0, 0.0),
-        };
-        if model.uses_magnetic_azimuth() && north.declination.is_none() && site.is_none() {
-            bail!(
-                "--error-model {name}: the model's terms use the magnetic azimuth; give \
-                 --declination (0 if the survey is magnetic), or --site and --date"
-            );
-        }
-        let reference = north.north(site);
-        let latitude = self
-            .latitude
-            .or(north.site.map(|s| s.latitude))
-            .map(f64::to_radians);
-        let field = Field {
-            gravity: self
-                .gravity_mps2
-                .unwrap_or(gravity_g * boresight_pipeline::STANDARD_GRAVITY),
-            b_total,
-            dip,
-            declination: reference.declination,
-            convergence: reference.grid_convergence,
-            latitude,
+        let options = UncertaintyOptions {
+            gravity_mps2: self.gravity_mps2,
+            latitude_deg: self.latitude,
             first_station_allowance: match self.first_station_allowance {
                 AllowanceArg::Auto => None,
                 AllowanceArg::On => Some(true),
                 AllowanceArg::Off => Some(false),
             },
-            ..Field::default()
-        };
-        Ok(Some(UncertaintySettings {
-            model,
-            field,
             per_source: self.error_sources.is_some(),
-        }))
+            ellipse_sigma: self.sigma,
+        };
+        UncertaintySettings::new(model, reference, &options)
+            .map(Some)
+            .map_err(|e| setup_error(e, Some(name)))
     }
 }
 

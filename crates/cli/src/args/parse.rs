@@ -1,0 +1,132 @@
+//! Value parsers of the command line: numbers that must be finite or positive, a site, a
+//! date, a tie-in, a station mode. clap's own f64 parser takes NaN and inf.
+
+use boresight_pipeline::{Site, StationMode};
+use boresight_survey::TieIn;
+
+/// A finite number.
+pub fn finite(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        _ => Err(format!("'{text}' is not a finite number")),
+    }
+}
+
+/// A positive, finite number.
+pub fn positive(text: &str) -> Result<f64, String> {
+    match finite(text)? {
+        v if v > 0.0 => Ok(v),
+        _ => Err(format!("'{text}' must be positive")),
+    }
+}
+
+/// A finite number that is not negative.
+pub fn non_negative(text: &str) -> Result<f64, String> {
+    match finite(text)? {
+        v if v >= 0.0 => Ok(v),
+        _ => Err(format!("'{text}' must not be negative")),
+    }
+}
+
+/// `LAT,LON[,ALT_M]` (degrees, metres), without its date.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SiteArg {
+    pub latitude: f64,
+    pub longitude: f64,
+    pub altitude_m: f64,
+}
+
+impl SiteArg {
+    /// The site with its survey date, for the World Magnetic Model.
+    pub fn on(self, date: (i32, u8, u8)) -> Site {
+        Site {
+            latitude_deg: self.latitude,
+            longitude_deg: self.longitude,
+            altitude_m: self.altitude_m,
+            date,
+        }
+    }
+}
+
+pub fn parse_site(text: &str) -> Result<SiteArg, String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let number = |s: &str| {
+        s.parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("'{s}' is not a number"))
+    };
+    match parts.as_slice() {
+        [lat, lon] => Ok(SiteArg {
+            latitude: number(lat)?,
+            longitude: number(lon)?,
+            altitude_m: 0.0,
+        }),
+        [lat, lon, alt] => Ok(SiteArg {
+            latitude: number(lat)?,
+            longitude: number(lon)?,
+            altitude_m: number(alt)?,
+        }),
+        _ => Err("expected LAT,LON or LAT,LON,ALT_M (degrees, metres)".to_string()),
+    }
+}
+
+pub fn parse_date(text: &str) -> Result<(i32, u8, u8), String> {
+    let bad = || format!("'{text}' is not a date of the form YYYY-MM-DD");
+    let mut it = text.trim().splitn(3, '-');
+    let year = it.next().and_then(|s| s.parse().ok()).ok_or_else(bad)?;
+    let month = it.next().and_then(|s| s.parse().ok()).ok_or_else(bad)?;
+    let day = it.next().and_then(|s| s.parse().ok()).ok_or_else(bad)?;
+    Ok((year, month, day))
+}
+
+pub fn parse_station_mode(text: &str) -> Result<StationMode, String> {
+    match text.trim() {
+        "stops" => Ok(StationMode::Stops),
+        t => match t.strip_prefix("every:").map(positive) {
+            Some(Ok(m)) => Ok(StationMode::Every(m)),
+            Some(Err(e)) => Err(e),
+            None => Err("expected 'stops' or 'every:M' (M metres of depth)".into()),
+        },
+    }
+}
+
+/// `MD,INC,AZI,TVD,NORTH,EAST`, angles in degrees.
+pub fn parse_tie_in(text: &str) -> Result<TieIn, String> {
+    let v: Vec<f64> = text.split(',').map(finite).collect::<Result<_, _>>()?;
+    match v.as_slice() {
+        [md, inc, azi, tvd, north, east] => Ok(TieIn {
+            md: *md,
+            inc: inc.to_radians(),
+            azi: azi.to_radians(),
+            tvd: *tvd,
+            north: *north,
+            east: *east,
+        }),
+        _ => Err("expected MD,INC,AZI,TVD,NORTH,EAST (six numbers)".into()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sites_and_dates_parse() {
+        assert_eq!(
+            parse_site("60.5,-3.25"),
+            Ok(SiteArg {
+                latitude: 60.5,
+                longitude: -3.25,
+                altitude_m: 0.0
+            })
+        );
+        assert_eq!(parse_site("1,2,30").map(|s| s.altitude_m), Ok(30.0));
+        assert!(parse_site("1").is_err() && parse_site("a,b").is_err());
+        assert_eq!(parse_date("2026-03-04"), Ok((2026, 3, 4)));
+        assert!(parse_date("2026-03").is_err());
+        assert!(finite("nan").is_err() && finite("inf").is_err() && finite("-2.5") == Ok(-2.5));
+        assert_eq!(parse_station_mode("every:10"), Ok(StationMode::Every(10.0)));
+        assert!(parse_tie_in("1,2,3").is_err());
+    }
+}

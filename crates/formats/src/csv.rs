@@ -1,0 +1,89 @@
+//! CSV tables: written with a header and numbers in the shortest form that reads back to
+//! the same f64; read through the project's one delimited-text reader, each column typed as
+//! numbers when every cell reads as one.
+
+use std::io::Write;
+use std::path::Path;
+
+use boresight_reader::delimited::Delimited;
+
+use crate::error::{FormatError, Result};
+use crate::table::{Table, Values};
+
+impl Table {
+    /// CSV with a header; numbers at full precision unless `precision` says otherwise.
+    pub fn write_csv(&self, out: &mut dyn Write, precision: Option<usize>) -> std::io::Result<()> {
+        let mut line = String::with_capacity(256);
+        let names: Vec<&str> = self.columns.iter().map(|(n, _)| n.as_str()).collect();
+        writeln!(out, "{}", names.join(","))?;
+        for i in 0..self.rows() {
+            line.clear();
+            for (k, (_, values)) in self.columns.iter().enumerate() {
+                if k > 0 {
+                    line.push(',');
+                }
+                match values {
+                    Values::F64(v) if precision.is_none() && v[i].is_finite() => {
+                        line.push_str(ryu::Buffer::new().format_finite(v[i]));
+                    }
+                    Values::Str(v) => push_csv_text(&mut line, &v[i]),
+                    _ => line.push_str(&values.text(i, precision)),
+                }
+            }
+            line.push('\n');
+            out.write_all(line.as_bytes())?;
+        }
+        Ok(())
+    }
+}
+
+fn push_csv_text(line: &mut String, text: &str) {
+    if text.contains([',', '"', '\n', '\r']) {
+        line.push('"');
+        line.push_str(&text.replace('"', "\"\""));
+        line.push('"');
+    } else {
+        line.push_str(text);
+    }
+}
+
+/// The cells of a CSV text, each column typed as numbers when every cell reads as one.
+pub fn csv_table(path: &Path, bytes: &[u8]) -> Result<Table> {
+    let text = |e| FormatError::text(path, e);
+    let Some(reader) = Delimited::new(bytes).map_err(text)? else {
+        return Err(FormatError::invalid(path, "empty file (no header)"));
+    };
+    let names = reader.names().to_vec();
+    let mut cells: Vec<Vec<String>> = vec![Vec::new(); names.len()];
+    reader
+        .for_each_row(&mut |row| {
+            for (k, cell) in cells.iter_mut().enumerate() {
+                cell.push(row.text(k)?.to_string());
+            }
+            Ok(())
+        })
+        .map_err(text)?;
+    let mut table = Table::default();
+    for (name, column) in names.into_iter().zip(cells) {
+        let numbers: Option<Vec<Option<f64>>> = column
+            .iter()
+            .map(|c| {
+                if c.is_empty() {
+                    Some(None)
+                } else {
+                    c.parse().ok().map(Some)
+                }
+            })
+            .collect();
+        let values = match numbers {
+            Some(v) if v.iter().all(Option::is_some) => {
+                Values::F64(v.into_iter().flatten().collect())
+            }
+            Some(v) if v.iter().any(Option::is_some) => Values::OptF64(v),
+            _ => Values::Str(column),
+        };
+        table.push(&name, values);
+    }
+    Ok(table)
+}
+

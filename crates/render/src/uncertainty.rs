@@ -1,0 +1,126 @@
+//! The position-uncertainty columns (docs/reference/columns.md),
+//! the per-source table and the metadata that names the model exactly.
+
+use boresight_formats::{Table, Values};
+use boresight_pipeline::{Covariance, ErrorModel, Field, PositionUncertainty};
+use boresight_survey::Trajectory;
+
+/// The covariance columns (docs/reference/columns.md), one row per row of the
+/// trajectory, to append to its table: `nn ee vv ne nv ev` (NEV), `hh ll aa hl ha la`
+/// (hole frame), `sigma_h sigma_l sigma_a` (1σ) and the horizontal ellipse at `sigma` σ
+/// (`ellipse_azi` in degrees from the survey's north).
+pub fn uncertainty_columns(t: &Trajectory, u: &PositionUncertainty, sigma: f64) -> Table {
+    let stations = t.stations();
+    covariance_columns(
+        &u.covariances,
+        &stations.inc_radians(),
+        &stations.azi_radians(),
+        sigma,
+    )
+}
+
+/// [`uncertainty_columns`] for any rows: their covariances and directions (radians).
+pub fn covariance_columns(
+    covariances: &[Covariance],
+    inc: &[f64],
+    azi: &[f64],
+    sigma: f64,
+) -> Table {
+    let mut table = Table::default();
+    let hla: Vec<[f64; 6]> = covariances
+        .iter()
+        .enumerate()
+        .map(|(k, c)| c.hla_terms(inc[k], azi[k]))
+        .collect();
+    let nev: Vec<[f64; 6]> = covariances.iter().map(|c| c.nev_terms()).collect();
+    for (i, name) in ["nn", "ee", "vv", "ne", "nv", "ev"].into_iter().enumerate() {
+        table.push(name, Values::F64(nev.iter().map(|v| v[i]).collect()));
+    }
+    for (i, name) in ["hh", "ll", "aa", "hl", "ha", "la"].into_iter().enumerate() {
+        table.push(name, Values::F64(hla.iter().map(|v| v[i]).collect()));
+    }
+    for (i, name) in ["sigma_h", "sigma_l", "sigma_a"].into_iter().enumerate() {
+        table.push(
+            name,
+            Values::F64(hla.iter().map(|v| v[i].max(0.0).sqrt()).collect()),
+        );
+    }
+    let ellipses: Vec<(f64, f64, f64)> = covariances
+        .iter()
+        .map(|c| c.horizontal_ellipse(sigma))
+        .collect();
+    table.push(
+        "ellipse_major",
+        Values::F64(ellipses.iter().map(|e| e.0).collect()),
+    );
+    table.push(
+        "ellipse_minor",
+        Values::F64(ellipses.iter().map(|e| e.1).collect()),
+    );
+    table.push(
+        "ellipse_azi",
+        Values::F64(ellipses.iter().map(|e| e.2.to_degrees()).collect()),
+    );
+    table
+}
+
+/// Metadata naming the error model exactly (id, revision, declared hash, the SHA-256 of
+/// the file used) and the field it was evaluated in.
+pub fn uncertainty_metadata(
+    model: &ErrorModel,
+    field: &Field,
+    sigma: f64,
+) -> Vec<(String, String)> {
+    vec![
+        ("error_model".into(), model.id.clone()),
+        ("error_model_name".into(), model.short_name.clone()),
+        ("error_model_revision".into(), model.revision.clone()),
+        ("error_model_library".into(), model.library.clone()),
+        (
+            "error_model_hash".into(),
+            model.declared_hash.clone().unwrap_or_default(),
+        ),
+        ("error_model_file_sha256".into(), model.file_sha256.clone()),
+        ("error_model_origin".into(), model.origin.clone()),
+        ("error_gravity_mps2".into(), field.gravity.to_string()),
+        ("error_b_total_nt".into(), field.b_total.to_string()),
+        ("error_dip_deg".into(), field.dip.to_degrees().to_string()),
+        (
+            "error_declination_deg".into(),
+            field.declination.to_degrees().to_string(),
+        ),
+        (
+            "error_grid_convergence_deg".into(),
+            field.convergence.to_degrees().to_string(),
+        ),
+        ("ellipse_sigma".into(), sigma.to_string()),
+    ]
+}
+
+/// Every source's covariance at every station (`--error-sources`): `md, source, nn, ee,
+/// vv, ne, nv, ev`, in the run's units².
+pub fn error_sources_table(t: &Trajectory, u: &PositionUncertainty, model: &ErrorModel) -> Table {
+    let md = t.stations().md();
+    let mut table = Table::default();
+    table.push(
+        "md",
+        Values::F64(u.sources.iter().map(|s| md[s.row]).collect()),
+    );
+    table.push(
+        "source",
+        Values::Str(
+            u.sources
+                .iter()
+                .map(|s| model.terms[s.term].name.clone())
+                .collect(),
+        ),
+    );
+    for (i, name) in ["nn", "ee", "vv", "ne", "nv", "ev"].into_iter().enumerate() {
+        table.push(
+            name,
+            Values::F64(u.sources.iter().map(|s| s.nev[i]).collect()),
+        );
+    }
+    table
+}
+

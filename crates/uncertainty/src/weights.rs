@@ -1,0 +1,363 @@
+//! Each term's weighting functions bound to the run's field (constants folded) and
+//! evaluated over a block of stations, one formula node over the whole block
+//! (docs/model.md#position-uncertainty).
+
+use boresight_types::angle::{wrap_pi_upper, wrap_tau};
+
+use crate::UncertaintyError;
+use crate::expr::{Expr, Fun1, Fun2};
+use crate::field::Field;
+use crate::model::{ErrorModel, Propagation, RunVar, StationVar, Var};
+use crate::propagate::{Survey, Virtual};
+
+/// Stations evaluated per block of weights.
+pub(crate) const BLOCK: usize = 2048;
+
+/// Earth's rotation rate, 15.041 °/h, in rad/h (the gyro terms' `EarthRate`).
+const EARTH_RATE: f64 = 15.041_067 * std::f64::consts::PI / 180.0;
+
+/// The inclination a position-direct term is evaluated at on a vertical station: its
+/// weight's limit there (the libraries' singular text for XCLA is marked unreliable, and
+/// the ISCWSA workbooks follow the limit: XCLA east, XCLH north at azimuth 0).
+pub(crate) const POSITION_DIRECT_VERTICAL_INC: f64 = 1e-12;
+
+/// The block's columns: one per [`StationVar`] (at `StationVar as usize`), then
+/// [`INC_NEAR_VERTICAL`].
+const INC_NEAR_VERTICAL: usize = 9;
+const _: () = assert!(StationVar::AzPrev as usize + 1 == INC_NEAR_VERTICAL);
+
+const COLUMNS: usize = 10;
+
+/// Columns with the sine, cosine and tangent of each station column after them: the
+/// formulas take `Sin(Inc)`, `Cos(AzM)`, ... dozens of times over, and each is worked out
+/// once per block.
+pub(crate) const ALL_COLUMNS: usize = COLUMNS * 4;
+
+/// The column holding `f` of station column `c`.
+fn derived(c: usize, f: Fun1) -> Option<usize> {
+    let k = match f {
+        Fun1::Sin => 0,
+        Fun1::Cos => 1,
+        Fun1::Tan => 2,
+        _ => return None,
+    };
+    Some(COLUMNS + 3 * c + k)
+}
+
+/// A formula bound to a run: only station values remain.
+#[derive(Debug, Clone)]
+pub(crate) enum Node {
+    Num(f64),
+    /// A station column or a derived one (index into the block's columns).
+    Col(usize),
+    Call1(Fun1, Box<Node>),
+    Call2(Fun2, Box<Node>, Box<Node>),
+}
+
+impl Node {
+    fn bind(e: &Expr<Var>, field: &Field, near_vertical: bool) -> Result<Node, &'static str> {
+        let mut missing = None;
+        let bound = e
+            .map_leaves(&mut |v| match *v {
+                Var::Run(r) => Expr::Num(match r {
+                    RunVar::Dip => field.dip,
+                    RunVar::GField => field.gravity,
+                    RunVar::BField => field.b_total,
+                    RunVar::EarthRate => EARTH_RATE,
+                    RunVar::Lat => match field.latitude {
+                        Some(l) => l,
+                        None => {
+                            missing = Some("latitude");
+                            f64::NAN
+                        }
+                    },
+                }),
+                Var::Station(s) => Expr::Leaf(match s {
+                    // Inc, with vertical stations moved to POSITION_DIRECT_VERTICAL_INC.
+                    StationVar::Inc if near_vertical => INC_NEAR_VERTICAL,
+                    s => s as usize,
+                }),
+            })
+            .folded();
+        if let Some(m) = missing {
+            return Err(m);
+        }
+        Ok(Node::from_expr(&bound))
+    }
+
+    fn from_expr(e: &Expr<usize>) -> Node {
+        match e {
+            Expr::Num(x) => Node::Num(*x),
+            Expr::Leaf(c) => Node::Col(*c),
+            Expr::Call1(f, a) => {
+                if let Expr::Leaf(c) = &**a
+                    && let Some(d) = derived(*c, *f)
+                {
+                    return Node::Col(d);
+                }
+                Node::Call1(*f, Box::new(Node::from_expr(a)))
+            }
+            Expr::Call2(f, a, b) => Node::Call2(
+                *f,
+                Box::new(Node::from_expr(a)),
+                Box::new(Node::from_expr(b)),
+            ),
+        }
+    }
+
+    /// The columns this formula reads.
+    pub(crate) fn columns(&self, used: &mut [bool; ALL_COLUMNS]) {
+        match self {
+            Node::Num(_) => {}
+            Node::Col(c) => used[*c] = true,
+            Node::Call1(_, a) => a.columns(used),
+            Node::Call2(_, a, b) => {
+                a.columns(used);
+                b.columns(used);
+            }
+        }
+    }
+
+    /// Evaluates over a block: `out[j]` for row j of `cols`. `pool` lends scratch buffers.
+    fn eval(&self, cols: &[Vec<f64>], out: &mut [f64], pool: &mut Vec<Vec<f64>>) {
+        match self {
+            Node::Num(x) => out.fill(*x),
+            Node::Col(c) => out.copy_from_slice(&cols[*c][..out.len()]),
+            Node::Call1(f, a) => {
+                a.eval(cols, out, pool);
+                map1(*f, out);
+            }
+            Node::Call2(f, a, b) => {
+                a.eval(cols, out, pool);
+                match &**b {
+                    Node::Num(y) => map2(*f, out, |_| *y),
+                    Node::Col(c) => {
+                        let col = &cols[*c];
+                        map2(*f, out, |j| col[j]);
+                    }
+                    b => {
+                        let mut tmp = pool.pop().unwrap_or_default();
+                        tmp.resize(out.len(), 0.0);
+                        b.eval(cols, &mut tmp, pool);
+                        map2(*f, out, |j| tmp[j]);
+                        pool.push(tmp);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// `out[j] = f(out[j])`, the function chosen once for the block (a loop per function, so
+/// that each one compiles to its own tight loop).
+fn map1(f: Fun1, out: &mut [f64]) {
+    macro_rules! each {
+        ($g:expr) => {
+            out.iter_mut().for_each(|x| *x = $g(*x))
+        };
+    }
+    match f {
+        Fun1::Neg => each!(|x: f64| -x),
+        Fun1::Abs => each!(f64::abs),
+        Fun1::Sqrt => each!(f64::sqrt),
+        f => each!(|x| f.apply(x)),
+    }
+}
+
+/// `out[j] = f(out[j], y(j))`, the function chosen once for the block.
+fn map2(f: Fun2, out: &mut [f64], y: impl Fn(usize) -> f64) {
+    macro_rules! each {
+        ($g:expr) => {
+            out.iter_mut()
+                .enumerate()
+                .for_each(|(j, x)| *x = $g(*x, y(j)))
+        };
+    }
+    match f {
+        Fun2::Add => each!(|a, b| a + b),
+        Fun2::Sub => each!(|a, b| a - b),
+        Fun2::Mul => each!(|a, b| a * b),
+        Fun2::Div => each!(|a, b| a / b),
+        f => each!(|a, b| f.apply(a, b)),
+    }
+}
+
+/// One term bound to a run.
+#[derive(Debug)]
+pub(crate) struct Bound {
+    pub(crate) sigma: f64,
+    pub(crate) random: bool,
+    pub(crate) position_direct: bool,
+    pub(crate) weights: [Node; 3],
+    pub(crate) singular: Option<[Node; 3]>,
+}
+
+/// The field names of a term's weights, for messages.
+pub(crate) const WEIGHT_FIELDS: [&str; 3] = ["depth", "inclination", "azimuth"];
+
+/// One block of stations' weights: `w[t][f]` for term t, field f (0..3 the depth,
+/// inclination and azimuth weights, 3..6 the singular forms), and the columns and scratch
+/// buffers they were evaluated from.
+pub(crate) struct BlockWeights {
+    pub(crate) cols: Vec<Vec<f64>>,
+    pub(crate) w: Vec<[Vec<f64>; 6]>,
+    pub(crate) pool: Vec<Vec<f64>>,
+}
+
+impl BlockWeights {
+    pub(crate) fn new(terms: usize) -> Self {
+        Self {
+            cols: (0..ALL_COLUMNS)
+                .map(|_| Vec::with_capacity(BLOCK))
+                .collect(),
+            w: (0..terms)
+                .map(|_| std::array::from_fn(|_| vec![0.0; BLOCK]))
+                .collect(),
+            pool: Vec::new(),
+        }
+    }
+
+    pub(crate) fn evaluate(
+        &mut self,
+        bound: &[Bound],
+        used: &[bool; ALL_COLUMNS],
+        survey: &Survey<'_>,
+        field: &Field,
+        start: usize,
+        end: usize,
+    ) {
+        fill_columns(&mut self.cols, survey, field, start, end);
+        self.weights(bound, used, end - start);
+    }
+
+    /// The weights of the rows now in the columns.
+    pub(crate) fn weights(&mut self, bound: &[Bound], used: &[bool; ALL_COLUMNS], len: usize) {
+        for (d, _) in used.iter().enumerate().skip(COLUMNS).filter(|(_, u)| **u) {
+            let (base, f) = ((d - COLUMNS) / 3, (d - COLUMNS) % 3);
+            let (head, tail) = self.cols.split_at_mut(COLUMNS);
+            let out = &mut tail[d - COLUMNS];
+            out.clear();
+            match f {
+                0 => out.extend(head[base].iter().map(|x| x.sin())),
+                1 => out.extend(head[base].iter().map(|x| x.cos())),
+                _ => out.extend(head[base].iter().map(|x| x.tan())),
+            }
+        }
+        for (b, w) in bound.iter().zip(self.w.iter_mut()) {
+            for column in w.iter_mut() {
+                if column.len() < len {
+                    column.resize(len, 0.0);
+                }
+            }
+            let (weights, singular) = w.split_at_mut(3);
+            for (node, out) in b.weights.iter().zip(weights) {
+                node.eval(&self.cols, &mut out[..len], &mut self.pool);
+            }
+            if let Some(s) = &b.singular {
+                for (node, out) in s.iter().zip(singular) {
+                    node.eval(&self.cols, &mut out[..len], &mut self.pool);
+                }
+            }
+        }
+    }
+}
+
+pub(crate) fn bind(model: &ErrorModel, field: &Field) -> Result<Vec<Bound>, UncertaintyError> {
+    model
+        .terms
+        .iter()
+        .map(|t| {
+            let missing = |what| UncertaintyError::MissingRunValue {
+                model: model.id.clone(),
+                what,
+            };
+            let w = &t.weights;
+            let pd = t.position_direct;
+            let weights = [
+                Node::bind(&w.depth, field, pd).map_err(missing)?,
+                Node::bind(&w.inclination, field, pd).map_err(missing)?,
+                Node::bind(&w.azimuth, field, pd).map_err(missing)?,
+            ];
+            let singular = match &w.singular {
+                Some(s) if !pd => Some([
+                    Node::bind(&s[0], field, false).map_err(missing)?,
+                    Node::bind(&s[1], field, false).map_err(missing)?,
+                    Node::bind(&s[2], field, false).map_err(missing)?,
+                ]),
+                _ => None,
+            };
+            Ok(Bound {
+                sigma: t.magnitude,
+                random: t.propagation == Propagation::Random,
+                position_direct: pd,
+                weights,
+                singular,
+            })
+        })
+        .collect()
+}
+
+/// One row of the columns: a station at (md, inc, azi, tvd) whose previous station is
+/// `prev` (md, inc, azi).
+fn push_row(cols: &mut [Vec<f64>], field: &Field, here: [f64; 4], prev: [f64; 3]) {
+    let [md, inc, azi, tvd] = here;
+    let azt = wrap_tau(azi + field.convergence);
+    let azt_prev = wrap_tau(prev[2] + field.convergence);
+    cols[StationVar::Inc as usize].push(inc);
+    cols[INC_NEAR_VERTICAL].push(if inc < field.vertical_inc_limit {
+        POSITION_DIRECT_VERTICAL_INC
+    } else {
+        inc
+    });
+    cols[StationVar::AzT as usize].push(azt);
+    cols[StationVar::AzM as usize].push(wrap_tau(azt - field.declination));
+    cols[StationVar::Az as usize].push(azi);
+    cols[StationVar::Md as usize].push(md);
+    cols[StationVar::Tvd as usize].push(tvd);
+    cols[StationVar::MdPrev as usize].push(prev[0]);
+    cols[StationVar::IncPrev as usize].push(prev[1]);
+    // From a vertical station the azimuth did not change: its azimuth is arbitrary.
+    let turn = if prev[1] < field.vertical_inc_limit {
+        0.0
+    } else {
+        wrap_pi_upper(azt - azt_prev)
+    };
+    cols[StationVar::AzPrev as usize].push(azt - turn);
+}
+
+pub(crate) fn fill_columns(cols: &mut [Vec<f64>], s: &Survey<'_>, field: &Field, start: usize, end: usize) {
+    for c in cols.iter_mut().take(COLUMNS) {
+        c.clear();
+    }
+    for k in start..end {
+        // The tie-in has no station above: its weights (used for its own error, TieOn)
+        // are those of a station whose leg above is as long as the first leg below, in its
+        // own direction.
+        let prev = match k {
+            0 => {
+                let leg = s.md.get(1).map_or(0.0, |m| m - s.md[0]);
+                [s.md[0] - leg, s.inc[0], s.azi[0]]
+            }
+            _ => [s.md[k - 1], s.inc[k - 1], s.azi[k - 1]],
+        };
+        push_row(cols, field, [s.md[k], s.inc[k], s.azi[k], s.tvd[k]], prev);
+    }
+}
+
+/// The columns of points between stations: each one's previous station is the one that
+/// starts its interval.
+pub(crate) fn fill_virtual_columns(cols: &mut [Vec<f64>], s: &Survey<'_>, field: &Field, points: &[Virtual]) {
+    for c in cols.iter_mut().take(COLUMNS) {
+        c.clear();
+    }
+    for v in points {
+        let k = v.interval;
+        push_row(
+            cols,
+            field,
+            [v.md, v.inc, v.azi, v.tvd],
+            [s.md[k], s.inc[k], s.azi[k]],
+        );
+    }
+}
+
