@@ -1,18 +1,26 @@
-//! The calibration TOML; a file that reads must also write back to one that reads the same.
+//! The calibration TOML: whatever reads must build a probe or be refused by name, and a
+//! probe that builds must write back to a file that reads and builds the same.
 #![no_main]
 
+use boresight_formats::{calibration_from_toml, calibration_toml};
 use boresight_solver::ProbeModel;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
-    let Ok(model) = ProbeModel::from_toml(text, "fuzz.toml".as_ref()) else {
+    let Ok(spec) = calibration_from_toml(text, "fuzz.toml".as_ref()) else {
         return;
     };
-    let again = ProbeModel::from_toml(&model.to_toml(), "again.toml".as_ref());
+    let Ok(model) = ProbeModel::from_spec(&spec) else {
+        return;
+    };
+    let written = calibration_toml(&model.to_spec());
+    let again = calibration_from_toml(&written, "again.toml".as_ref())
+        .map_err(|e| e.to_string())
+        .and_then(|s| ProbeModel::from_spec(&s).map_err(|e| e.to_string()));
     assert!(
         again.is_ok(),
-        "a written calibration does not read back: {again:?}"
+        "a written calibration does not read back: {again:?}\n{written}"
     );
 });

@@ -3,16 +3,20 @@
 //! station finder and the solver.
 
 use boresight_pipeline::{Log, Settings, StationConfig, StationMode, inspect_log, process_log};
+use boresight_formats::calibration_from_toml;
 use boresight_solver::{NorthReference, ProbeModel, SolveModel, Solver};
 
 pub fn run_log(name: &str, data: &[u8]) {
     let Ok(log) = Log::from_bytes(name, data.to_vec()) else {
         return;
     };
-    let Ok(probe) = ProbeModel::from_toml(
+    let Ok(spec) = calibration_from_toml(
         include_str!("../../fixtures/solve/probe.toml"),
         "probe.toml".as_ref(),
     ) else {
+        return;
+    };
+    let Ok(probe) = ProbeModel::from_spec(&spec) else {
         return;
     };
     let Ok(solver) = Solver::new(probe, SolveModel::Exact, NorthReference::new(0.06, 0.0)) else {

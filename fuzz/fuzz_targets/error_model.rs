@@ -23,6 +23,9 @@ libfuzzer_sys::fuzz_target!(|data: &[u8]| {
     let azi = [0.0, 0.0, 6.2, 0.1, 3.0, 4.0];
     let tvd = [0.0, 30.0, 59.0, 59.0, 80.0, 100.0];
     let survey = Survey { md: &md, inc: &inc, azi: &azi, tvd: &tvd };
-    let field = Field { latitude: Some(1.0), ..Field::default() };
+    let field = Field {
+        latitude: Some(1.0),
+        ..Field::new(9.80665, 50_000.0, 1.2)
+    };
     let _ = propagate(&model, &field, &survey, None);
 });

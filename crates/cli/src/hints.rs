@@ -99,7 +99,10 @@ mod tests {
         };
         let text = in_cli_words(&e).expect("a hint"); // ok: test
         assert!(text.starts_with("run.csv: --msa: ") && text.contains("--ref-b-total"));
-        assert!(!e.to_string().contains("--"), "the library says no option: {e}");
+        assert!(
+            !e.to_string().contains("--"),
+            "the library says no option: {e}"
+        );
         let e = ReadError::Corrupt {
             path: PathBuf::from("a.mcap"),
             offset: 12,

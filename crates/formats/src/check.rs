@@ -25,7 +25,9 @@ const COVARIANCES: [&str; 12] = [
 /// The covariance tolerances: a difference passes within either.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CovarianceTolerance {
+    /// Passes when |out − golden| is within this, in the column's units².
     pub absolute: f64,
+    /// Passes when |out − golden| is within this fraction of |golden|.
     pub relative: f64,
 }
 
@@ -41,11 +43,15 @@ impl Default for CovarianceTolerance {
 /// One difference between the two files.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Difference {
+    /// The row's MD (the golden file's).
     pub md: f64,
+    /// The column that differs (`qc`, `row` for a row in one file only).
     pub column: String,
     /// |out − golden| (NaN for a missing row or a qc mismatch).
     pub delta: f64,
+    /// The tolerance the difference is held to.
     pub tolerance: f64,
+    /// The two values, as the report prints them.
     pub detail: String,
 }
 
@@ -59,6 +65,7 @@ impl Difference {
         }
     }
 
+    /// Whether the difference is beyond tolerance (a missing row or a changed flag always is).
     pub fn is_failure(&self) -> bool {
         self.delta.is_nan() || self.delta > self.tolerance
     }
@@ -67,7 +74,9 @@ impl Difference {
 /// The comparison: every difference (within tolerance or not), and the rows compared.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Comparison {
+    /// Rows compared (matched by MD).
     pub rows: usize,
+    /// Every difference found, within tolerance or not.
     pub differences: Vec<Difference>,
 }
 

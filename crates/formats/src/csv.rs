@@ -86,4 +86,3 @@ pub fn csv_table(path: &Path, bytes: &[u8]) -> Result<Table> {
     }
     Ok(table)
 }
-

@@ -10,20 +10,31 @@ pub enum FormatError {
     // The cause is part of the message, not a `source` (a report of the chain would
     // print it twice).
     #[error("{}: {error}", path.display())]
+    /// The file could not be read or written.
     Io {
+        /// The file.
         path: PathBuf,
+        /// The operating system's error.
         error: std::io::Error,
     },
     /// A delimited text's line (and column) at fault.
     #[error("{}: {error}", path.display())]
     Text {
+        /// The file.
         path: PathBuf,
+        /// The line, column and what is wrong there.
         error: DelimitedError,
     },
     /// Anything else wrong with the file's content, said in full.
     #[error("{}: {message}", path.display())]
-    Invalid { path: PathBuf, message: String },
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong, in full.
+        message: String,
+    },
     #[error(transparent)]
+    /// A mapped file could not be read.
     Read(#[from] ReadError),
 }
 
@@ -50,4 +61,5 @@ impl FormatError {
     }
 }
 
+/// A result whose error names the file at fault.
 pub type Result<T, E = FormatError> = std::result::Result<T, E>;

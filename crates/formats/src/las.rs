@@ -165,13 +165,7 @@ pub fn write_las(table: &Table, out: &mut dyn Write, path: &Path) -> std::io::Re
     line(&mut h, "FLD", "", "", "FIELD");
     line(&mut h, "LOC", "", "", "LOCATION");
     line(&mut h, "CTRY", "", "", "COUNTRY");
-    line(
-        &mut h,
-        "SRVC",
-        "",
-        &crate::tool(),
-        "SERVICE COMPANY",
-    );
+    line(&mut h, "SRVC", "", &crate::tool(), "SERVICE COMPANY");
     line(&mut h, "DATE", "", "", "LOG DATE");
     line(&mut h, "UWI", "", "", "UNIQUE WELL ID");
     h.push_str("~Curve Information\n");

@@ -11,8 +11,11 @@ use boresight_types::{STANDARD_GRAVITY, Sample};
 /// The log formats.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LogFormat {
+    /// CSV: `time_s, gx..bz, md_m, temp_c`.
     Csv,
+    /// MCAP with JSON messages on `/probe/*`.
     McapJson,
+    /// MCAP as a ROS 2 recorder writes it (CDR).
     McapRos2,
 }
 
@@ -38,16 +41,23 @@ impl Default for McapOptions {
 }
 
 #[derive(Debug, thiserror::Error)]
+/// A log that could not be written.
 pub enum WriteError {
     #[error(transparent)]
+    /// The file could not be written.
     Io(#[from] std::io::Error),
     #[error("mcap: {0}")]
+    /// The MCAP writer refused a record.
     Mcap(#[from] mcap::McapError),
 }
 
+/// The `ros2msg` definition of `sensor_msgs/msg/Imu`, as a ROS 2 recorder writes it.
 pub const IMU_SCHEMA: &str = "std_msgs/Header header\n\ngeometry_msgs/Quaternion orientation\nfloat64[9] orientation_covariance # Row major about x, y, z axes\n\ngeometry_msgs/Vector3 angular_velocity\nfloat64[9] angular_velocity_covariance # Row major about x, y, z axes\n\ngeometry_msgs/Vector3 linear_acceleration\nfloat64[9] linear_acceleration_covariance # Row major x, y z\n\n================================================================================\nMSG: std_msgs/Header\nbuiltin_interfaces/Time stamp\nstring frame_id\n\n================================================================================\nMSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n\n================================================================================\nMSG: geometry_msgs/Quaternion\nfloat64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n\n================================================================================\nMSG: geometry_msgs/Vector3\nfloat64 x\nfloat64 y\nfloat64 z\n";
+/// The `ros2msg` definition of `sensor_msgs/msg/MagneticField`.
 pub const MAGNETIC_FIELD_SCHEMA: &str = "std_msgs/Header header\n\ngeometry_msgs/Vector3 magnetic_field\n\nfloat64[9] magnetic_field_covariance\n\n================================================================================\nMSG: std_msgs/Header\nbuiltin_interfaces/Time stamp\nstring frame_id\n\n================================================================================\nMSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n\n================================================================================\nMSG: geometry_msgs/Vector3\nfloat64 x\nfloat64 y\nfloat64 z\n";
+/// The `ros2msg` definition of `std_msgs/msg/Float64`.
 pub const FLOAT64_SCHEMA: &str = "float64 data\n";
+/// The `ros2msg` definition of `sensor_msgs/msg/Temperature`.
 pub const TEMPERATURE_SCHEMA: &str = "std_msgs/Header header\n\nfloat64 temperature\n\nfloat64 variance\n\n================================================================================\nMSG: std_msgs/Header\nbuiltin_interfaces/Time stamp\nstring frame_id\n\n================================================================================\nMSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n";
 
 fn xyz_schema(title: &str, unit: &str) -> String {
@@ -125,12 +135,14 @@ pub fn magnetic_field_cdr(t_ns: i64, nt: [f64; 3]) -> Vec<u8> {
     c.0
 }
 
+/// `std_msgs/msg/Float64` holding `v` (the depth channel: MD in m).
 pub fn float64_cdr(v: f64) -> Vec<u8> {
     let mut c = CdrOut::new();
     c.f64(v);
     c.0
 }
 
+/// `sensor_msgs/msg/Temperature` of `celsius` at `t_ns`.
 pub fn temperature_cdr(t_ns: i64, celsius: f64) -> Vec<u8> {
     let mut c = CdrOut::new();
     c.header(t_ns, "probe");
@@ -234,6 +246,7 @@ impl<W: Write + Seek> std::fmt::Debug for LogWriter<W> {
 }
 
 impl<W: Write + Seek> LogWriter<W> {
+    /// A writer of `format` into `out`: depth and temperature channels when asked for, the slow channels every `slow_every` samples.
     pub fn new(
         out: W,
         format: LogFormat,
@@ -300,6 +313,7 @@ impl<W: Write + Seek> LogWriter<W> {
         Ok(w)
     }
 
+    /// Writes one sample (the slow channels every `slow_every`-th).
     pub fn write(&mut self, s: &Sample) -> Result<(), WriteError> {
         let slow = self.count.is_multiple_of(self.slow_every);
         self.count += 1;

@@ -196,7 +196,7 @@ mod tests {
         let file = std::fs::File::create(&path).expect("create"); // ok: test
         let metadata = vec![("units".to_string(), "m".to_string())];
         write_f64_columns(&columns, &metadata, file).expect("write"); // ok: test
-        let table = crate::table::read_table(&path).expect("read"); // ok: test
+        let table = crate::read::read_table(&path).expect("read"); // ok: test
         assert_eq!(table.rows(), n);
         for ((name, want), (got_name, got)) in columns.iter().zip(&table.columns) {
             assert_eq!(name, got_name);

@@ -41,4 +41,3 @@ fn parse_table(path: &Path, format: TableFormat, bytes: Vec<u8>) -> Result<Table
         )),
     }
 }
-

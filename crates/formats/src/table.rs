@@ -9,14 +9,18 @@ use crate::error::{FormatError, Result};
 /// One column's values.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Values {
+    /// Numbers, all present.
     F64(Vec<f64>),
     /// A number that may be missing (written empty / null).
     OptF64(Vec<Option<f64>>),
+    /// Counts.
     U32(Vec<u32>),
+    /// Text.
     Str(Vec<String>),
 }
 
 impl Values {
+    /// Rows.
     pub fn len(&self) -> usize {
         match self {
             Values::F64(v) => v.len(),
@@ -26,6 +30,7 @@ impl Values {
         }
     }
 
+    /// Whether there are no rows.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
@@ -40,6 +45,7 @@ impl Values {
         }
     }
 
+    /// Every row as text, as CSV writes it.
     pub fn as_strings(&self) -> Vec<String> {
         (0..self.len()).map(|i| self.text(i, None)).collect()
     }
@@ -80,7 +86,9 @@ impl Values {
 /// Named columns of equal length, and key-value metadata for Parquet.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Table {
+    /// The columns in output order, each with its name.
     pub columns: Vec<(String, Values)>,
+    /// Key-value metadata: the run's settings (Parquet key-value metadata, LAS `~Parameter`, WITSML elements).
     pub metadata: Vec<(String, String)>,
     /// Columns that only a format with a place for them writes (WITSML's `rawData`: the
     /// raw sensor means `gx .. bz` of `process`); not columns of the CSV, JSON or Parquet
@@ -91,8 +99,11 @@ pub struct Table {
 /// Output formats, from the file's extension.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum TableFormat {
+    /// Comma-separated values with a header row.
     Csv,
+    /// A JSON list of records.
     Json,
+    /// Apache Parquet.
     Parquet,
     /// WITSML 1.4.1.1 (`.xml`): a `trajectorys` document.
     Witsml,
@@ -101,6 +112,7 @@ pub enum TableFormat {
 }
 
 impl TableFormat {
+    /// The format a file's extension names (any case; `.pq` is Parquet).
     pub fn from_path(path: &Path) -> Result<Self> {
         match path
             .extension()
@@ -122,10 +134,12 @@ impl TableFormat {
 }
 
 impl Table {
+    /// Appends a column.
     pub fn push(&mut self, name: &str, values: Values) {
         self.columns.push((name.to_string(), values));
     }
 
+    /// Rows (the length of the first column).
     pub fn rows(&self) -> usize {
         self.columns.first().map_or(0, |(_, v)| v.len())
     }
@@ -138,6 +152,7 @@ impl Table {
             .map(|(_, v)| v.as_str())
     }
 
+    /// The column named `name`, in any case.
     pub fn column(&self, name: &str) -> Option<&Values> {
         self.columns
             .iter()

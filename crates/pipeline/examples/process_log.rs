@@ -6,8 +6,8 @@
 
 use std::io::Write;
 
-use boresight_pipeline::{Log, Settings, process_log};
-use boresight_solver::{NorthReference, ProbeModel, SolveModel, Solver};
+use boresight_pipeline::{Log, Settings, load_probe, process_log};
+use boresight_solver::{NorthReference, SolveModel, Solver};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
@@ -16,7 +16,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let declination: f64 = args.next().map_or(Ok(3.5), |d| d.parse())?;
 
     let solver = Solver::new(
-        ProbeModel::load(probe.as_ref())?,
+        load_probe(probe.as_ref())?,
         SolveModel::Exact,
         NorthReference::new(declination.to_radians(), 0.0),
     )?;

@@ -221,8 +221,7 @@ pub fn clearance(
             let (r_traj, r_columns) = match kick_off {
                 Some(kop) => {
                     sub = below(reference, kop)?;
-                    let cov =
-                        position_uncertainty(&sub, &with_tie(TieOn::Station))?.covariances;
+                    let cov = position_uncertainty(&sub, &with_tie(TieOn::Station))?.covariances;
                     sub_columns = Columns::of(&sub, cov);
                     (&sub, &sub_columns)
                 }

@@ -77,7 +77,7 @@ pub enum PipelineError {
         /// The log.
         path: PathBuf,
         /// Why.
-        source: boresight_uncertainty::UncertaintyError,
+        source: Box<boresight_uncertainty::UncertaintyError>,
     },
     /// The stand run could not be fitted.
     #[error("{}: {source}", path.display())]

@@ -8,17 +8,22 @@ use crate::{PipelineError, find_stations};
 /// What the samples showed.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct SampleSpan {
+    /// Smallest MD seen.
     pub md_min: Option<f64>,
+    /// Largest MD seen.
     pub md_max: Option<f64>,
     /// The longest time between two samples, and where it starts (s on the log clock).
     pub longest_gap: Option<(f64, f64)>,
+    /// The stills found, with the run's station detection.
     pub stills: Vec<RawStation>,
 }
 
 /// A log inspected.
 #[derive(Debug)]
 pub struct Inspection {
+    /// What the read found: format, channels, counts, truncation.
     pub report: ReadReport,
+    /// What the samples showed.
     pub span: SampleSpan,
 }
 

@@ -15,8 +15,8 @@ use crate::window::ToolfaceFree;
 use boresight_survey::{Method, Station, Stations, TieIn, Trajectory};
 use boresight_types::{Sample, Units};
 
-use crate::uncertainty::{PositionUncertainty, UncertaintySettings, position_uncertainty};
 use crate::PipelineError;
+use crate::uncertainty::{PositionUncertainty, UncertaintySettings, position_uncertainty};
 
 /// Where stations come from (docs/model.md#stations).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -249,12 +249,13 @@ pub fn solve_and_survey(
         });
     }
     let stations = Stations::from(survey).in_units(settings.units);
-    let mut t = Trajectory::compute(stations, &settings.tie_in, settings.method).map_err(
-        |source| PipelineError::Survey {
-            path: path_buf(),
-            source,
-        },
-    )?;
+    let mut t =
+        Trajectory::compute(stations, &settings.tie_in, settings.method).map_err(|source| {
+            PipelineError::Survey {
+                path: path_buf(),
+                source,
+            }
+        })?;
     t.set_vs_azimuth(settings.vs_azimuth);
     Ok(Surveyed {
         stations: solved,
@@ -276,7 +277,7 @@ pub fn process_log(
             position_uncertainty(&surveyed.trajectory, u).map_err(|e| match e {
                 PipelineError::Uncertainty(source) => PipelineError::LogUncertainty {
                     path: log.path().to_path_buf(),
-                    source,
+                    source: Box::new(source),
                 },
                 e => e,
             })?,

@@ -318,7 +318,10 @@ mod tests {
         assert_eq!(r.north().declination, 3.5f64.to_radians());
         assert!(r.declination_known());
         let limits = r.qc_limits(QcLimits::default());
-        assert_eq!((limits.b_total, limits.tol_b_total), (Some(50_000.0), 300.0));
+        assert_eq!(
+            (limits.b_total, limits.tol_b_total),
+            (Some(50_000.0), 300.0)
+        );
         assert_eq!(
             r.stand().expect("complete"), // ok: test
             Reference {
@@ -377,7 +380,10 @@ mod tests {
         let model = ErrorModel::find("A001Mc").expect("bundled"); // ok: test
         let bare = ReferenceField::resolve(&FieldValues::default()).expect("valid"); // ok: test
         let e = UncertaintySettings::new(model.clone(), &bare, &UncertaintyOptions::default());
-        assert!(matches!(e, Err(SetupError::ModelNeedsField { .. })), "{e:?}");
+        assert!(
+            matches!(e, Err(SetupError::ModelNeedsField { .. })),
+            "{e:?}"
+        );
         let field = ReferenceField::resolve(&FieldValues {
             b_total_nt: Some(50_000.0),
             dip_deg: Some(72.0),

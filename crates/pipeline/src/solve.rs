@@ -7,9 +7,11 @@ use boresight_types::StationReading;
 /// A reading with its solution and flags.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolvedReading {
+    /// The readings solved.
     pub reading: StationReading,
     /// The solution of the corrected field when multi-station analysis is on.
     pub solution: StationSolution,
+    /// What QC flagged.
     pub flags: QcFlags,
     /// The solution before the multi-station correction, when it is on.
     pub uncorrected: Option<StationSolution>,
@@ -18,8 +20,11 @@ pub struct SolvedReading {
 /// What a run found, for the summary line.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct QcSummary {
+    /// Stations solved.
     pub stations: usize,
+    /// Stations with at least one flag.
     pub flagged: usize,
+    /// How many stations carry each flag, by the flag's name.
     pub per_flag: Vec<(&'static str, usize)>,
     /// Largest |azimuth difference| of the chosen model from the exact solve (radians) and
     /// the MD where it occurs; only for `paper-eq10`.
@@ -48,7 +53,9 @@ pub fn solve_readings(
         .zip(solutions)
         .map(|(r, (solution, uncorrected))| {
             if solver.model() != SolveModel::Exact {
-                let d = solver.azimuth_error_vs_exact(&Vector3::from(r.accel), &Vector3::from(r.mag)).abs();
+                let d = solver
+                    .azimuth_error_vs_exact(&Vector3::from(r.accel), &Vector3::from(r.mag))
+                    .abs();
                 if worst.is_none_or(|(w, _)| d > w) {
                     worst = Some((d, r.md));
                 }

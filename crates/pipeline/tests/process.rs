@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use boresight_pipeline::{Log, Settings, process_log};
 use boresight_reader::delimited::Delimited;
-use boresight_solver::{NorthReference, ProbeModel, QcLimits, SolveModel, Solver};
+use boresight_solver::{NorthReference, QcLimits, SolveModel, Solver};
 
 fn fixture(rel: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -16,7 +16,8 @@ fn fixture(rel: &str) -> PathBuf {
 }
 
 fn settings() -> Settings {
-    let probe = ProbeModel::load(&fixture("fixtures/solve/probe.toml")).expect("probe"); // ok: test
+    let probe =
+        boresight_pipeline::load_probe(&fixture("fixtures/solve/probe.toml")).expect("probe"); // ok: test
     let north = NorthReference::new(3.5_f64.to_radians(), 0.0);
     let mut s = Settings::new(Solver::new(probe, SolveModel::Exact, north).expect("solver")); // ok: test
     s.limits = QcLimits {

@@ -3,9 +3,9 @@
 
 use std::io::Cursor;
 
+use boresight_formats::log_writer::{LogFormat, LogWriter, McapOptions};
 use boresight_reader::Sample;
 use boresight_reader::{Log, ReadOptions};
-use boresight_formats::log_writer::{LogFormat, LogWriter, McapOptions};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
 fn samples(n: usize) -> Vec<Sample> {

@@ -11,13 +11,38 @@ use boresight_types::Sample;
 /// One reading of one channel, in the tool's units (g, nT, m, °C).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Reading {
-    Accel { t_ns: i64, g: [f64; 3] },
-    Mag { t_ns: i64, nt: [f64; 3] },
-    Depth { t_ns: i64, md: f64 },
-    Temp { t_ns: i64, celsius: f64 },
+    /// An accelerometer reading.
+    Accel {
+        /// Time, ns on the log's clock.
+        t_ns: i64,
+        /// Acceleration, g (gravity convention).
+        g: [f64; 3],
+    },
+    /// A fluxgate reading.
+    Mag {
+        /// Time, ns.
+        t_ns: i64,
+        /// Field, nT.
+        nt: [f64; 3],
+    },
+    /// A depth reading.
+    Depth {
+        /// Time, ns.
+        t_ns: i64,
+        /// Measured depth, m.
+        md: f64,
+    },
+    /// A temperature reading.
+    Temp {
+        /// Time, ns.
+        t_ns: i64,
+        /// Temperature, °C.
+        celsius: f64,
+    },
 }
 
 impl Reading {
+    /// The reading's time, ns.
     pub fn t_ns(&self) -> i64 {
         match *self {
             Reading::Accel { t_ns, .. }
@@ -106,6 +131,7 @@ pub struct Assembler {
 }
 
 impl Assembler {
+    /// An assembler that waits at most `max_wait_ns` for a slow channel before it emits a sample without it.
     pub fn new(max_wait_ns: i64) -> Self {
         Self {
             pending: VecDeque::new(),

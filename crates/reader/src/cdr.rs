@@ -19,6 +19,7 @@ pub struct Cdr<'a> {
 }
 
 impl<'a> Cdr<'a> {
+    /// A reader of one CDR payload: its encapsulation header checked (little endian only).
     pub fn new(payload: &'a [u8]) -> Result<Self, CdrError> {
         let header = payload.get(..4).ok_or_else(|| {
             CdrError(format!(
@@ -68,6 +69,7 @@ impl<'a> Cdr<'a> {
         Ok(out)
     }
 
+    /// The next `uint32`, aligned.
     pub fn u32(&mut self) -> Result<u32, CdrError> {
         let b = self.take::<4>()?;
         Ok(if self.little {
@@ -77,6 +79,7 @@ impl<'a> Cdr<'a> {
         })
     }
 
+    /// The next `float64`, aligned.
     pub fn f64(&mut self) -> Result<f64, CdrError> {
         let b = self.take::<8>()?;
         Ok(if self.little {
@@ -120,6 +123,7 @@ impl<'a> Cdr<'a> {
         self.skip_string()
     }
 
+    /// A `geometry_msgs/Vector3`: three `float64`.
     pub fn vector3(&mut self) -> Result<[f64; 3], CdrError> {
         Ok([self.f64()?, self.f64()?, self.f64()?])
     }

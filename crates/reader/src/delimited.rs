@@ -27,8 +27,11 @@ pub const UTF8_BOM: &[u8] = b"\xef\xbb\xbf";
 /// What is wrong, and where: the 1-based line, and the column when one cell is at fault.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct DelimitedError {
+    /// The 1-based line of the file.
     pub line: usize,
+    /// The column's name, when one is at fault.
     pub column: Option<String>,
+    /// What is wrong.
     pub message: String,
 }
 
@@ -147,6 +150,7 @@ impl<'r> Row<'r> {
         self.cells.len()
     }
 
+    /// Whether the row has no cells.
     pub fn is_empty(&self) -> bool {
         self.cells.is_empty()
     }
@@ -263,6 +267,7 @@ impl<'a> Delimited<'a> {
         self.names.iter().position(|n| n.eq_ignore_ascii_case(name))
     }
 
+    /// The separator found in the header: `,`, `\t` or `;`.
     pub fn separator(&self) -> u8 {
         self.separator
     }
@@ -398,7 +403,7 @@ impl<'a> Delimited<'a> {
 
     /// Columns `idx` of every row as finite numbers, for big numeric tables. A text without
     /// quotes is cut into pieces at line ends and read in parallel, a plain line's numbers
-    /// in one walk along it ([`plain_numbers`]); any other line, and any text with a quote,
+    /// in one walk along it (`plain_numbers`); any other line, and any text with a quote,
     /// goes through [`Self::for_each_row`], which names the line and column at fault.
     pub fn numeric_columns<const N: usize>(
         &self,

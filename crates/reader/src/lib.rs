@@ -11,6 +11,8 @@
 //! Every delimited text the project reads (logs here, and the surveys, station tables and
 //! golden files of `boresight-formats`) goes through one reader, [`delimited`].
 
+#![warn(missing_docs)]
+
 mod assemble;
 pub mod cdr;
 mod csv_log;
@@ -32,9 +34,13 @@ pub use mcap_log::{ChannelInfo, Role, STANDARD_GRAVITY};
 /// Choices that change how a log is read.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReadOptions {
+    /// The accelerometer channel's topic (default: found by schema, then `/probe/accel`).
     pub accel_topic: Option<String>,
+    /// The fluxgate channel's topic (default: by schema, then `/probe/mag`).
     pub mag_topic: Option<String>,
+    /// The depth channel's topic (default: `/depth`, then `/probe/depth`).
     pub depth_topic: Option<String>,
+    /// The temperature channel's topic (default: by schema, then `/probe/temperature`).
     pub temp_topic: Option<String>,
     /// Factor from the log's accelerometer unit to g for JSON and CSV logs (1, or
     /// 1/9.80665 for m/s²). ROS 2 logs are always m/s² of specific force.
@@ -62,18 +68,23 @@ impl Default for ReadOptions {
 /// Counts and times of one channel.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ChannelStats {
+    /// Messages read.
     pub count: u64,
+    /// Time of the first, ns on the log's clock.
     pub first_ns: Option<i64>,
+    /// Time of the last, ns.
     pub last_ns: Option<i64>,
 }
 
 impl ChannelStats {
+    /// Counts a message at time `t` (ns).
     pub fn add(&mut self, t: i64) {
         self.count += 1;
         self.first_ns = Some(self.first_ns.map_or(t, |f| f.min(t)));
         self.last_ns = Some(self.last_ns.map_or(t, |l| l.max(t)));
     }
 
+    /// Adds another pass's counts (a chunk read in parallel).
     pub fn merge(&mut self, o: &ChannelStats) {
         self.count += o.count;
         for t in [o.first_ns, o.last_ns].into_iter().flatten() {
@@ -96,14 +107,18 @@ impl ChannelStats {
 /// The two kinds of log.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LogKind {
+    /// An MCAP file.
     Mcap,
+    /// A CSV table of samples.
     Csv,
 }
 
 /// A channel of an MCAP log and what was read from it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChannelSummary {
+    /// The channel.
     pub info: ChannelInfo,
+    /// What was read from it.
     pub stats: ChannelStats,
 }
 
@@ -112,6 +127,7 @@ pub struct ChannelSummary {
 pub struct Truncation {
     /// Byte offset of the record the file ends inside (or the file length).
     pub record_offset: u64,
+    /// The file's length.
     pub file_len: u64,
     /// Whether the file ends exactly at a record boundary (nothing lost but the summary).
     pub clean: bool,
@@ -120,19 +136,27 @@ pub struct Truncation {
 /// What a read found besides the samples.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct ReadReport {
+    /// The kind of log.
     pub format: Option<LogKind>,
+    /// The MCAP channels and what was read from each.
     pub channels: Vec<ChannelSummary>,
     /// CSV column names.
     pub columns: Vec<String>,
     /// Samples handed on.
     pub samples: u64,
+    /// Time of the first sample, ns.
     pub first_ns: Option<i64>,
+    /// Time of the last sample, ns.
     pub last_ns: Option<i64>,
     /// Readings older than ones already handed on (time going backward), dropped.
     pub out_of_order: u64,
+    /// Where the file was cut short, when it was.
     pub truncation: Option<Truncation>,
+    /// What was recovered or skipped, for the user.
     pub warnings: Vec<String>,
+    /// Whether the log has a depth channel.
     pub has_depth: bool,
+    /// Whether the log has a temperature channel.
     pub has_temperature: bool,
 }
 
@@ -253,18 +277,22 @@ impl Log {
         })
     }
 
+    /// The file the log was read from (or the name it was given).
     pub fn path(&self) -> &Path {
         &self.path
     }
 
+    /// The kind of log.
     pub fn format(&self) -> LogKind {
         self.format
     }
 
+    /// The log's size in bytes.
     pub fn len(&self) -> u64 {
         self.bytes().len() as u64
     }
 
+    /// Whether the log holds no bytes.
     pub fn is_empty(&self) -> bool {
         self.bytes().is_empty()
     }

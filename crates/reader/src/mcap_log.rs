@@ -12,9 +12,8 @@ use rayon::prelude::*;
 
 use crate::assemble::Reading;
 use crate::mcap_records::{
-    RecordRef, chunk_head, next_record, u16_at, u64_at,
     self, ChunkIndex, OP_CHANNEL, OP_CHUNK, OP_DATA_END, OP_FOOTER, OP_HEADER, OP_MESSAGE,
-    OP_SCHEMA, Summary,
+    OP_SCHEMA, RecordRef, Summary, chunk_head, next_record, u16_at, u64_at,
 };
 use crate::{ChannelStats, ReadError, ReadOptions, cdr, json};
 
@@ -25,13 +24,18 @@ pub use boresight_types::STANDARD_GRAVITY;
 /// What a channel gives the tool.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Role {
+    /// Accelerometers.
     Accel,
+    /// Fluxgates.
     Mag,
+    /// Measured depth.
     Depth,
+    /// Temperature.
     Temp,
 }
 
 impl Role {
+    /// The role's name in messages.
     pub fn name(self) -> &'static str {
         match self {
             Role::Accel => "accelerometer",
@@ -54,11 +58,17 @@ enum Codec {
 /// A channel as the file declares it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChannelInfo {
+    /// The channel id.
     pub id: u16,
+    /// Its topic.
     pub topic: String,
+    /// `json` or `cdr`.
     pub message_encoding: String,
+    /// The schema's name (`sensor_msgs/msg/Imu`, ...).
     pub schema_name: String,
+    /// `jsonschema`, `ros2msg`, ...
     pub schema_encoding: String,
+    /// What the run reads from it, when anything.
     pub role: Option<Role>,
 }
 

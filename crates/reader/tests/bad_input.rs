@@ -3,8 +3,8 @@
 use std::collections::BTreeMap;
 use std::io::Cursor;
 
-use boresight_reader::ReadOptions;
 use boresight_formats::log_writer::{LogFormat, McapOptions};
+use boresight_reader::ReadOptions;
 use proptest::prelude::*;
 
 use crate::common::{Dir, read, samples, write_log};

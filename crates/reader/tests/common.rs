@@ -1,9 +1,9 @@
 use std::io::Cursor;
 use std::path::{Path, PathBuf};
 
+use boresight_formats::log_writer::{LogFormat, LogWriter, McapOptions};
 use boresight_reader::Sample;
 use boresight_reader::{Log, ReadError, ReadOptions, ReadReport};
-use boresight_formats::log_writer::{LogFormat, LogWriter, McapOptions};
 
 /// `n` samples at 100 Hz: a slowly turning tool, depth every sample (written every
 /// `slow_every`), temperature rising.

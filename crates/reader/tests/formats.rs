@@ -1,8 +1,8 @@
 //! Every format reads back to the samples that were written.
 
+use boresight_formats::log_writer::{LogFormat, McapOptions};
 use boresight_reader::ReadOptions;
 use boresight_reader::Sample;
-use boresight_formats::log_writer::{LogFormat, McapOptions};
 
 use crate::common::{Dir, read, samples, write_log};
 

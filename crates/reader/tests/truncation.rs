@@ -1,8 +1,8 @@
 //! A log cut short at any byte yields every complete message, never a panic, and what is
 //! recovered only grows with the length kept.
 
-use boresight_reader::ReadOptions;
 use boresight_formats::log_writer::{LogFormat, McapOptions};
+use boresight_reader::ReadOptions;
 
 use crate::common::{Dir, read, samples, write_log};
 

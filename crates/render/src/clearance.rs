@@ -93,3 +93,11 @@ pub fn clearance_metadata(run: &ClearanceRun<'_>) -> Vec<(String, String)> {
     ));
     m
 }
+
+/// `clearance`'s finished table: one row per reference station per offset, with the run's
+/// metadata.
+pub fn clearance_output(results: &[OffsetClearance], run: &ClearanceRun<'_>) -> Table {
+    let mut table = clearance_table(results);
+    table.metadata = clearance_metadata(run);
+    table
+}

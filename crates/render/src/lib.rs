@@ -38,12 +38,18 @@ mod truth;
 mod uncertainty;
 
 pub use calibration::{calibration_file, calibration_report};
-pub use clearance::{ClearanceRun, clearance_metadata, clearance_summary, clearance_table};
+pub use clearance::{
+    ClearanceRun, clearance_metadata, clearance_output, clearance_summary, clearance_table,
+};
 pub use inspect::{inspect_json, inspect_text};
 pub use metadata::{reference_metadata, solver_metadata};
 pub use msa::{msa_metadata, msa_report};
 pub use output::{Rows, process_output, trajectory_output};
 pub use process::{process_table, solve_table, stations_table};
-pub use trajectory::{RowKinds, station_rows, trajectory_metadata, trajectory_summary, trajectory_table};
+pub use trajectory::{
+    RowKinds, station_rows, trajectory_metadata, trajectory_summary, trajectory_table,
+};
 pub use truth::{plan_truth_table, stand_truth_table, survey_truth_table};
-pub use uncertainty::{covariance_columns, error_sources_table, uncertainty_columns, uncertainty_metadata};
+pub use uncertainty::{
+    covariance_columns, error_sources_table, uncertainty_columns, uncertainty_metadata,
+};

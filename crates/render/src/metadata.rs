@@ -37,4 +37,3 @@ pub fn solver_metadata(solver: &Solver, calibration: Option<&Path>) -> Vec<(Stri
         ),
     ]
 }
-

@@ -106,4 +106,3 @@ pub fn msa_report(fit: &MsaFit, mds: &[f64], units: Option<Units>) -> String {
     }
     out
 }
-

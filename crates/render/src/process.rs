@@ -153,4 +153,3 @@ pub fn solve_table(solved: &[SolvedReading]) -> Table {
     }
     table
 }
-

@@ -66,6 +66,7 @@ pub fn station_rows(t: Trajectory) -> Table {
 /// `typeTrajStation`): how many tie-in rows come first, and the kind of the others.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RowKinds {
+    /// Rows before the first station (an inserted tie-in).
     pub tie_in_rows: usize,
     /// A WITSML `TrajStationType` (`magnetic multi-shot` for a probe's stations,
     /// `unknown` for a station list of unknown origin or interpolated rows).
@@ -129,4 +130,3 @@ pub fn trajectory_summary(t: &Trajectory) -> String {
         None => "no points".into(),
     }
 }
-

@@ -70,4 +70,3 @@ pub fn stand_truth_table(attitudes: &[Attitude]) -> Table {
     truth.push("toolface", f(&|a| a.toolface.to_degrees()));
     truth
 }
-

@@ -123,4 +123,3 @@ pub fn error_sources_table(t: &Trajectory, u: &PositionUncertainty, model: &Erro
     }
     table
 }
-

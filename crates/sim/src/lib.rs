@@ -4,6 +4,8 @@
 //! samples are written as a log by `boresight_formats::log_writer`; nothing here reads or
 //! writes a file.
 
+#![warn(missing_docs)]
+
 pub mod simulate;
 
 use boresight_solver::{EarthField, ProbeModel};
@@ -16,10 +18,13 @@ use crate::simulate::{RunShape, TruthStation, simulate_run};
 #[derive(Debug, thiserror::Error)]
 pub enum SimError {
     #[error("the plan: {0}")]
+    /// The plan could not be computed.
     Plan(SurveyError),
     #[error("the truth: {0}")]
+    /// The truth could not be computed along the plan.
     Truth(SurveyError),
     #[error("the plan needs at least two stations")]
+    /// A plan of fewer than two stations.
     ShortPlan,
 }
 

@@ -15,6 +15,7 @@ use boresight_types::Sample;
 pub struct Rng([u64; 4]);
 
 impl Rng {
+    /// A generator seeded with `seed` (the same seed, the same run).
     pub fn new(seed: u64) -> Self {
         let mut x = seed;
         let mut next = || {
@@ -27,6 +28,7 @@ impl Rng {
         Rng([next(), next(), next(), next()])
     }
 
+    /// The next 64 random bits.
     pub fn next_u64(&mut self) -> u64 {
         let s = &mut self.0;
         let result = s[1].wrapping_mul(5).rotate_left(7).wrapping_mul(9);
@@ -62,15 +64,19 @@ impl Rng {
 pub struct RunShape {
     /// Where the run starts and ends (m MD).
     pub start_md: f64,
+    /// Where the run ends (m MD).
     pub end_md: f64,
     /// Where the winch stops (m MD, increasing, within the run).
     pub stops: Vec<f64>,
+    /// Seconds the winch stands at each stop.
     pub stop_seconds: f64,
     /// Winch speed (m/s).
     pub speed: f64,
+    /// Sensor sample rate, Hz.
     pub rate_hz: f64,
     /// 1σ sensor noise, g and nT.
     pub noise_accel: f64,
+    /// 1σ fluxgate noise, nT.
     pub noise_mag: f64,
     /// Extra accelerometer scatter while moving (vibration), 1σ in g.
     pub vibration: f64,
@@ -80,6 +86,7 @@ pub struct RunShape {
     pub toolface_rate: f64,
     /// Temperature at surface and gradient (°C, °C per m of MD).
     pub surface_temp: f64,
+    /// Temperature gradient, °C per m of MD.
     pub temp_gradient: f64,
     /// Log clock at the start, ns.
     pub t0_ns: i64,
@@ -113,14 +120,21 @@ impl Default for RunShape {
 /// The truth of one stop: what the log should solve to.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TruthStation {
+    /// The stop's MD, m.
     pub md: f64,
     /// Radians; azimuth from true north, and from magnetic north.
     pub inclination: f64,
+    /// Azimuth from true north, radians.
     pub azimuth: f64,
+    /// Azimuth from magnetic north, radians.
     pub azimuth_mag: f64,
+    /// Toolface during the stop, radians.
     pub toolface: f64,
+    /// When the stop starts, ns on the log's clock.
     pub t_start_ns: i64,
+    /// When it ends, ns.
     pub t_end_ns: i64,
+    /// Probe temperature, °C.
     pub temp: f64,
 }
 
@@ -206,12 +220,15 @@ pub fn simulate_run(
 pub struct StandShape {
     /// Still orientations, spread over the sphere.
     pub count: usize,
+    /// Seconds the probe stands in each orientation.
     pub still_seconds: f64,
     /// Time to turn from one orientation to the next.
     pub turn_seconds: f64,
+    /// Sensor sample rate, Hz.
     pub rate_hz: f64,
     /// 1σ noise, g and nT.
     pub noise_accel: f64,
+    /// 1σ fluxgate noise, nT.
     pub noise_mag: f64,
 }
 

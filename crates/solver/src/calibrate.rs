@@ -18,7 +18,9 @@ use crate::{ModelError, ProbeModel, TriadModel};
 /// One still of the stand: the averaged raw readings (g, nT).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Still {
+    /// Accelerometers, g.
     pub accel: Vector3<f64>,
+    /// Fluxgates, nT.
     pub mag: Vector3<f64>,
 }
 
@@ -34,12 +36,21 @@ pub struct Reference {
 }
 
 #[derive(Debug, Clone, PartialEq, Error)]
+/// Why a stand run could not be fitted.
 pub enum CalibrationError {
     #[error("{found} stills found; a calibration needs at least {needed} orientations")]
-    TooFewStills { found: usize, needed: usize },
+    /// Too few stills to determine the model.
+    TooFewStills {
+        /// Stills found.
+        found: usize,
+        /// Orientations needed.
+        needed: usize,
+    },
     #[error("the ellipsoid fit failed: the orientations do not span the sphere ({0})")]
+    /// The orientations do not span the sphere.
     Degenerate(String),
     #[error("the fitted model is unusable: {0}")]
+    /// The fitted model is not usable.
     Model(#[from] ModelError),
 }
 
@@ -48,23 +59,33 @@ pub enum CalibrationError {
 pub struct Residuals {
     /// RMS and worst of |g| − G (g), |m| − B (nT) and dip − ν (radians).
     pub gravity: (f64, f64),
+    /// RMS and worst of |m| − B, nT.
     pub field: (f64, f64),
+    /// RMS and worst of dip − ν, radians.
     pub dip: (f64, f64),
 }
 
 /// A fitted parameter with its standard error.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Parameter {
+    /// The parameter's name (`bias_x`, `T[0][1]`, ...).
     pub name: String,
+    /// Its fitted value.
     pub value: f64,
+    /// Its standard error, scaled by the residuals' scatter.
     pub std_error: f64,
 }
 
 #[derive(Debug, Clone, PartialEq)]
+/// A fitted stand run: the probe model, the residuals before and after, every parameter with its standard error, the strong correlations.
 pub struct Calibration {
+    /// The fitted probe.
     pub model: ProbeModel,
+    /// Residuals of the starting model (the ellipsoid fit).
     pub before: Residuals,
+    /// Residuals of the fitted model.
     pub after: Residuals,
+    /// Every parameter with its standard error.
     pub parameters: Vec<Parameter>,
     /// The strongest correlations between parameters, |ρ| ≥ 0.9, strongest first.
     /// (Parameters: the inverse maps `g = T (raw − bias)`, `m = M (raw − bias)`, in g and nT.)

@@ -116,13 +116,19 @@ mod tests {
     fn the_spec_round_trips_through_the_axes_form() {
         let p = ProbeModel::from_spec(&tilted()).expect("valid"); // ok: test
         let mut written = p.to_spec();
-        assert!(matches!(written.magnetometer.mounting, Some(Mounting::Given(_))));
+        assert!(matches!(
+            written.magnetometer.mounting,
+            Some(Mounting::Given(_))
+        ));
         // What a reader of the written file sees: the axes, the angles only as a comment.
         written.magnetometer.mounting = None;
         let q = ProbeModel::from_spec(&written).expect("own output reads back"); // ok: test
         assert_eq!(p.magnetometer.axes(), q.magnetometer.axes());
         assert_eq!(p.accelerometer, q.accelerometer);
-        assert_eq!(ProbeModel::from_spec(&CalibrationSpec::default()), Ok(ProbeModel::ideal()));
+        assert_eq!(
+            ProbeModel::from_spec(&CalibrationSpec::default()),
+            Ok(ProbeModel::ideal())
+        );
     }
 
     #[test]
@@ -141,7 +147,12 @@ mod tests {
         assert!(e.contains("accelerometer.scale[1]"), "{e}");
         let mut spec = CalibrationSpec::default();
         spec.magnetometer.axes = Some([[1.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]);
-        let e = ProbeModel::from_spec(&spec).expect_err("singular").to_string(); // ok: test
-        assert!(e.contains("magnetometer.axes") && e.contains("ill-conditioned"), "{e}");
+        let e = ProbeModel::from_spec(&spec)
+            .expect_err("singular")
+            .to_string(); // ok: test
+        assert!(
+            e.contains("magnetometer.axes") && e.contains("ill-conditioned"),
+            "{e}"
+        );
     }
 }

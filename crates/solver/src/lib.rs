@@ -15,6 +15,8 @@
 //! Finding stations in a log is `boresight-stations`' work, simulating one
 //! `boresight-sim`'s: this crate is the sensor maths alone.
 
+#![warn(missing_docs)]
+
 pub mod angle;
 pub mod calibrate;
 mod calibration_spec;

@@ -23,13 +23,16 @@ pub enum MsaTerm {
     AxialBias,
     /// Cross-axial biases `b_x`, `b_y`, nT.
     BiasX,
+    /// Cross-axial bias `b_y`, nT.
     BiasY,
     /// Cross-axial scale errors `s_x`, `s_y` (dimensionless; reported in ppm).
     ScaleX,
+    /// Cross-axial scale error `s_y`.
     ScaleY,
 }
 
 impl MsaTerm {
+    /// The term's symbol in reports (`bz`, `bx`, ...).
     pub fn name(self) -> &'static str {
         match self {
             MsaTerm::AxialBias => "bz",
@@ -60,12 +63,15 @@ impl MsaTerm {
 /// The body-frame correction the fit found: `m_c = (1 + scale) ⊙ m − bias`.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct MsaCorrection {
+    /// `b`, nT.
     pub bias: Vector3<f64>,
+    /// `s`, dimensionless.
     pub scale: Vector3<f64>,
 }
 
 impl MsaCorrection {
     #[inline]
+    /// The corrected field of a station.
     pub fn apply(&self, m: &Vector3<f64>) -> Vector3<f64> {
         (m + m.component_mul(&self.scale)) - self.bias
     }
@@ -88,10 +94,13 @@ impl MsaCorrection {
 /// What the fit compares with, and how hard it tries. Angles in radians.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MsaSettings {
+    /// The reference total field, nT.
     pub b_total: f64,
+    /// The reference dip, rad.
     pub dip: f64,
     /// The weights: a residual of one tolerance counts one.
     pub tol_b_total: f64,
+    /// The dip tolerance, rad.
     pub tol_dip: f64,
     /// Stations within this angle of horizontal magnetic east-west are left out.
     pub east_west: f64,
@@ -105,6 +114,7 @@ pub struct MsaSettings {
 }
 
 impl MsaSettings {
+    /// The settings of a reference and its QC tolerances, with the default limits for east-west, outliers and station counts.
     pub fn new(b_total: f64, dip: f64, tol_b_total: f64, tol_dip: f64) -> Self {
         Self {
             b_total,
@@ -125,7 +135,13 @@ pub enum Exclusion {
     /// Within the east-west limit: the axial term is unobservable there.
     EastWest,
     /// Its residual after the fit (B in nT, dip in radians) was an outlier's.
-    Outlier { b_residual: f64, dip_residual: f64 },
+    /// Its residual after the fit (B in nT, dip in radians) was an outlier's.
+    Outlier {
+        /// B residual, nT.
+        b_residual: f64,
+        /// Dip residual, rad.
+        dip_residual: f64,
+    },
     /// The caller left it out (a truncated station, say).
     Given,
 }
@@ -133,30 +149,39 @@ pub enum Exclusion {
 /// RMS of the B_total (nT) and dip (radians) residuals over the stations used.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Residuals {
+    /// B_total, nT.
     pub b_total: f64,
+    /// Dip, rad.
     pub dip: f64,
 }
 
 /// The fit: terms with their standard errors and correlations, what it used and left out.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MsaFit {
+    /// The terms fitted.
     pub terms: Vec<MsaTerm>,
+    /// Their values (nT, or dimensionless for scales).
     pub values: Vec<f64>,
     /// Standard errors, scaled by the residuals' own scatter (a posteriori).
     pub std_errors: Vec<f64>,
     /// Correlations of the terms, row-major `terms.len()²`.
     pub correlations: Vec<f64>,
+    /// The correction as one body-frame bias and scale.
     pub correction: MsaCorrection,
     /// Indexes of the stations the fit used.
     pub used: Vec<usize>,
+    /// The stations left out, with why.
     pub excluded: Vec<(usize, Exclusion)>,
     /// Spread of the used stations' toolfaces: `1 − |mean e^{iφ}|` (0 all alike, 1 spread
     /// evenly) and the same of `e^{2iφ}`.
     pub toolface_spread: (f64, f64),
     /// Why the cross-axial terms were not fitted, when they were not.
     pub cross_axial_note: Option<String>,
+    /// Residuals before the correction.
     pub before: Residuals,
+    /// Residuals after it.
     pub after: Residuals,
+    /// Gauss-Newton steps taken.
     pub iterations: usize,
 }
 
@@ -166,20 +191,34 @@ pub enum MsaError {
     #[error(
         "multi-station analysis needs at least {needed} stations away from magnetic east-west; this run has {usable} ({east_west} within {limit_deg:.0}° of east-west, {given} left out otherwise)"
     )]
+    /// Too few stations away from magnetic east-west.
     TooFewStations {
+        /// Stations usable.
         usable: usize,
+        /// Stations needed.
         needed: usize,
+        /// Stations left out near east-west.
         east_west: usize,
+        /// Stations the caller left out.
         given: usize,
+        /// The east-west limit, degrees.
         limit_deg: f64,
     },
     #[error(
         "the run's geometry does not determine the axial term: from these stations it is known only to ±{sigma:.0} nT at the tolerances, more than the {tol:.0} nT B tolerance (attitudes too alike)"
     )]
-    AxialUndetermined { sigma: f64, tol: f64 },
+    /// The attitudes do not determine the axial term within the B tolerance.
+    AxialUndetermined {
+        /// Its standard error at the tolerances, nT.
+        sigma: f64,
+        /// The B tolerance, nT.
+        tol: f64,
+    },
     #[error("the fit did not converge ({0})")]
+    /// The fit diverged or stalled.
     NoConvergence(String),
     #[error("multi-station analysis needs the reference field (total field and dip)")]
+    /// The run has no reference total field and dip.
     NoReference,
 }
 
@@ -198,7 +237,9 @@ impl MsaSettings {
 /// One station's body vectors: gravity (any unit) and the field after `S⁻¹` (nT).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MsaStation {
+    /// Gravity in the body frame, any unit.
     pub g: Vector3<f64>,
+    /// The field in the body frame after the sensor model, nT.
     pub m: Vector3<f64>,
     /// Left out by the caller.
     pub skip: bool,

@@ -16,11 +16,14 @@ use crate::angle::wrap_tau;
 /// Magnetic to true (declination, east positive) and true to grid (convergence), radians.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct NorthReference {
+    /// Declination, rad, east positive.
     pub declination: f64,
+    /// Grid convergence, rad.
     pub grid_convergence: f64,
 }
 
 impl NorthReference {
+    /// A reference of a declination and a grid convergence, radians.
     pub fn new(declination: f64, grid_convergence: f64) -> Self {
         Self {
             declination,
@@ -49,14 +52,26 @@ pub struct SiteField {
 }
 
 #[derive(Debug, Clone, PartialEq, Error)]
+/// Why the World Magnetic Model could not be evaluated.
 pub enum WmmError {
     #[error("latitude {0}° is outside [-90, 90]")]
+    /// A latitude outside [−90°, 90°].
     Latitude(f64),
     #[error("longitude {0}° is outside [-180, 180]")]
+    /// A longitude outside [−180°, 180°].
     Longitude(f64),
     #[error("invalid date {year:04}-{month:02}-{day:02}")]
-    Date { year: i32, month: u8, day: u8 },
+    /// Not a calendar date.
+    Date {
+        /// Year.
+        year: i32,
+        /// Month.
+        month: u8,
+        /// Day.
+        day: u8,
+    },
     #[error("the World Magnetic Model cannot be evaluated there and then: {0}")]
+    /// The model refused the place or date (outside its years, too deep).
     Model(String),
 }
 

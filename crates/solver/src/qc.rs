@@ -31,6 +31,7 @@ pub enum QcFlag {
 }
 
 impl QcFlag {
+    /// Every flag, in the order the `qc` column lists them.
     pub const ALL: [QcFlag; 8] = [
         QcFlag::Gravity,
         QcFlag::Field,
@@ -56,6 +57,7 @@ impl QcFlag {
         }
     }
 
+    /// The flag of a name in the `qc` column.
     pub fn from_name(name: &str) -> Option<Self> {
         Self::ALL.into_iter().find(|f| f.name() == name)
     }
@@ -66,22 +68,27 @@ impl QcFlag {
 pub struct QcFlags(u8);
 
 impl QcFlags {
+    /// No flag.
     pub fn empty() -> Self {
         Self(0)
     }
 
+    /// Adds a flag.
     pub fn insert(&mut self, flag: QcFlag) {
         self.0 |= flag as u8;
     }
 
+    /// Whether the set holds `flag`.
     pub fn contains(self, flag: QcFlag) -> bool {
         self.0 & flag as u8 != 0
     }
 
+    /// Whether the station passes.
     pub fn is_empty(self) -> bool {
         self.0 == 0
     }
 
+    /// The flags held, in the `qc` column's order.
     pub fn iter(self) -> impl Iterator<Item = QcFlag> {
         QcFlag::ALL.into_iter().filter(move |f| self.contains(*f))
     }
@@ -113,11 +120,17 @@ impl fmt::Display for QcFlags {
 /// checked (the field and dip are unknown until given or taken from WMM).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct QcLimits {
+    /// Reference gravity, g.
     pub gravity: f64,
+    /// Reference total field, nT; not checked without one.
     pub b_total: Option<f64>,
+    /// Reference dip, rad; not checked without one.
     pub dip: Option<f64>,
+    /// Gravity tolerance, g.
     pub tol_gravity: f64,
+    /// Total-field tolerance, nT.
     pub tol_b_total: f64,
+    /// Dip tolerance, rad.
     pub tol_dip: f64,
     /// Below this inclination the azimuth is not trusted (`LOWINC`).
     pub low_inclination: f64,

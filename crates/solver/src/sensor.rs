@@ -137,10 +137,12 @@ impl TriadModel {
         &self.inverse_axes
     }
 
+    /// The per-axis bias, in the triad's unit.
     pub fn bias(&self) -> &Vector3<f64> {
         &self.bias
     }
 
+    /// The per-axis scale factor.
     pub fn scale(&self) -> &Vector3<f64> {
         &self.scale
     }
@@ -171,7 +173,9 @@ impl TriadModel {
 /// The probe's two triads.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct ProbeModel {
+    /// The accelerometer triad (g).
     pub accelerometer: TriadModel,
+    /// The fluxgate triad (nT).
     pub magnetometer: TriadModel,
 }
 

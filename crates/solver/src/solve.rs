@@ -103,6 +103,7 @@ pub fn paper_eq10(axes: &Matrix3<f64>, p: &Vector3<f64>) -> Vector3<f64> {
 /// The solution of one station.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StationSolution {
+    /// Inclination, toolface, magnetic azimuth, dip and the totals.
     pub angles: BodyAngles,
     /// Azimuth on the chosen north reference (true, or grid with a convergence), [0, 2π).
     pub azimuth: f64,
@@ -140,14 +141,17 @@ impl Solver {
         })
     }
 
+    /// The probe's sensor model.
     pub fn probe(&self) -> &ProbeModel {
         &self.probe
     }
 
+    /// Exact or the paper's eq. 10.
     pub fn model(&self) -> SolveModel {
         self.model
     }
 
+    /// The north reference.
     pub fn north(&self) -> &NorthReference {
         &self.north
     }
@@ -222,7 +226,7 @@ mod tests {
             beta2: 25f64.to_radians(),
             ..Default::default()
         };
-        let axes = mounting.axes();
+        let axes = crate::mounting_axes(&mounting);
         let m = Vector3::new(20_000.0, -13_000.0, 41_000.0);
         let p = axes * m;
         let (b1, b2) = (mounting.beta1, mounting.beta2);

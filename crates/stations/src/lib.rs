@@ -3,6 +3,8 @@
 //! trimmed at both ends and averaged robustly; or, for logs recorded while the tool
 //! moves, one station per depth bin.
 
+#![warn(missing_docs)]
+
 use nalgebra::Vector3;
 
 use boresight_types::Sample;
@@ -22,6 +24,7 @@ pub struct StationConfig {
     pub mag_tolerance: f64,
     /// Scatter (per-axis standard deviation, the largest axis) above which a station is NOISY.
     pub noisy_accel: f64,
+    /// Fluxgate scatter above which a station is NOISY, nT.
     pub noisy_mag: f64,
 }
 
@@ -83,17 +86,25 @@ impl Default for StationConfig {
 /// A station's averaged raw readings (the sensor model is not applied yet).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RawStation {
+    /// MD, m (a stand run has none).
     pub md: Option<f64>,
+    /// Start of the samples averaged, ns.
     pub t_start_ns: i64,
+    /// End of the samples averaged, ns.
     pub t_end_ns: i64,
     /// Samples averaged (after trimming).
     pub samples: u32,
+    /// Mean accelerometer readings, g.
     pub accel: Vector3<f64>,
+    /// Mean fluxgate readings, nT.
     pub mag: Vector3<f64>,
     /// Per-axis standard deviations of the samples averaged.
     pub accel_std: Vector3<f64>,
+    /// Per-axis standard deviations of the fluxgate samples, nT.
     pub mag_std: Vector3<f64>,
+    /// Standard deviation of the depth within the station.
     pub md_std: Option<f64>,
+    /// Mean temperature, °C.
     pub temp: Option<f64>,
     /// The scatter was above the configured limits.
     pub noisy: bool,
@@ -110,8 +121,11 @@ pub struct RawStation {
 /// The 1σ uncertainty of a window's estimate from its own scatter (σ/√n), radians.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NoiseFloor {
+    /// Inclination floor.
     pub inclination: f64,
+    /// Azimuth floor.
     pub azimuth: f64,
+    /// Dip floor.
     pub dip: f64,
 }
 
@@ -241,10 +255,12 @@ pub struct StillDetector {
 pub const MISFITS_TO_END: usize = 3;
 
 impl StillDetector {
+    /// A detector of stills with the plain robust mean.
     pub fn new(config: StationConfig) -> Self {
         Self::with_estimator(config, std::sync::Arc::new(PlainMean))
     }
 
+    /// A detector of stills whose stations come from `estimator`.
     pub fn with_estimator(
         config: StationConfig,
         estimator: std::sync::Arc<dyn WindowEstimator>,
@@ -356,10 +372,12 @@ pub struct DepthBinner {
 }
 
 impl DepthBinner {
+    /// Bins of `bin` m of depth.
     pub fn new(bin: f64, config: StationConfig) -> Self {
         Self::with_estimator(bin, config, std::sync::Arc::new(PlainMean))
     }
 
+    /// Bins of `bin` m whose stations come from `estimator`.
     pub fn with_estimator(
         bin: f64,
         config: StationConfig,
@@ -374,6 +392,7 @@ impl DepthBinner {
         }
     }
 
+    /// Takes the next sample; a finished bin goes to `emit`.
     pub fn push(&mut self, s: Sample, emit: &mut dyn FnMut(RawStation)) {
         let Some(md) = s.md else {
             return; // no depth, no bin
@@ -386,6 +405,7 @@ impl DepthBinner {
         self.samples.push(s);
     }
 
+    /// Ends the log: the last bin goes to `emit` (flagged truncated when the log was cut).
     pub fn finish(&mut self, truncated: bool, emit: &mut dyn FnMut(RawStation)) {
         self.close(truncated, emit);
     }
@@ -406,11 +426,14 @@ impl DepthBinner {
 /// Either way of finding stations, behind one push/finish.
 #[derive(Debug)]
 pub enum StationFinder {
+    /// Stills: where the tool stood still.
     Stills(StillDetector),
+    /// Depth bins of a moving log.
     DepthBins(DepthBinner),
 }
 
 impl StationFinder {
+    /// Takes the next sample; a finished station goes to `emit`.
     pub fn push(&mut self, s: Sample, emit: &mut dyn FnMut(RawStation)) {
         match self {
             StationFinder::Stills(d) => d.push(s, emit),
@@ -418,6 +441,7 @@ impl StationFinder {
         }
     }
 
+    /// Ends the log: a station still open goes to `emit`.
     pub fn finish(&mut self, truncated: bool, emit: &mut dyn FnMut(RawStation)) {
         match self {
             StationFinder::Stills(d) => d.finish(truncated, emit),

@@ -6,30 +6,84 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SurveyError {
     #[error("{column} is not a finite number")]
-    NonFinite { row: usize, column: &'static str },
+    /// A number that is NaN or infinite.
+    NonFinite {
+        /// The input row.
+        row: usize,
+        /// The column.
+        column: &'static str,
+    },
     #[error("inclination {value}° is outside [0, 180]")]
-    Inclination { row: usize, value: f64 },
+    /// An inclination outside [0, π].
+    Inclination {
+        /// The input row.
+        row: usize,
+        /// The value, rad.
+        value: f64,
+    },
     #[error("azimuth {value}° is outside [0, 360]")]
-    Azimuth { row: usize, value: f64 },
+    /// An azimuth outside [0, 2π].
+    Azimuth {
+        /// The input row.
+        row: usize,
+        /// The value, rad.
+        value: f64,
+    },
     #[error("MD {md} does not increase (previous station at {previous})")]
-    MdNotIncreasing { row: usize, md: f64, previous: f64 },
+    /// An MD that does not increase from the row before.
+    MdNotIncreasing {
+        /// The input row.
+        row: usize,
+        /// Its MD.
+        md: f64,
+        /// The MD before it.
+        previous: f64,
+    },
     #[error(
         "the hole turns through 180° between MD {md_from} and {md_to}: minimum curvature is undefined for a reversal"
     )]
+    /// A turn of 180° within one interval: no arc joins the stations.
     Reversal {
+        /// The input row that ends the interval.
         row: usize,
+        /// The interval's first MD.
         md_from: f64,
+        /// Its last MD.
         md_to: f64,
     },
     #[error("the tie-in MD {tie_in} is below the first station's MD {first}")]
-    TieInBelowFirstStation { tie_in: f64, first: f64 },
+    /// A tie-in below the first station.
+    TieInBelowFirstStation {
+        /// The tie-in's MD.
+        tie_in: f64,
+        /// The first station's MD.
+        first: f64,
+    },
     #[error("MD {md} is outside the trajectory ({first} to {last})")]
-    OutsideTrajectory { md: f64, first: f64, last: f64 },
+    /// An MD outside the trajectory.
+    OutsideTrajectory {
+        /// The MD asked for.
+        md: f64,
+        /// The first MD.
+        first: f64,
+        /// The last MD.
+        last: f64,
+    },
     #[error("the station columns differ in length (md {md}, inc {inc}, azi {azi})")]
-    ColumnLengths { md: usize, inc: usize, azi: usize },
+    /// Columns of different lengths.
+    ColumnLengths {
+        /// MDs.
+        md: usize,
+        /// Inclinations.
+        inc: usize,
+        /// Azimuths.
+        azi: usize,
+    },
     #[error("no stations")]
+    /// No stations.
     Empty,
     #[error("the step must be a positive length, not {0}")]
+    /// A step that is not a positive, finite length.
     Step(f64),
 }
 

@@ -293,4 +293,3 @@ fn first_fault(
         md_to: st.md[rows_from],
     }
 }
-

@@ -23,6 +23,7 @@ pub enum Method {
 }
 
 impl Method {
+    /// Every method, minimum curvature first.
     pub const ALL: [Method; 5] = [
         Method::MinimumCurvature,
         Method::Tangential,
@@ -42,6 +43,7 @@ impl Method {
         }
     }
 
+    /// The method of a name as [`Method::name`] writes it.
     pub fn from_name(name: &str) -> Option<Self> {
         Self::ALL.into_iter().find(|m| m.name() == name)
     }

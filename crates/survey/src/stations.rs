@@ -11,6 +11,7 @@ use crate::SurveyError;
 /// One survey station: measured depth and direction (radians).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Station {
+    /// Measured depth, in the stations' length unit.
     pub md: f64,
     /// Inclination, [0, π].
     pub inc: f64,
@@ -22,7 +23,9 @@ pub struct Station {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum AngleUnit {
     #[default]
+    /// Radians.
     Radians,
+    /// Degrees (as a survey file gives them).
     Degrees,
 }
 
@@ -92,6 +95,7 @@ impl Stations {
         })
     }
 
+    /// Empty columns with room for `n` stations, angles in radians.
     pub fn with_capacity(n: usize) -> Self {
         Self {
             md: Vec::with_capacity(n),
@@ -122,10 +126,12 @@ impl Stations {
         self.azi.push(self.unit.of_radians(s.azi));
     }
 
+    /// Number of stations.
     pub fn len(&self) -> usize {
         self.md.len()
     }
 
+    /// Whether there are none.
     pub fn is_empty(&self) -> bool {
         self.md.is_empty()
     }
@@ -145,6 +151,7 @@ impl Stations {
         self.unit
     }
 
+    /// The MDs.
     pub fn md(&self) -> &[f64] {
         &self.md
     }
@@ -230,4 +237,3 @@ impl<const N: usize> From<&[Station; N]> for Stations {
         rows.iter().copied().collect()
     }
 }
-

@@ -18,22 +18,34 @@ use crate::validate::{check_tie_in, checked};
 /// The known point the survey starts from.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct TieIn {
+    /// MD of the tie-in point.
     pub md: f64,
+    /// Its inclination, rad.
     pub inc: f64,
+    /// Its azimuth, rad.
     pub azi: f64,
+    /// Its TVD.
     pub tvd: f64,
+    /// Its north coordinate.
     pub north: f64,
+    /// Its east coordinate.
     pub east: f64,
 }
 
 /// A point of the trajectory: a station or a position between stations.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Point {
+    /// Measured depth.
     pub md: f64,
+    /// Inclination, rad.
     pub inc: f64,
+    /// Azimuth, rad.
     pub azi: f64,
+    /// True vertical depth.
     pub tvd: f64,
+    /// North coordinate.
     pub north: f64,
+    /// East coordinate.
     pub east: f64,
     /// Dogleg severity of the interval that ends here, radians per unit length
     /// (0 at the first point). Multiply by 30 (m) or 100 (ft) and convert to degrees.
@@ -45,6 +57,7 @@ pub struct Point {
 /// Horizontal distance and azimuth from the origin (N = E = 0) to a point.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Closure {
+    /// Horizontal distance.
     pub distance: f64,
     /// [0, 2π).
     pub azimuth: f64,
@@ -67,13 +80,21 @@ pub struct Trajectory {
 /// own), DLS in radians per unit length.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Columns {
+    /// MDs.
     pub md: Vec<f64>,
+    /// Inclinations, in `angle_unit`.
     pub inc: Vec<f64>,
+    /// Azimuths, in `angle_unit`.
     pub azi: Vec<f64>,
+    /// The unit the angle columns are in.
     pub angle_unit: AngleUnit,
+    /// TVDs.
     pub tvd: Vec<f64>,
+    /// North coordinates.
     pub north: Vec<f64>,
+    /// East coordinates.
     pub east: Vec<f64>,
+    /// DLS of the interval ending at each row, radians per unit length.
     pub dls: Vec<f64>,
     /// The length unit of `md` and the positions.
     pub units: Units,
@@ -224,14 +245,17 @@ impl Trajectory {
         &self.stations
     }
 
+    /// TVD of every point.
     pub fn tvd(&self) -> &[f64] {
         &self.tvd
     }
 
+    /// North coordinate of every point.
     pub fn north(&self) -> &[f64] {
         &self.north
     }
 
+    /// East coordinate of every point.
     pub fn east(&self) -> &[f64] {
         &self.east
     }

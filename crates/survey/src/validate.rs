@@ -4,8 +4,8 @@
 use std::f64::consts::{PI, TAU};
 
 use crate::SurveyError;
-use crate::stations::Station;
 use crate::kernel::north_is_zero;
+use crate::stations::Station;
 use crate::trajectory::TieIn;
 
 pub(crate) fn check_tie_in(t: &TieIn) -> Result<(), SurveyError> {
@@ -35,7 +35,11 @@ pub(crate) fn check_tie_in(t: &TieIn) -> Result<(), SurveyError> {
 
 /// The station, validated, with 2π read as 0.
 #[inline]
-pub(crate) fn checked(row: usize, s: &Station, previous_md: Option<f64>) -> Result<Station, SurveyError> {
+pub(crate) fn checked(
+    row: usize,
+    s: &Station,
+    previous_md: Option<f64>,
+) -> Result<Station, SurveyError> {
     if !s.md.is_finite() {
         return Err(SurveyError::NonFinite { row, column: "md" });
     }
@@ -71,4 +75,3 @@ pub(crate) fn checked(row: usize, s: &Station, previous_md: Option<f64>) -> Resu
         ..*s
     })
 }
-

@@ -9,6 +9,8 @@
 //! against the C library (tests below): within 2.3e-16 absolute over 10⁶ arguments, and
 //! atan2 within 4.5e-16 over 2·10⁶ pairs.
 
+#![warn(missing_docs)]
+
 /// (sin x, cos x) for |x| ≤ 4π (beyond that the reduction loses bits, never panics).
 #[allow(clippy::excessive_precision)] // the constants as fdlibm prints them
 #[inline(always)]

@@ -53,10 +53,12 @@ fn bench(c: &mut Criterion) {
     let n = 100_000;
     let w = well(n);
     let field = Field {
-        b_total: 50_000.0,
-        dip: 72f64.to_radians(),
         declination: (-4f64).to_radians(),
-        ..Field::default()
+        ..Field::new(
+            boresight_types::STANDARD_GRAVITY,
+            50_000.0,
+            72f64.to_radians(),
+        )
     };
     let survey = Survey {
         md: &w.md,

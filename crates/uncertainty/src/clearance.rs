@@ -16,12 +16,19 @@ use crate::Covariance;
 /// one length unit (positions) and its square (covariances).
 #[derive(Debug, Clone, Copy)]
 pub struct Well<'a> {
+    /// MDs.
     pub md: &'a [f64],
+    /// Inclinations, rad.
     pub inc: &'a [f64],
+    /// Azimuths, rad.
     pub azi: &'a [f64],
+    /// North coordinates.
     pub north: &'a [f64],
+    /// East coordinates.
     pub east: &'a [f64],
+    /// TVDs.
     pub tvd: &'a [f64],
+    /// The covariance at each station (NEV).
     pub covariance: &'a [Covariance],
 }
 
@@ -66,6 +73,7 @@ pub struct Approach {
     pub ref_row: usize,
     /// The offset's interval (stations `interval` and `interval + 1`) the point lies on.
     pub interval: usize,
+    /// The offset's MD at the point.
     pub offset_md: f64,
     /// The point on the offset: north, east, TVD.
     pub offset_point: [f64; 3],
@@ -75,7 +83,9 @@ pub struct Approach {
     pub distance: f64,
     /// 1σ of each well along the centre-to-centre line.
     pub ref_pcr: f64,
+    /// The offset's.
     pub offset_pcr: f64,
+    /// The ISCWSA separation factor.
     pub sf: f64,
 }
 
@@ -239,6 +249,7 @@ pub struct OffsetIndex {
 }
 
 impl OffsetIndex {
+    /// The tree of the offset's arcs.
     pub fn new(offset: &Well<'_>) -> Self {
         let arcs: Vec<Arc> = (0..offset.md.len().saturating_sub(1))
             .map(|k| Arc::new(offset, k))
@@ -343,18 +354,24 @@ fn along(c: &Covariance, u: [f64; 3]) -> f64 {
 /// Where the offset comes closest to one reference station.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Closest {
+    /// Row of the reference well.
     pub ref_row: usize,
     /// The offset's interval (stations `interval` and `interval + 1`).
     pub interval: usize,
     /// Arc length into the interval, and its length.
     pub along: f64,
+    /// The interval's arc length.
     pub length: f64,
+    /// The offset's MD at the point.
     pub offset_md: f64,
     /// North, east, TVD of the offset point, and the offset's inclination and azimuth
     /// there (rad).
     pub point: [f64; 3],
+    /// Inclination there, rad.
     pub inc: f64,
+    /// Azimuth there, rad.
     pub azi: f64,
+    /// Centre-to-centre distance.
     pub distance: f64,
 }
 

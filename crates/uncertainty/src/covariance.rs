@@ -7,6 +7,7 @@ use nalgebra::Matrix3;
 /// A position covariance in the NEV frame (north, east, vertical down), m².
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Covariance {
+    /// The covariance as a symmetric matrix (north, east, vertical down), m² or the trajectory's units².
     pub nev: Matrix3<f64>,
 }
 
@@ -86,4 +87,3 @@ pub(crate) fn add_to(acc: &mut SixTerms, x: &SixTerms) {
 pub(crate) fn to_matrix(m: &SixTerms) -> Matrix3<f64> {
     Matrix3::new(m[0], m[3], m[4], m[3], m[1], m[5], m[4], m[5], m[2])
 }
-

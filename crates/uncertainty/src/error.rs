@@ -7,52 +7,103 @@ use thiserror::Error;
 #[derive(Debug, Error)]
 pub enum ModelError {
     #[error("{file}: cannot read: {message}")]
-    Read { file: String, message: String },
+    /// The file could not be read.
+    Read {
+        /// The file.
+        file: String,
+        /// Why.
+        message: String,
+    },
     #[error("{file}: not an error-model file: {message}")]
-    Json { file: String, message: String },
+    /// The file is not an error-model file.
+    Json {
+        /// The file.
+        file: String,
+        /// Where and why.
+        message: String,
+    },
     #[error("no bundled error model '{name}' (bundled: {})", known.join(", "))]
-    UnknownModel { name: String, known: Vec<String> },
+    /// A name that is no bundled model.
+    UnknownModel {
+        /// The name.
+        name: String,
+        /// The bundled ones.
+        known: Vec<String>,
+    },
     #[error(
         "{file}: library '{id}' is not bundled and is not at library/<namespace>/<name>.json above the model"
     )]
-    UnknownLibrary { file: String, id: String },
-    #[error("{file}: library '{id}' has hash {found}, the model wants {wanted}")]
-    LibraryMismatch {
+    /// A library that is neither bundled nor beside the model.
+    UnknownLibrary {
+        /// The model file.
         file: String,
+        /// The library's id.
         id: String,
+    },
+    #[error("{file}: library '{id}' has hash {found}, the model wants {wanted}")]
+    /// The library's hash is not the one the model names.
+    LibraryMismatch {
+        /// The model file.
+        file: String,
+        /// The library's id.
+        id: String,
+        /// The hash the model names.
         wanted: String,
+        /// The library's own.
         found: String,
     },
     #[error("{file}: term '{term}' is not in library '{library}'")]
+    /// A term that is not in the library.
     UnknownTerm {
+        /// The model file.
         file: String,
+        /// The term.
         term: String,
+        /// The library.
         library: String,
     },
     #[error("{file}: term '{term}': weighting function '{function}' is not in the library")]
+    /// A weighting function that is not in the library.
     UnknownWeightingFunction {
+        /// The model file.
         file: String,
+        /// The term.
         term: String,
+        /// The weighting function.
         function: String,
     },
     #[error("{file}: term '{term}', {field} formula '{formula}': {message}")]
+    /// A formula that does not parse or names something unknown.
     Formula {
+        /// The file.
         file: String,
+        /// The term.
         term: String,
+        /// Which weight: depth, inclination, azimuth, singular.
         field: String,
+        /// The formula's text.
         formula: String,
+        /// What is wrong, with the byte.
         message: String,
     },
     #[error("{file}: term '{term}' uses {what}, which boresight cannot evaluate")]
+    /// Something the engine cannot evaluate (a capability, a unit, a gyro section), refused by name.
     Unsupported {
+        /// The file.
         file: String,
+        /// The term.
         term: String,
+        /// What it uses.
         what: String,
     },
     #[error("{file}: term '{term}': magnitude {value} is not a finite number >= 0")]
+    /// A magnitude that is not a finite number ≥ 0.
     Magnitude {
+        /// The file.
         file: String,
+        /// The term.
         term: String,
+        /// The magnitude.
         value: f64,
     },
 }
@@ -61,6 +112,7 @@ pub enum ModelError {
 #[derive(Debug, Error)]
 pub enum UncertaintyError {
     #[error("the survey's columns have different lengths")]
+    /// The survey's columns differ in length.
     Lengths,
     /// A run value the formulas use (the latitude) was not given.
     #[error("model {model}: its formulas use {what}, and the run does not give it")]
@@ -71,20 +123,43 @@ pub enum UncertaintyError {
         what: &'static str,
     },
     #[error("{what} is not a finite number ({value})")]
-    Field { what: &'static str, value: f64 },
+    /// A field value that is not finite.
+    Field {
+        /// Which value.
+        what: &'static str,
+        /// The value.
+        value: f64,
+    },
     #[error(
         "model {model}, term '{term}', {field} formula '{formula}': not a finite number at MD {md} m (row {row})"
     )]
+    /// A weight that is not finite at a station.
     NonFinite {
+        /// The model's id.
         model: String,
+        /// The term.
         term: String,
+        /// Which weight.
         field: &'static str,
+        /// The formula's text.
         formula: String,
+        /// The station's MD, m.
         md: f64,
+        /// The station's row.
         row: usize,
     },
     #[error("a point at MD {md} m is not inside the survey interval it names")]
-    PointOutside { md: f64 },
+    /// A point between stations that is not on the interval it names.
+    PointOutside {
+        /// Its MD, m.
+        md: f64,
+    },
     #[error("row {row}: MD {md} m does not increase from the row before")]
-    MdNotIncreasing { row: usize, md: f64 },
+    /// An MD that does not increase.
+    MdNotIncreasing {
+        /// The row.
+        row: usize,
+        /// Its MD, m.
+        md: f64,
+    },
 }

@@ -15,7 +15,9 @@ use std::fmt;
 /// A parse failure: what, and the byte offset into the formula.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ParseError {
+    /// Byte offset into the formula.
     pub offset: usize,
+    /// What is wrong.
     pub message: String,
 }
 
@@ -28,21 +30,33 @@ impl fmt::Display for ParseError {
 /// A function of one argument.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Fun1 {
+    /// Unary minus.
     Neg,
+    /// Sine.
     Sin,
+    /// Cosine.
     Cos,
+    /// Tangent.
     Tan,
+    /// Arcsine.
     Asin,
+    /// Arccosine.
     Acos,
+    /// Arctangent.
     Atan,
+    /// Absolute value.
     Abs,
+    /// Square root.
     Sqrt,
+    /// e to the power.
     Exp,
+    /// Natural logarithm.
     Ln,
 }
 
 impl Fun1 {
     #[inline(always)]
+    /// The function's value at `x`.
     pub fn apply(self, x: f64) -> f64 {
         match self {
             Fun1::Neg => -x,
@@ -63,17 +77,25 @@ impl Fun1 {
 /// A function of two arguments (the operators, and `Max`/`Min`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Fun2 {
+    /// a + b.
     Add,
+    /// a − b.
     Sub,
+    /// a × b.
     Mul,
+    /// a ÷ b.
     Div,
+    /// a to the power b.
     Pow,
+    /// The larger of a and b.
     Max,
+    /// The smaller of a and b.
     Min,
 }
 
 impl Fun2 {
     #[inline(always)]
+    /// The function's value at `(a, b)`.
     pub fn apply(self, a: f64, b: f64) -> f64 {
         match self {
             Fun2::Add => a + b,
@@ -131,9 +153,13 @@ enum FunctionKind {
 /// A parsed formula over named leaves. `L` is what a name resolved to.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Expr<L> {
+    /// A number.
     Num(f64),
+    /// A name, resolved.
     Leaf(L),
+    /// A function of one argument.
     Call1(Fun1, Box<Expr<L>>),
+    /// A function of two arguments (the operators too).
     Call2(Fun2, Box<Expr<L>>, Box<Expr<L>>),
 }
 

@@ -22,7 +22,7 @@ mod propagate;
 mod weights;
 
 pub use covariance::{Covariance, SixTerms};
-pub use field::{Field, TieOn};
-pub use propagate::{PerSource, Survey, Virtual, propagate, propagate_with};
 pub use error::{ModelError, UncertaintyError};
+pub use field::{Field, TieOn};
 pub use model::{ErrorModel, Propagation, RunVar, StationVar, Term, Var, Weights, bundled_names};
+pub use propagate::{PerSource, Survey, Virtual, propagate, propagate_with};

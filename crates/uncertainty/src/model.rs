@@ -36,6 +36,7 @@ impl Propagation {
         })
     }
 
+    /// The propagation's name in the library (`random`, `systematic`, ...).
     pub fn name(self) -> &'static str {
         match self {
             Propagation::Random => "random",
@@ -91,7 +92,9 @@ pub enum RunVar {
 /// What a name in a formula is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Var {
+    /// A value of the station (or of the one before).
     Station(StationVar),
+    /// A value of the run (field, gravity, latitude).
     Run(RunVar),
 }
 
@@ -100,9 +103,13 @@ pub enum Var {
 /// azimuth parts there.
 #[derive(Debug, Clone)]
 pub struct Weights {
+    /// ∂D per unit error.
     pub depth: Expr<Var>,
+    /// ∂I per unit error.
     pub inclination: Expr<Var>,
+    /// ∂A per unit error.
     pub azimuth: Expr<Var>,
+    /// The north, east and vertical limit forms at vertical, when the term has them.
     pub singular: Option<[Expr<Var>; 3]>,
 }
 
@@ -111,13 +118,17 @@ pub struct Weights {
 pub struct Term {
     /// The library's code: `DRFR`, `ABXY-TI1S`, ...
     pub name: String,
+    /// The library's description of the term.
     pub description: String,
+    /// How its errors combine between stations.
     pub propagation: Propagation,
     /// 1σ in SI units: radians for `deg`, rad·nT for `deg.nT`, else the library's unit.
     pub magnitude: f64,
     /// The magnitude as the model file gives it, and its unit.
     pub magnitude_as_given: f64,
+    /// The unit of `magnitude_as_given`.
     pub unit: String,
+    /// The weighting functions, parsed.
     pub weights: Weights,
     /// The formula texts (depth, inclination, azimuth), for messages.
     pub formulas: [String; 3],
@@ -131,8 +142,11 @@ pub struct Term {
 pub struct ErrorModel {
     /// `generic_iscwsa:A001Mc`, ...
     pub id: String,
+    /// `MWD+SRGM`, ...
     pub short_name: String,
+    /// The long name.
     pub long_name: String,
+    /// The model's revision.
     pub revision: String,
     /// The `hash_value` the file declares (SHA-256 of its canonical JSON), when it has one.
     pub declared_hash: Option<String>,
@@ -142,6 +156,7 @@ pub struct ErrorModel {
     pub library: String,
     /// Where the model came from: `bundled` or the path given.
     pub origin: String,
+    /// The terms, in the model's order.
     pub terms: Vec<Term>,
     /// The model is of ISCWSA Rev 5 or later, whose surveys from the surface carry the
     /// slot allowance (Definition §4.7.1.1): from its `framework`.

@@ -20,9 +20,13 @@ use crate::weights::{
 /// known exactly, and errors start at the second.
 #[derive(Debug, Clone, Copy)]
 pub struct Survey<'a> {
+    /// MDs, m.
     pub md: &'a [f64],
+    /// Inclinations, rad.
     pub inc: &'a [f64],
+    /// Azimuths in the survey's own north, rad.
     pub azi: &'a [f64],
+    /// TVDs, m.
     pub tvd: &'a [f64],
 }
 
@@ -33,10 +37,15 @@ pub struct Survey<'a> {
 /// errors act on the leg from the station above.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Virtual {
+    /// The interval: from station `interval` to the next.
     pub interval: usize,
+    /// The point's MD, m.
     pub md: f64,
+    /// Inclination of the arc there, rad.
     pub inc: f64,
+    /// Azimuth of the arc there, rad.
     pub azi: f64,
+    /// TVD there, m.
     pub tvd: f64,
 }
 
@@ -532,17 +541,7 @@ impl Walk<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::Vector3;
-
-    #[test]
-    fn wraps() {
-        assert!(
-            (wrap_half_turn(359f64.to_radians() - 1f64.to_radians()) + 2f64.to_radians()).abs()
-                < 1e-12
-        );
-        assert_eq!(wrap_turn(-0.0), 0.0);
-        assert!((wrap_turn(-1.0) - (std::f64::consts::TAU - 1.0)).abs() < 1e-15);
-    }
+    use nalgebra::{Matrix3, Vector3};
 
     #[test]
     fn ellipse_of_a_rotated_covariance() {

@@ -325,7 +325,13 @@ fn push_row(cols: &mut [Vec<f64>], field: &Field, here: [f64; 4], prev: [f64; 3]
     cols[StationVar::AzPrev as usize].push(azt - turn);
 }
 
-pub(crate) fn fill_columns(cols: &mut [Vec<f64>], s: &Survey<'_>, field: &Field, start: usize, end: usize) {
+pub(crate) fn fill_columns(
+    cols: &mut [Vec<f64>],
+    s: &Survey<'_>,
+    field: &Field,
+    start: usize,
+    end: usize,
+) {
     for c in cols.iter_mut().take(COLUMNS) {
         c.clear();
     }
@@ -346,7 +352,12 @@ pub(crate) fn fill_columns(cols: &mut [Vec<f64>], s: &Survey<'_>, field: &Field,
 
 /// The columns of points between stations: each one's previous station is the one that
 /// starts its interval.
-pub(crate) fn fill_virtual_columns(cols: &mut [Vec<f64>], s: &Survey<'_>, field: &Field, points: &[Virtual]) {
+pub(crate) fn fill_virtual_columns(
+    cols: &mut [Vec<f64>],
+    s: &Survey<'_>,
+    field: &Field,
+    points: &[Virtual],
+) {
     for c in cols.iter_mut().take(COLUMNS) {
         c.clear();
     }
@@ -360,4 +371,3 @@ pub(crate) fn fill_virtual_columns(cols: &mut [Vec<f64>], s: &Survey<'_>, field:
         );
     }
 }
-

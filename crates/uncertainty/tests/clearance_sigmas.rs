@@ -46,13 +46,7 @@ pub(crate) fn well(name: &str) -> Well {
 }
 
 pub(crate) fn standard_set_field() -> Field {
-    Field {
-        gravity: 9.80665,
-        b_total: 50_000.0,
-        dip: 70f64.to_radians(),
-        declination: 0.0,
-        ..Field::default()
-    }
+    Field::new(9.80665, 50_000.0, 70f64.to_radians())
 }
 
 #[test]

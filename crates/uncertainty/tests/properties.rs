@@ -109,10 +109,12 @@ fn tvd(md: &[f64], inc: &[f64]) -> Vec<f64> {
 
 fn field() -> Field {
     Field {
-        b_total: 50_000.0,
-        dip: 72f64.to_radians(),
         declination: (-4f64).to_radians(),
-        ..Field::default()
+        ..Field::new(
+            boresight_types::STANDARD_GRAVITY,
+            50_000.0,
+            72f64.to_radians(),
+        )
     }
 }
 

@@ -48,14 +48,15 @@ pub(crate) fn workbook(n: u32) -> Workbook {
     let header = lines.next().unwrap();
     let feet = header.contains("\"Depth Units\": \"ft\"");
     let field = Field {
-        gravity: header_value(header, "G (m/s2)"),
-        b_total: header_value(header, "Btotal (nT)"),
-        dip: header_value(header, "Dip (deg)").to_radians(),
         declination: header_value(header, "Declination (deg)").to_radians(),
         convergence: header_value(header, "Convergence (deg)").to_radians(),
         latitude: Some(header_value(header, "Latitude (deg)").to_radians()),
         vertical_inc_limit: header_value(header, "Vertical Inc Limit (deg)").to_radians(),
-        ..Field::default()
+        ..Field::new(
+            header_value(header, "G (m/s2)"),
+            header_value(header, "Btotal (nT)"),
+            header_value(header, "Dip (deg)").to_radians(),
+        )
     };
     lines.next();
     let mut w = Workbook {

@@ -15,8 +15,8 @@ use boresight_solver::{ProbeModel, QcLimits, SolveModel};
 use boresight_survey::{Method, TieIn};
 use clap::ValueEnum;
 
-pub use parse::{finite, non_negative, positive};
 use parse::{SiteArg, parse_date, parse_site, parse_station_mode, parse_tie_in};
+pub use parse::{finite, non_negative, positive};
 
 /// Depth and position unit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Result, bail};
 use boresight_formats::{write_bytes, write_table};
 use boresight_pipeline::{ClearanceSettings, OffsetWell, Units, clearance};
-use boresight_render::{ClearanceRun, clearance_metadata, clearance_summary, clearance_table};
+use boresight_render::{ClearanceRun, clearance_output, clearance_summary};
 use boresight_survey::{TieIn, Trajectory};
 
 use crate::args::{
@@ -139,13 +139,15 @@ pub fn run(args: &Args) -> Result<Outcome> {
         let svg = render(&traces, units.name(), &Bands::default(), Some(&series))?;
         write_bytes(path, svg.as_bytes())?;
     }
-    let mut table = clearance_table(&results);
-    table.metadata = clearance_metadata(&ClearanceRun {
-        reference: &args.reference.display().to_string(),
-        units,
-        settings: &settings,
-        uncertainty: &uncertainty,
-    });
+    let table = clearance_output(
+        &results,
+        &ClearanceRun {
+            reference: &args.reference.display().to_string(),
+            units,
+            settings: &settings,
+            uncertainty: &uncertainty,
+        },
+    );
     write_table(table, &args.output, args.precision)?;
     eprint!("{}", clearance_summary(&results, units));
     if args.ref_hole == 0.0 && args.offset_hole == 0.0 {

@@ -40,13 +40,12 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let probe = args.sensor.probe()?;
     let reference = args.qc.reference(&args.north)?;
     let limits = args.qc.limits(&reference);
-    let solver =
-        Solver::new(probe, args.sensor.model.into(), reference.north()).with_context(|| {
-            match &args.sensor.calibration {
-                Some(p) => p.display().to_string(),
-                None => "--model".to_string(),
-            }
-        })?;
+    let solver = Solver::new(probe, args.sensor.model.into(), reference.north()).with_context(
+        || match &args.sensor.calibration {
+            Some(p) => p.display().to_string(),
+            None => "--model".to_string(),
+        },
+    )?;
     let readings = read_station_readings(&args.raw, args.sensor.accel_unit.to_g())?;
     let (solved, summary, fit) =
         solve_readings(&readings, &solver, &limits, args.msa).map_err(|source| {
@@ -60,10 +59,9 @@ pub fn run(args: &Args) -> Result<Outcome> {
         ("tool".into(), boresight_formats::tool()),
         ("input".into(), args.raw.display().to_string()),
     ];
-    table.metadata.extend(solver_metadata(
-        &solver,
-        args.sensor.calibration.as_deref(),
-    ));
+    table
+        .metadata
+        .extend(solver_metadata(&solver, args.sensor.calibration.as_deref()));
     table.metadata.extend(msa_metadata(fit.as_ref()));
     if let Some(fit) = &fit {
         let mds: Vec<f64> = readings.iter().map(|r| r.md).collect();
