@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """A continuous log of the tilted-fluxgate probe that moves, spins and shakes, made
 independently of the Rust code and its simulator (fixtures/logs/continuous_py.csv and
-continuous_py.truth.csv), to check `process --stations every:M` (domain.md section 7a).
+continuous_py.truth.csv), to check `process --stations every:M` (docs/model.md#stations-while-moving).
 
 Pure Python (math, random): the forward model and the probe of
 scripts/make_solve_fixture.py (fixtures/solve/probe.toml); the path is analytic

@@ -6,7 +6,7 @@ against a writer that is not ours (fixtures/interop/).
     python3 scripts/make_interop_fixtures.py
 
 An ideal orthogonal probe, 20 Hz, stops of 6 s at MD 100, 130 and 160 m with moves of 15 s
-between; readings from the forward model of domain.md section 2 written out in plain Python.
+between; readings from the forward model of docs/model.md#the-orthogonal-probe written out in plain Python.
 Writes python_json.mcap (mcap.writer, JSON on /probe/*), python_ros2.mcap (mcap_ros2.writer,
 sensor_msgs Imu and MagneticField, std_msgs Float64 on /depth), samples.csv (every sample as
 written: the reader must give these back) and truth.csv (the stations).

@@ -3,7 +3,7 @@
 independently of the Rust code, to check multi-station analysis (`solve --msa`).
 
 Writes fixtures/msa/{stations.csv, joint.csv, truth.csv, east_west.csv}. Pure Python (math only), with
-the forward model of scripts/make_solve_fixture.py (domain.md sections 1, 3, 4) and its
+the forward model of scripts/make_solve_fixture.py (docs/model.md (frames, tilted fluxgates, the sensor model)) and its
 probe (fixtures/solve/probe.toml): the drill string adds 350 nT along the tool axis and
 (25, -40) nT across it, in the body frame, before the fluxgates see the field. joint.csv is
 the same run (same noise) but for one station (MD 1300) next to a steel joint that adds

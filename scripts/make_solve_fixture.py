@@ -2,7 +2,7 @@
 """Station readings of a tilted-fluxgate probe, made independently of the Rust code.
 
 Writes fixtures/solve/{probe.toml, stations.csv, truth.csv}. Pure Python (math only): the
-forward model is written out from domain.md sections 1, 3 and 4 with explicit 3x3 lists,
+forward model is written out from docs/model.md (frames, tilted fluxgates, the sensor model) with explicit 3x3 lists,
 sharing no code with the crate it tests. truth.csv also holds what the paper's eq. 10,
 as printed, gives for the same readings (for `--model paper-eq10`).
 
@@ -15,7 +15,7 @@ from pathlib import Path
 OUT = Path(__file__).resolve().parent.parent / "fixtures" / "solve"
 R = math.radians
 
-# The probe of interface.md's calibration example.
+# The probe of the calibration file's documented example (docs/reference/formats.md#calibration-file).
 MOUNT = dict(beta1=25.0, delta_beta1=0.35, delta_x=-0.2, beta2=25.0, delta_beta2=-0.25,
              delta_y=0.15, lambda_=0.3, epsilon=-0.2)
 MAG_BIAS = [120.0, -80.0, 40.0]
@@ -58,7 +58,7 @@ def axes():
 
 
 def inverse_angles(g, m):
-    """domain.md section 2, written out again."""
+    """docs/model.md#the-orthogonal-probe, written out again."""
     gx, gy, gz = g
     mx, my, mz = m
     inc = math.atan2(math.hypot(gx, gy), gz)
@@ -89,7 +89,7 @@ def main():
     s = axes()
     OUT.mkdir(parents=True, exist_ok=True)
     (OUT / "probe.toml").write_text(
-        "# The probe of interface.md's calibration example: fluxgates tilted 25 degrees, misaligned.\n"
+        "# The probe of the calibration file's documented example (docs/reference/formats.md#calibration-file): fluxgates tilted 25 degrees, misaligned.\n"
         "[magnetometer]\n"
         + "".join(f"{k.rstrip('_')} = {v!r}\n" for k, v in MOUNT.items())
         + f"bias = {MAG_BIAS!r}     # nT\nscale = {MAG_SCALE!r}\n\n"

@@ -56,7 +56,7 @@ for log in demo.csv demo_json.mcap demo_ros2.mcap; do
       --ref-b-total 50000 --ref-dip 65
   done
 done
-# Continuous logs of a tool that moves, spins and shakes (domain.md §7a): the Rust
+# Continuous logs of a tool that moves, spins and shakes (docs/model.md#stations-while-moving): the Rust
 # simulator's against its truth at the bins' centres (the acceptance bounds of continuous
 # mode: 1.5 m, 0.3° of azimuth above 10°; the rest tighter in the tests, which also hold the
 # independent Python log to its truth) and both against the tool's own earlier output (1e-9).

@@ -55,7 +55,7 @@ enum Command {
     Clearance(Box<cmd::clearance::Args>),
 }
 
-/// What a command reports besides success: exit statuses of interface.md.
+/// What a command reports besides success: exit statuses of docs/reference/exit-codes.md.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Outcome {
     /// 0.

@@ -1,5 +1,5 @@
-//! `boresight clearance` on the ISCWSA clearance standard set (fixtures/clearance, copied
-//! from shared/reference/clearance with its SOURCES.md): every shared offset, every row,
+//! `boresight clearance` on the ISCWSA clearance standard set (fixtures/clearance, with
+//! its SOURCES.md): every offset the set publishes, every row,
 //! against the published workbook within the tolerances (SF within 0.05 where it is
 //! below 10, centre-to-centre distance within 0.05 m, pedal-curve radii within 0.01 m where
 //! above 0.3 m), the sidetrack (offset 10) found and re-zeroed at its kick-off, and the

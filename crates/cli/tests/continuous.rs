@@ -1,4 +1,4 @@
-//! Continuous logging (`--stations every:M`, domain.md §7a) of a tool that moves, spins
+//! Continuous logging (`--stations every:M`, docs/model.md#stations-while-moving) of a tool that moves, spins
 //! and shakes: logs of the Rust simulator (two seeds) and of an independent Python one
 //! (scripts/make_continuous_fixture.py) against the truth, per bin.
 

@@ -1,4 +1,4 @@
-//! Multi-station analysis (`--msa`, domain.md §12) on readings made by an independent
+//! Multi-station analysis (`--msa`, docs/model.md#multi-station-analysis) on readings made by an independent
 //! implementation (scripts/make_msa_fixture.py, pure Python) and on a simulated log: a
 //! drill string's axial and cross-axial field is fitted out to the noise, stations near
 //! east-west are left out and flagged, an outlier is left out and named, and runs that

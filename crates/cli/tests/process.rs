@@ -314,3 +314,41 @@ fn continuous_mode_gives_one_station_per_depth_bin() {
     assert!((12..=14).contains(&md.len()), "{md:?}");
     assert!(md.windows(2).all(|w| w[1] - w[0] > 50.0), "{md:?}");
 }
+
+/// `-o - | head`: a reader that stops after a few lines is not an error (it was: "standard
+/// output: Broken pipe", exit 2).
+#[test]
+fn a_reader_that_stops_early_is_not_an_error() {
+    use std::io::Read;
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_boresight"))
+        .args([
+            "trajectory",
+            &fixture("reference/wellpathpy_well-9H_full.csv"),
+            "--units",
+            "ft",
+            "--step",
+            "0.5",
+            "-o",
+            "-",
+        ])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("spawn"); // ok: test
+    let mut first = [0u8; 64];
+    child
+        .stdout
+        .take()
+        .expect("stdout") // ok: test
+        .read_exact(&mut first)
+        .expect("the header"); // ok: test
+    // The pipe is closed here, with most of the 16 000 rows unwritten.
+    let out = child.wait_with_output().expect("wait"); // ok: test
+    assert!(first.starts_with(b"md,inc,azi"));
+    assert!(
+        out.status.success(),
+        "{}: {}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

@@ -1,4 +1,4 @@
-//! `--error-model` (interface.md, "Position uncertainty") end to end: the ISCWSA workbook
+//! `--error-model` (docs/guide/error-model.md) end to end: the ISCWSA workbook
 //! #3 through `trajectory` in metres and in feet, per-source covariances that add up to the
 //! total, the Parquet metadata, `process` with a model, and the refusals (exit 2 naming the
 //! file, the term and the formula).

@@ -14,11 +14,14 @@ pub fn write_table(table: Table, path: &Path, precision: Option<usize>) -> Resul
     if path == Path::new("-") {
         let stdout = std::io::stdout();
         let mut out = BufWriter::new(stdout.lock());
-        table
+        return match table
             .write_csv(&mut out, precision)
             .and_then(|()| out.flush())
-            .map_err(|e| FormatError::io("standard output", e))?;
-        return Ok(());
+        {
+            // The reader stopped reading (`| head`): what it took was written whole.
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+            written => written.map_err(|e| FormatError::io("standard output", e)),
+        };
     }
     let format = TableFormat::from_path(path)?;
     let mut tmp = temp_beside(path)?;

@@ -1,4 +1,4 @@
-//! WITSML 1.4.1.1 trajectories (interface.md, Exchange formats): a `trajectorys` document
+//! WITSML 1.4.1.1 trajectories (docs/reference/formats.md#outputs): a `trajectorys` document
 //! with one `trajectory` and a `trajectoryStation` per row, elements in the order of the
 //! schema (`obj_trajectory.xsd`, `cs_trajectoryStation.xsd`), `uom` values of the WITSML unit
 //! dictionary. Written and read with quick-xml (a streaming writer and a reader over the

@@ -1,4 +1,4 @@
-//! The calibration fit (domain.md §4) on stand runs made by the simulator and found by the
+//! The calibration fit (docs/model.md#sensor-model-and-calibration) on stand runs made by the simulator and found by the
 //! station finder: the three crates together, as `boresight calibrate` runs them.
 
 use boresight_sim::simulate::{StandShape, stand_run};

@@ -1,6 +1,6 @@
 //! Readings of separate channels (accelerometer, fluxgates, depth, temperature), each at
 //! its own rate, to samples at the accelerometer's timestamps: the other channels are
-//! interpolated linearly between their readings around each sample (interface.md: "depth is
+//! interpolated linearly between their readings around each sample (docs/reference/formats.md: "depth is
 //! interpolated to the sensor timestamps"). Memory holds only the accelerometer readings
 //! that wait for the slower channels to pass them.
 

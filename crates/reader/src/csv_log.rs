@@ -1,4 +1,4 @@
-//! CSV probe logs (interface.md, "Raw probe logs: CSV"): one row per sample, read in place
+//! CSV probe logs (docs/reference/formats.md#probe-logs-process-inspect-calibrate): one row per sample, read in place
 //! from the memory map in one pass, through the project's one delimited-text reader
 //! ([`crate::delimited`]), every number parsed by fast-float.
 

@@ -1,4 +1,4 @@
-//! The JSON messages of interface.md ("MCAP, JSON encoding"), decoded with serde into
+//! The JSON messages of of docs/reference/formats.md (MCAP with JSON messages), decoded with serde into
 //! plain structs of f64: no allocation per message.
 
 use serde::Deserialize;

@@ -1,4 +1,4 @@
-//! Probe logs to time-ordered samples (interface.md, "Raw probe logs").
+//! Probe logs to time-ordered samples (docs/reference/formats.md#probe-logs-process-inspect-calibrate).
 //!
 //! One streaming API whatever the format: [`Log::open`] maps the file ([`Log::from_bytes`]
 //! takes bytes already in memory: the reading is over a byte slice, no I/O), [`Log::read`] hands
@@ -10,6 +10,21 @@
 //!
 //! Every delimited text the project reads (logs here, and the surveys, station tables and
 //! golden files of `boresight-formats`) goes through one reader, [`delimited`].
+//!
+//! ```
+//! use boresight_reader::{Log, ReadOptions};
+//!
+//! // A CSV log of two samples, read from memory.
+//! let text = "time_s,gx,gy,gz,bx,by,bz,md_m\n0,0,0,1,20000,0,45000,100\n0.02,0,0,1,20000,0,45000,100\n";
+//! let log = Log::from_bytes("two.csv", text.as_bytes().to_vec())?;
+//! let mut count = 0;
+//! let report = log.read(&ReadOptions::default(), &mut |s| {
+//!     assert_eq!((s.accel, s.md), ([0.0, 0.0, 1.0], Some(100.0)));
+//!     count += 1;
+//! })?;
+//! assert_eq!((count, report.samples), (2, 2));
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 #![warn(missing_docs)]
 

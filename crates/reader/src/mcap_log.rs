@@ -1,4 +1,4 @@
-//! MCAP logs (interface.md: "MCAP, JSON encoding" and "MCAP, ROS 2"), read in place from a
+//! MCAP logs (docs/reference/formats.md#probe-logs-process-inspect-calibrate), read in place from a
 //! memory map. With a summary and chunk index the chunks are decoded in parallel batches;
 //! without one (a recorder that lost power writes none) the records are walked in file
 //! order, and a file cut short gives back every complete message, from complete chunks
@@ -88,7 +88,7 @@ struct Channels {
     chosen: HashMap<Role, String>,
 }
 
-/// The role a channel would take by the rules of interface.md: the override topics
+/// The role a channel would take by the rules of docs/reference/formats.md: the override topics
 /// first, then the schema name, then the conventional topic.
 fn role_of(topic: &str, schema: &str, opts: &ReadOptions) -> Option<Role> {
     let overrides = [
@@ -154,7 +154,7 @@ impl Channels {
                 ("cdr", "sensor_msgs/msg/Temperature", Role::Temp) => Codec::CdrTemperature,
                 (enc, schema, role) => {
                     return Err(topic_error(format!(
-                        "a {} channel must be JSON or one of the ROS 2 messages of interface.md; this one is {enc} '{schema}'",
+                        "a {} channel must be JSON or one of the ROS 2 messages of docs/reference/formats.md; this one is {enc} '{schema}'",
                         role.name()
                     )));
                 }

@@ -3,6 +3,22 @@
 //! through the forward sensor model of `boresight-solver`, with the truth of each. The
 //! samples are written as a log by `boresight_formats::log_writer`; nothing here reads or
 //! writes a file.
+//!
+//! ```
+//! use boresight_sim::simulate::RunShape;
+//! use boresight_sim::{demo_plan, survey_run};
+//! use boresight_solver::{EarthField, ProbeModel};
+//!
+//! let field = EarthField { gravity: 1.0, b_total: 50_000.0, dip: 65f64.to_radians() };
+//! let mut samples = 0;
+//! let run = survey_run(&demo_plan(), 100.0, RunShape::default(), &ProbeModel::ideal(), &field, 0.0, 1, &mut |_| samples += 1)?;
+//! // A stop every 100 m of the 1200 m demo well, and at its end.
+//! assert_eq!(run.truths.len(), 12);
+//! assert!(samples > 10_000);
+//! let td = run.trajectory.last().ok_or("no stations")?;
+//! assert!((td.md - 1200.0).abs() < 1e-9);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 #![warn(missing_docs)]
 

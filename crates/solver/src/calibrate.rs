@@ -1,4 +1,4 @@
-//! Calibration from a stand run (domain.md §4): the probe's sensor model from many still
+//! Calibration from a stand run (docs/model.md#sensor-model-and-calibration): the probe's sensor model from many still
 //! orientations in a clean, known field.
 //!
 //! Three invariants hold at every still: `|g| = G`, `|m| = B` and `g·m = G·B·sin ν`. The

@@ -1,4 +1,4 @@
-//! The forward model: attitude and site -> ideal body readings (domain.md §1-2).
+//! The forward model: attitude and site -> ideal body readings (docs/model.md#frames-and-angles).
 //! Used by the tests now and by `simulate`.
 
 use nalgebra::Vector3;
@@ -51,7 +51,7 @@ pub fn ideal_body_vectors(attitude: &Attitude, field: &EarthField) -> (Vector3<f
 mod tests {
     use super::*;
 
-    /// The closed forms of domain.md §2 (with the paper's my misprint corrected) agree with
+    /// The closed forms of docs/model.md#the-orthogonal-probe (with the paper's my misprint corrected) agree with
     /// the matrix product.
     #[test]
     fn matrix_product_matches_the_closed_forms() {

@@ -1,10 +1,10 @@
-//! Multi-station analysis (domain.md §12): the field of a magnetised drill string moves
+//! Multi-station analysis (docs/model.md#multi-station-analysis): the field of a magnetised drill string moves
 //! with the tool, mostly along its axis. Over a run's stations, fit the body-frame
 //! corrections that make every corrected station's B_total and dip match the reference,
 //! weighted by their tolerances: least squares (Gauss-Newton with the analytic Jacobian),
 //! the terms' covariance from the normal matrix, outliers left out and named.
 //!
-//! The fit works on the body-frame field after the sensor model's `S⁻¹` (domain.md §3), so
+//! The fit works on the body-frame field after the sensor model's `S⁻¹` (docs/model.md#tilted-fluxgates), so
 //! it composes with any calibration: `m_c = (1 + s) ⊙ m − b`, with `b_z` (the axial term)
 //! always, the cross-axial biases `b_x, b_y` when the run's toolfaces spread enough to tell
 //! a body-fixed field from the Earth's, and the cross-axial scales `s_x, s_y` when their
@@ -382,7 +382,7 @@ fn spread(stations: &[MsaStation], used: &[usize], k: f64) -> f64 {
     1.0 - (c * c + s * s).sqrt() / n
 }
 
-/// Fits the correction over `stations` (domain.md §12). Errors when the run cannot
+/// Fits the correction over `stations` (docs/model.md#multi-station-analysis). Errors when the run cannot
 /// determine the axial term; the cross-axial terms are fitted only where the toolfaces
 /// determine them, and the fit says why not otherwise.
 pub fn fit(stations: &[MsaStation], set: &MsaSettings) -> Result<MsaFit, MsaError> {

@@ -1,4 +1,4 @@
-//! North references (domain.md §5): declination, grid convergence, and the site's field
+//! North references (docs/model.md#north-references): declination, grid convergence, and the site's field
 //! from the World Magnetic Model.
 
 use std::f64::consts::PI;

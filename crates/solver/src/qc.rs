@@ -1,4 +1,4 @@
-//! Survey quality control (domain.md §6): every station is compared with the site's
+//! Survey quality control (docs/model.md#quality-control): every station is compared with the site's
 //! reference; a failed check flags the station, it never drops it.
 
 use std::fmt;
@@ -23,7 +23,7 @@ pub enum QcFlag {
     Truncated = 32,
     /// Weak geometry: the tool axis within [`QcLimits::east_west`] of horizontal magnetic
     /// east-west, where an axial field error turns into azimuth fastest and multi-station
-    /// analysis cannot see it (domain.md §12).
+    /// analysis cannot see it (docs/model.md#multi-station-analysis).
     EastWest = 64,
     /// A continuous-mode station whose bin lost more than 30% of its samples to
     /// accelerations beyond the noise.
@@ -43,7 +43,7 @@ impl QcFlag {
         QcFlag::Moving,
     ];
 
-    /// The name in the `qc` column (interface.md).
+    /// The name in the `qc` column (docs/reference/columns.md#qc-flags).
     pub fn name(self) -> &'static str {
         match self {
             QcFlag::Gravity => "G",
@@ -198,7 +198,7 @@ impl QcLimits {
 
 /// Whether the tool axis (inclination, magnetic azimuth) lies within `limit` of horizontal
 /// magnetic east-west: `1 - sin²I·sin²Am` is the squared sine of the angle between the two
-/// (domain.md §12), and an axial field error moves the azimuth by `1/(that sine)` times more
+/// (docs/model.md#multi-station-analysis), and an axial field error moves the azimuth by `1/(that sine)` times more
 /// than it moves B_total.
 pub fn near_east_west(inclination: f64, azimuth_mag: f64, limit: f64) -> bool {
     let s = inclination.sin() * azimuth_mag.sin();

@@ -1,4 +1,4 @@
-//! Plane rotations of the paper's eq. 1 (domain.md §1), as passive (coordinate) matrices.
+//! Plane rotations of the paper's eq. 1 (docs/model.md#frames-and-angles), as passive (coordinate) matrices.
 
 use nalgebra::Matrix3;
 

@@ -1,4 +1,4 @@
-//! The sensor model of one triad and of the whole probe (domain.md §3-4).
+//! The sensor model of one triad and of the whole probe (docs/model.md#tilted-fluxgates).
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -45,7 +45,7 @@ pub fn mounting_from_axes(axes: &Matrix3<f64>) -> MountingAngles {
 }
 
 /// One triad (three accelerometers or three fluxgates):
-/// `raw = scale ⊙ (S · true) + bias`, so `true = S⁻¹ · ((raw − bias) ⊘ scale)` (domain.md §4).
+/// `raw = scale ⊙ (S · true) + bias`, so `true = S⁻¹ · ((raw − bias) ⊘ scale)` (docs/model.md#sensor-model-and-calibration).
 ///
 /// S⁻¹ is computed once, when the model is built, so that a solve costs a 3×3 product.
 #[derive(Debug, Clone, PartialEq)]
@@ -112,7 +112,7 @@ impl TriadModel {
         })
     }
 
-    /// A triad from the paper's mounting angles (domain.md §3).
+    /// A triad from the paper's mounting angles (docs/model.md#tilted-fluxgates).
     pub fn from_mounting(
         key: &str,
         mounting: MountingAngles,

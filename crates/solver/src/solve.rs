@@ -1,11 +1,11 @@
-//! The inverse: readings -> inclination, toolface, azimuth, dip (domain.md §2-3).
+//! The inverse: readings -> inclination, toolface, azimuth, dip (docs/model.md#the-orthogonal-probe).
 
 use nalgebra::{Matrix3, Vector3};
 
 use crate::angle::{atan2, wrap_pi, wrap_tau};
 use crate::{ModelError, NorthReference, ProbeModel, TriadModel};
 
-/// How the fluxgate readings are turned into orthogonal body components (domain.md §3).
+/// How the fluxgate readings are turned into orthogonal body components (docs/model.md#tilted-fluxgates).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum SolveModel {
     /// `m = S⁻¹·M`, solved exactly (LU, once per model).
@@ -44,7 +44,7 @@ pub struct BodyAngles {
     pub b_total: f64,
 }
 
-/// The inverse of domain.md §2 for orthogonal body vectors `g` (any unit) and `m`.
+/// The inverse of docs/model.md#the-orthogonal-probe for orthogonal body vectors `g` (any unit) and `m`.
 ///
 /// Trig-free where it can be: cos φ, sin φ, cos θ, sin θ come from ratios of the gravity
 /// components, so one solve costs four `atan2` ([`crate::angle::atan2`]) and three square

@@ -1,4 +1,4 @@
-//! The paper's eq. 10 as printed against the exact solve (domain.md §3).
+//! The paper's eq. 10 as printed against the exact solve (docs/model.md#tilted-fluxgates).
 
 use boresight_solver::forward::ideal_body_vectors;
 use boresight_solver::{
@@ -79,7 +79,7 @@ fn eq10_errs_by_more_than_half_a_degree_at_30_degrees_and_exact_does_not() {
     assert!(eq10 > 0.5, "eq. 10 worst azimuth error {eq10}°");
     assert!(
         eq10 < 2.0,
-        "eq. 10 worst azimuth error {eq10}° (domain.md: about 1.2°)"
+        "eq. 10 worst azimuth error {eq10}° (docs/model.md#tilted-fluxgates: about 1.2°)"
     );
     assert!(exact < 1e-9, "exact worst azimuth error {exact}°");
 }

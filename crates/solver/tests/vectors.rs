@@ -1,4 +1,4 @@
-//! Every row of `shared/vectors/` (copied to `fixtures/vectors/`) to 1e-9°.
+//! Every row of the exact test vectors in `fixtures/vectors/` to 1e-9°.
 //!
 //! The readings are printed to 12 significant digits (accelerometer) and 1e-9 nT
 //! (fluxgates): that limits the recoverable angles to about 1e-10°, so 1e-9° is the

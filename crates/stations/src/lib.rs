@@ -1,7 +1,28 @@
-//! Samples to raw stations (domain.md §7): the step between reading a log and solving it.
+//! Samples to raw stations (docs/model.md#stations): the step between reading a log and
+//! solving it.
 //! Stations from a continuous log: windows in which the tool stood still,
 //! trimmed at both ends and averaged robustly; or, for logs recorded while the tool
 //! moves, one station per depth bin.
+//!
+//! ```
+//! use boresight_stations::{StationConfig, StationFinder, StillDetector};
+//! use boresight_types::Sample;
+//!
+//! // Ten seconds standing still at 50 Hz at 300 m, then the winch moves on.
+//! let mut finder = StationFinder::Stills(StillDetector::new(StationConfig::default()));
+//! let mut found = Vec::new();
+//! for k in 0..700 {
+//!     let md = if k < 500 { 300.0 } else { 300.0 + (k - 500) as f64 * 0.03 };
+//!     let s = Sample { t_ns: k * 20_000_000, accel: [0.0, 0.0, 1.0], mag: [20_000.0, 0.0, 45_000.0], md: Some(md), temp: None };
+//!     finder.push(s, &mut |st| found.push(st));
+//! }
+//! finder.finish(false, &mut |st| found.push(st));
+//! assert_eq!(found.len(), 1);
+//! assert_eq!(found[0].md, Some(300.0));
+//! // The still lasts while the depth stays within 0.05 m (samples 0 to 501: the first
+//! // step of 0.03 m is within it), less 0.5 s (25 samples) trimmed at each end.
+//! assert_eq!(found[0].samples, 502 - 2 * 25);
+//! ```
 
 #![warn(missing_docs)]
 
@@ -114,7 +135,7 @@ pub struct RawStation {
     pub rejected: u32,
     /// A moving window that lost too many samples to accelerations (`MOVING`).
     pub moving: bool,
-    /// The noise floor of the estimate, when it was made sample by sample (domain.md §7a).
+    /// The noise floor of the estimate, when it was made sample by sample (docs/model.md#stations-while-moving).
     pub floor: Option<NoiseFloor>,
 }
 

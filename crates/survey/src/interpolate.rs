@@ -1,4 +1,4 @@
-//! Positions between stations: on the arc for minimum curvature (domain.md §8: "positions
+//! Positions between stations: on the arc for minimum curvature (docs/model.md#minimum-curvature: "positions
 //! between stations lie on the circular arc, not on a straight line").
 
 use std::f64::consts::{PI, TAU};

@@ -1,4 +1,4 @@
-//! Position increments of one interval by each method (domain.md §8).
+//! Position increments of one interval by each method (docs/model.md#minimum-curvature).
 
 use std::f64::consts::PI;
 
@@ -94,7 +94,7 @@ pub(crate) struct Dogleg {
     pub beta: f64,
 }
 
-/// The half-angle form of domain.md §8:
+/// The half-angle form of docs/model.md#minimum-curvature:
 /// `sin²(β/2) = sin²(ΔI/2) + sin I1 sin I2 sin²(ΔA/2)`, which keeps every digit of a
 /// small dogleg where the acos form loses half of them, and its complement written as a
 /// sum of two squares, `cos²(β/2) = cos²(ΔI/2) cos²(ΔA/2) + cos²(ΣI/2) sin²(ΔA/2)` with
@@ -201,7 +201,7 @@ pub(crate) fn angle_step(a: f64, b: f64) -> f64 {
 }
 
 /// `ΔMD/2 · RF · (t1 + t2)`: the minimum-curvature (or, with RF = 1, the balanced
-/// tangential) step of domain.md §8.
+/// tangential) step of docs/model.md#minimum-curvature.
 #[inline(always)]
 pub(crate) fn arc_step(dmd: f64, rf: f64, d1: &Direction, d2: &Direction) -> [f64; 3] {
     let k = 0.5 * dmd * rf;

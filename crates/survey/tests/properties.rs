@@ -40,7 +40,7 @@ prop_compose! {
 }
 
 /// An independent minimum curvature: the acos form of the dogleg and the plain ratio
-/// factor (domain.md §8, first form), for comparison.
+/// factor (docs/model.md#minimum-curvature, first form), for comparison.
 fn naive(stations: &[Station]) -> Vec<[f64; 3]> {
     let mut pos = vec![[0.0; 3]];
     for w in stations.windows(2) {

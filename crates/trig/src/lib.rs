@@ -8,6 +8,14 @@
 //! a range reduction that is exact for angles and angle differences, |x| ≤ 4π. Measured
 //! against the C library (tests below): within 2.3e-16 absolute over 10⁶ arguments, and
 //! atan2 within 4.5e-16 over 2·10⁶ pairs.
+//!
+//! ```
+//! use boresight_trig::{atan2, sin_cos};
+//!
+//! let (s, c) = sin_cos(0.5);
+//! assert!((s - 0.5f64.sin()).abs() <= f64::EPSILON && (c - 0.5f64.cos()).abs() <= f64::EPSILON);
+//! assert!((atan2(1.0, -1.0) - 1.0f64.atan2(-1.0)).abs() <= 4.0 * f64::EPSILON);
+//! ```
 
 #![warn(missing_docs)]
 

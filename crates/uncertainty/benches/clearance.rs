@@ -1,4 +1,4 @@
-//! Closest-approach search (domain.md §11): the ball tree against testing every arc, for a
+//! Closest-approach search (docs/model.md#clearance): the ball tree against testing every arc, for a
 //! reference of n stations against an offset of m, and how the tree scales with m.
 //!
 //! `cargo bench -p boresight-uncertainty --bench clearance`

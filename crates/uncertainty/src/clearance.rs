@@ -1,4 +1,4 @@
-//! Clearance between two wells (domain.md §11): for each reference station the point of
+//! Clearance between two wells (docs/model.md#clearance): for each reference station the point of
 //! 3D closest approach on the offset's minimum-curvature arcs, the two wells' pedal-curve
 //! radii along the centre-to-centre line, and the ISCWSA separation factor (SPE 187073).
 //!
@@ -44,7 +44,7 @@ impl Well<'_> {
     }
 }
 
-/// The separation factor's constants (domain.md §11), in the wells' length unit.
+/// The separation factor's constants (docs/model.md#clearance), in the wells' length unit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SeparationRule {
     /// k, the scaling factor (3.5).

@@ -32,7 +32,7 @@ impl Covariance {
     }
 
     /// (HH, LL, AA, HL, HA, LA): the covariance in the hole frame at a station of
-    /// inclination `inc` and azimuth `azi` (domain.md §10: H high side, L lateral, A along
+    /// inclination `inc` and azimuth `azi` (docs/model.md#position-uncertainty: H high side, L lateral, A along
     /// hole).
     pub fn hla_terms(&self, inc: f64, azi: f64) -> SixTerms {
         let (si, ci) = inc.sin_cos();

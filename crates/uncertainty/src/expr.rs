@@ -1,5 +1,5 @@
 //! The weighting-function formulas of the ISCWSA JSON libraries, parsed once and evaluated
-//! column by column (domain.md §10).
+//! column by column (docs/model.md#position-uncertainty).
 //!
 //! The grammar is the one the published libraries are written in (spreadsheet formulas):
 //! numbers, names, `+ - * / ^`, unary minus, parentheses, and calls `Name(a, b, ...)`.

@@ -1,6 +1,6 @@
 //! An error model read and checked: every term the model picks, resolved in its library,
 //! with its magnitude in SI units (radians for angles) and its weighting function parsed
-//! (domain.md §10). Anything the engine cannot evaluate is refused here, by name, before a
+//! (docs/model.md#position-uncertainty). Anything the engine cannot evaluate is refused here, by name, before a
 //! single station is touched.
 
 use std::path::{Path, PathBuf};
@@ -12,7 +12,7 @@ use crate::bundled_files::{LIBRARIES, MODELS};
 use crate::expr::{self, Expr};
 use crate::files::{LibraryFile, LibraryRef, ModelFile, WeightingFunctionFile};
 
-/// How the errors of one source at different stations relate (domain.md §10).
+/// How the errors of one source at different stations relate (docs/model.md#position-uncertainty).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Propagation {
     /// Independent from station to station.
@@ -98,7 +98,7 @@ pub enum Var {
     Run(RunVar),
 }
 
-/// The three weights of a term (domain.md §10: ∂D, ∂I, ∂A per unit error) and, for a term
+/// The three weights of a term (docs/model.md#position-uncertainty: ∂D, ∂I, ∂A per unit error) and, for a term
 /// singular at vertical, the north/east/vertical forms that replace the inclination and
 /// azimuth parts there.
 #[derive(Debug, Clone)]

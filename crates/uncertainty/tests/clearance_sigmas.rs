@@ -1,7 +1,7 @@
 //! `iscwsa-mwd-rev4` (the ISCWSA MWD Rev 4 basic model without bias terms, built for this
 //! project from the rev4 library and the Rev 4 magnitudes) against the 1σ HLA listing of
-//! every well of the ISCWSA clearance standard set (fixtures/clearance, copied from
-//! shared/reference/clearance with its SOURCES.md). The sheets print σ to 4 decimals; the
+//! every well of the ISCWSA clearance standard set (fixtures/clearance, with its
+//! SOURCES.md). The sheets print σ to 4 decimals; the
 //! standard asks for agreement "to the second decimal place for values greater than 0.3m".
 
 use std::path::PathBuf;

@@ -1,4 +1,4 @@
-//! The engine against the published ISCWSA material (domain.md §10).
+//! The engine against the published ISCWSA material (docs/model.md#position-uncertainty).
 
 mod clearance_sigmas;
 mod properties;

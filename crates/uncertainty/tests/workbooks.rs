@@ -1,5 +1,5 @@
-//! The three ISCWSA example workbooks (fixtures/reference/iscwsa*_cov.csv, copied from
-//! shared/reference with their provenance note), reproduced at every station in NEV and
+//! The three ISCWSA example workbooks (fixtures/reference/iscwsa*_cov.csv, with
+//! their provenance in fixtures/reference/SOURCES.md), reproduced at every station in NEV and
 //! HLA within the ISCWSA conformance tolerance: 5e-5 m² absolute or 1e-4 relative.
 
 use std::collections::BTreeMap;
@@ -98,7 +98,7 @@ fn compute(w: &Workbook, model: &ErrorModel) -> Vec<Covariance> {
     propagate(model, &w.field, &survey, None).unwrap()
 }
 
-/// Which revision of A001Mc a sheet was made with (domain.md §10, and measured here).
+/// Which revision of A001Mc a sheet was made with (docs/model.md#position-uncertainty, and measured here).
 #[derive(Clone, Copy, PartialEq)]
 pub(crate) enum Revision {
     /// Rev 5.1 as published: DEC-OH 0.21°, XCLA's azimuth change through Sin(Abs(ΔAz)).
