@@ -43,6 +43,7 @@ mod calibrate;
 mod clearance;
 mod error;
 mod inspect;
+mod probe;
 mod process;
 mod setup;
 mod solve;
@@ -60,13 +61,12 @@ pub use calibrate::{CalibrationRun, calibrate_log};
 pub use clearance::{ClearanceRow, ClearanceSettings, OffsetClearance, OffsetWell, clearance};
 pub use error::PipelineError;
 pub use inspect::{Inspection, SampleSpan, inspect_log};
+pub use probe::load_probe;
 pub use process::{
     Processed, Settings, SolvedStation, StationMode, Surveyed, detect_stations, find_stations,
     process_log, solve_and_survey,
 };
-pub use setup::{
-    FieldValue, FieldValues, ReferenceField, SetupError, Site, UncertaintyOptions, load_probe,
-};
+pub use setup::{FieldValue, FieldValues, ReferenceField, SetupError, Site, UncertaintyOptions};
 pub use solve::{QcSummary, SolvedReading, solve_readings, summarize};
 pub use uncertainty::{
     PositionUncertainty, SourceShare, UncertaintySettings, position_uncertainty,

@@ -4,14 +4,8 @@
 //! calibration and the field an error model is evaluated in
 //! (docs/model.md#north-references, docs/model.md#quality-control).
 
-use std::path::Path;
-
 use boresight_solver::calibrate::Reference;
-use boresight_solver::{NorthReference, ProbeModel, QcLimits, SiteField, WmmError, wmm_field};
-use boresight_types::STANDARD_GRAVITY;
-use boresight_uncertainty::{ErrorModel, Field, RunVar};
-
-use crate::{PipelineError, UncertaintySettings};
+use boresight_solver::{NorthReference, QcLimits, SiteField, WmmError, wmm_field};
 
 /// A wellhead for the World Magnetic Model: degrees, metres above the WGS 84 ellipsoid,
 /// and the survey date.
@@ -248,61 +242,13 @@ impl Default for UncertaintyOptions {
     }
 }
 
-impl UncertaintySettings {
-    /// A model and the field it is evaluated in, refused when the model's formulas use a
-    /// reference value the run does not have (the magnetic field, a declination).
-    pub fn new(
-        model: ErrorModel,
-        reference: &ReferenceField,
-        options: &UncertaintyOptions,
-    ) -> Result<Self, SetupError> {
-        let uses = model.run_vars();
-        let needs_field = uses.contains(&RunVar::BField) || uses.contains(&RunVar::Dip);
-        let (b_total, dip) = match (reference.b_total, reference.dip) {
-            (Some(b), Some(d)) => (b, d),
-            _ if needs_field => {
-                return Err(SetupError::ModelNeedsField { model: model.id });
-            }
-            _ => (0.0, 0.0),
-        };
-        if model.uses_magnetic_azimuth() && !reference.declination_known() {
-            return Err(SetupError::ModelNeedsDeclination { model: model.id });
-        }
-        let gravity = options
-            .gravity_mps2
-            .unwrap_or(reference.gravity * STANDARD_GRAVITY);
-        let north = reference.north();
-        let field = Field {
-            declination: north.declination,
-            convergence: north.grid_convergence,
-            latitude: options
-                .latitude_deg
-                .map(f64::to_radians)
-                .or(reference.latitude()),
-            first_station_allowance: options.first_station_allowance,
-            ..Field::new(gravity, b_total, dip)
-        };
-        Ok(UncertaintySettings {
-            model,
-            field,
-            per_source: options.per_source,
-            ellipse_sigma: options.ellipse_sigma,
-        })
-    }
-}
-
-/// Reads a probe's calibration file and builds its sensor model; errors name the file.
-pub fn load_probe(path: &Path) -> Result<ProbeModel, PipelineError> {
-    let spec = boresight_formats::read_calibration(path)?;
-    ProbeModel::from_spec(&spec).map_err(|source| PipelineError::Probe {
-        path: path.to_path_buf(),
-        source,
-    })
-}
-
 #[cfg(test)]
 mod tests {
+    use boresight_types::STANDARD_GRAVITY;
+    use boresight_uncertainty::ErrorModel;
+
     use super::*;
+    use crate::UncertaintySettings;
 
     #[test]
     fn given_values_win_and_are_checked() {

@@ -3,9 +3,11 @@
 //! trajectory's own units².
 
 use boresight_survey::Trajectory;
-use boresight_uncertainty::{Covariance, ErrorModel, Field, Virtual};
+use boresight_types::STANDARD_GRAVITY;
+use boresight_uncertainty::{Covariance, ErrorModel, Field, RunVar, Virtual};
 
 use crate::PipelineError;
+use crate::setup::{ReferenceField, SetupError, UncertaintyOptions};
 
 /// What to evaluate: the model, the reference field it is evaluated in, whether to keep
 /// every source's share (the ISCWSA diagnostics' per-source covariances), and the σ of the
@@ -20,6 +22,49 @@ pub struct UncertaintySettings {
     pub per_source: bool,
     /// The horizontal ellipse is reported at this many σ.
     pub ellipse_sigma: f64,
+}
+
+impl UncertaintySettings {
+    /// A model and the field it is evaluated in, refused when the model's formulas use a
+    /// reference value the run does not have (the magnetic field, a declination).
+    pub fn new(
+        model: ErrorModel,
+        reference: &ReferenceField,
+        options: &UncertaintyOptions,
+    ) -> Result<Self, SetupError> {
+        let uses = model.run_vars();
+        let needs_field = uses.contains(&RunVar::BField) || uses.contains(&RunVar::Dip);
+        let (b_total, dip) = match (reference.b_total, reference.dip) {
+            (Some(b), Some(d)) => (b, d),
+            _ if needs_field => {
+                return Err(SetupError::ModelNeedsField { model: model.id });
+            }
+            _ => (0.0, 0.0),
+        };
+        if model.uses_magnetic_azimuth() && !reference.declination_known() {
+            return Err(SetupError::ModelNeedsDeclination { model: model.id });
+        }
+        let gravity = options
+            .gravity_mps2
+            .unwrap_or(reference.gravity * STANDARD_GRAVITY);
+        let north = reference.north();
+        let field = Field {
+            declination: north.declination,
+            convergence: north.grid_convergence,
+            latitude: options
+                .latitude_deg
+                .map(f64::to_radians)
+                .or(reference.latitude()),
+            first_station_allowance: options.first_station_allowance,
+            ..Field::new(gravity, b_total, dip)
+        };
+        Ok(UncertaintySettings {
+            model,
+            field,
+            per_source: options.per_source,
+            ellipse_sigma: options.ellipse_sigma,
+        })
+    }
 }
 
 /// One source's covariance at one station, in the run's units².

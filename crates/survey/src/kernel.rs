@@ -11,7 +11,7 @@ use crate::method::{
     Direction, Dogleg, Method, arc_step, half_atan, half_sines_any, half_sines_small, increment,
     is_reversal, is_small_turn, ratio_factor,
 };
-use crate::stations::Stations;
+use crate::stations::{Stations, north_is_zero};
 use crate::validate::checked;
 
 /// Rows per unit of parallel work. Fixed, so results are the same on any machine.
@@ -27,12 +27,6 @@ pub(crate) struct ChunkOut<'a> {
     pub(crate) north: &'a mut [f64],
     pub(crate) east: &'a mut [f64],
     pub(crate) dls: &'a mut [f64],
-}
-
-/// An azimuth of 2π is north.
-#[inline(always)]
-pub(crate) fn north_is_zero(azi: f64) -> f64 {
-    if azi == TAU { 0.0 } else { azi }
 }
 
 /// What a chunk hands back besides its columns.

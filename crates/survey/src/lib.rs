@@ -42,5 +42,5 @@ mod validate;
 
 pub use error::SurveyError;
 pub use method::Method;
-pub use stations::{AngleUnit, Station, Stations};
-pub use trajectory::{Closure, Columns, Point, TieIn, Trajectory};
+pub use stations::{AngleUnit, Station, Stations, TieIn};
+pub use trajectory::{Closure, Columns, Point, Trajectory};

@@ -1,5 +1,6 @@
-//! Survey stations: measured depth and direction, kept as columns in the unit a file gives
-//! them (docs/model.md#minimum-curvature).
+//! What a trajectory is computed from: the survey stations (measured depth and direction,
+//! kept as columns in the unit a file gives them) and the tie-in point it starts from
+//! (docs/model.md#minimum-curvature).
 
 use std::f64::consts::{PI, TAU};
 
@@ -236,4 +237,27 @@ impl<const N: usize> From<&[Station; N]> for Stations {
     fn from(rows: &[Station; N]) -> Self {
         rows.iter().copied().collect()
     }
+}
+
+/// The known point the survey starts from.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TieIn {
+    /// MD of the tie-in point.
+    pub md: f64,
+    /// Its inclination, rad.
+    pub inc: f64,
+    /// Its azimuth, rad.
+    pub azi: f64,
+    /// Its TVD.
+    pub tvd: f64,
+    /// Its north coordinate.
+    pub north: f64,
+    /// Its east coordinate.
+    pub east: f64,
+}
+
+/// An azimuth of 2π is north.
+#[inline(always)]
+pub(crate) fn north_is_zero(azi: f64) -> f64 {
+    if azi == TAU { 0.0 } else { azi }
 }

@@ -12,25 +12,8 @@ use rayon::prelude::*;
 use crate::SurveyError;
 use crate::kernel::{CHUNK, ChunkOut, ChunkTotal, Kernel};
 use crate::method::Method;
-use crate::stations::{AngleUnit, Station, Stations};
+use crate::stations::{AngleUnit, Station, Stations, TieIn};
 use crate::validate::{check_tie_in, checked};
-
-/// The known point the survey starts from.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct TieIn {
-    /// MD of the tie-in point.
-    pub md: f64,
-    /// Its inclination, rad.
-    pub inc: f64,
-    /// Its azimuth, rad.
-    pub azi: f64,
-    /// Its TVD.
-    pub tvd: f64,
-    /// Its north coordinate.
-    pub north: f64,
-    /// Its east coordinate.
-    pub east: f64,
-}
 
 /// A point of the trajectory: a station or a position between stations.
 #[derive(Debug, Clone, Copy, PartialEq)]

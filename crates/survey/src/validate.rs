@@ -4,9 +4,7 @@
 use std::f64::consts::{PI, TAU};
 
 use crate::SurveyError;
-use crate::kernel::north_is_zero;
-use crate::stations::Station;
-use crate::trajectory::TieIn;
+use crate::stations::{Station, TieIn, north_is_zero};
 
 pub(crate) fn check_tie_in(t: &TieIn) -> Result<(), SurveyError> {
     for (column, v) in [

@@ -39,10 +39,12 @@ mod field;
 pub mod files;
 mod model;
 mod propagate;
+mod survey;
 mod weights;
 
 pub use covariance::{Covariance, SixTerms};
 pub use error::{ModelError, UncertaintyError};
 pub use field::{Field, TieOn};
 pub use model::{ErrorModel, Propagation, RunVar, StationVar, Term, Var, Weights, bundled_names};
-pub use propagate::{PerSource, Survey, Virtual, propagate, propagate_with};
+pub use propagate::{PerSource, propagate, propagate_with};
+pub use survey::{Survey, Virtual};

@@ -8,7 +8,7 @@ use crate::UncertaintyError;
 use crate::expr::{Expr, Fun1, Fun2};
 use crate::field::Field;
 use crate::model::{ErrorModel, Propagation, RunVar, StationVar, Var};
-use crate::propagate::{Survey, Virtual};
+use crate::survey::{Survey, Virtual};
 
 /// Stations evaluated per block of weights.
 pub(crate) const BLOCK: usize = 2048;

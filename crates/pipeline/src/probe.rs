@@ -1,0 +1,17 @@
+//! The probe's sensor model from its calibration file: the codec reads the file, the
+//! solver builds the model, and an error names the file.
+
+use std::path::Path;
+
+use boresight_solver::ProbeModel;
+
+use crate::PipelineError;
+
+/// Reads a probe's calibration file and builds its sensor model; errors name the file.
+pub fn load_probe(path: &Path) -> Result<ProbeModel, PipelineError> {
+    let spec = boresight_formats::read_calibration(path)?;
+    ProbeModel::from_spec(&spec).map_err(|source| PipelineError::Probe {
+        path: path.to_path_buf(),
+        source,
+    })
+}
