@@ -28,6 +28,11 @@ fn pipeline(e: &PipelineError) -> Option<String> {
             "{}: no stations found (no still of at least the --min-still duration)",
             path.display()
         )),
+        PipelineError::NoDepth { path } => Some(format!(
+            "{}: the log has no depth, so its stations have no MD (a stand run? see `boresight \
+             calibrate`)",
+            path.display()
+        )),
         PipelineError::Msa { path, source } => {
             Some(format!("{}: --msa: {}", path.display(), msa(source)))
         }

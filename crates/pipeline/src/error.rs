@@ -37,7 +37,7 @@ pub enum PipelineError {
         path: PathBuf,
     },
     /// The log has no depth channel.
-    #[error("{}: the log has no depth, so its stations have no MD (a stand run? see `boresight calibrate`)", path.display())]
+    #[error("{}: the log has no depth, so its stations have no MD (a stand run? it calibrates a probe, it does not survey a well)", path.display())]
     NoDepth {
         /// The log.
         path: PathBuf,
