@@ -3,7 +3,7 @@
 //! `--min-still`, ...), so that a library caller never gets advice about options it does
 //! not have.
 
-use boresight_pipeline::{PipelineError, ReadError, UncertaintyError};
+use boresight_pipeline::{ModelError, PipelineError, ReadError, UncertaintyError};
 use boresight_solver::msa::MsaError;
 
 /// `cause`'s message with the option that fixes it, when it is an error this binary knows
@@ -17,6 +17,17 @@ pub fn in_cli_words(cause: &(dyn std::error::Error + 'static)) -> Option<String>
     }
     if let Some(e) = cause.downcast_ref::<MsaError>() {
         return Some(msa(e));
+    }
+    if let Some(ModelError::HashMismatch {
+        file,
+        declared,
+        computed,
+    }) = cause.downcast_ref::<ModelError>()
+    {
+        return Some(format!(
+            "{file}: its content does not match its hash_value (declared {declared}, content \
+             {computed}): not the published file; --accept-modified-model uses it anyway"
+        ));
     }
     cause.downcast_ref::<UncertaintyError>().map(uncertainty)
 }

@@ -54,6 +54,20 @@ pub fn compute(
     Ok(t)
 }
 
+/// The tie-in at the survey's own first row, when the file lists its position there (its
+/// slot, or a sidetrack's kick-off): that row's MD and direction, the position listed.
+pub fn slot_tie_in(survey: &SurveyColumns) -> Option<TieIn> {
+    let [tvd, north, east] = survey.slot?;
+    Some(TieIn {
+        md: *survey.md.first()?,
+        inc: survey.inc.first()?.to_radians(),
+        azi: survey.azi.first()?.to_radians(),
+        tvd,
+        north,
+        east,
+    })
+}
+
 fn survey_error(e: SurveyError, survey: &SurveyColumns, source: &str) -> anyhow::Error {
     match e.row() {
         Some(r) => anyhow!("{source}: {}: {e}", survey.place_of_row(r)),

@@ -3,6 +3,7 @@
 mod calibrate;
 mod clearance;
 mod continuous;
+mod defects;
 mod docs;
 mod errors;
 mod fuzz_regressions;

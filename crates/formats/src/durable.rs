@@ -85,23 +85,72 @@ impl std::fmt::Debug for EarlySync<'_> {
     }
 }
 
+/// The temporary files of a target are named after it: `.<name>.<random>.boresight.tmp`.
+const TEMP_SUFFIX: &str = ".boresight.tmp";
+
+/// The part of a temporary file's name before its random characters: the target's name
+/// (cut to leave room in a file name of 255 bytes).
+fn temp_prefix(path: &Path) -> String {
+    let name = path
+        .file_name()
+        .map_or_else(|| "out".to_string(), |n| n.to_string_lossy().into_owned());
+    let mut end = name.len().min(200);
+    while !name.is_char_boundary(end) {
+        end -= 1;
+    }
+    format!(".{}.", &name[..end])
+}
+
+/// Removes the temporary files a killed run left beside `path`: those named after it that
+/// no live writer holds (each writer holds a lock on its own, which the system lets go
+/// when the writer dies).
+fn remove_stale(dir: &Path, path: &Path) {
+    let prefix = temp_prefix(path);
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let name = name.to_string_lossy();
+        if !(name.starts_with(&prefix) && name.ends_with(TEMP_SUFFIX)) {
+            continue;
+        }
+        let stale = std::fs::File::open(entry.path()).is_ok_and(|f| f.try_lock().is_ok());
+        if stale {
+            let _ = std::fs::remove_file(entry.path());
+        }
+    }
+}
+
 /// A temporary file in the target's folder (so that the final rename stays on one file
-/// system); it disappears if the run fails before [`persist`].
+/// system), named after the target and locked while it is written; it disappears if the
+/// run fails before [`persist`], and a later write to the same target removes it if the
+/// run was killed. It is created as an ordinary new file is (its mode from the umask).
 pub fn temp_beside(path: &Path) -> Result<tempfile::NamedTempFile> {
     let dir = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
     };
-    tempfile::Builder::new()
-        .prefix(".boresight-")
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(|e| {
-            FormatError::invalid(
-                path,
-                format!("cannot create a file in {}: {e}", dir.display()),
-            )
-        })
+    remove_stale(dir, path);
+    let prefix = temp_prefix(path);
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(&prefix).suffix(TEMP_SUFFIX);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    let tmp = builder.tempfile_in(dir).map_err(|e| {
+        FormatError::invalid(
+            path,
+            format!("cannot create a file in {}: {e}", dir.display()),
+        )
+    })?;
+    // Held until the file is renamed over the target or dropped: the mark of a live writer.
+    tmp.as_file()
+        .try_lock()
+        .map_err(|e| FormatError::io(tmp.path(), std::io::Error::other(e.to_string())))?;
+    Ok(tmp)
 }
 
 /// Writes `bytes` to `path` whole, or not at all.
@@ -113,8 +162,8 @@ pub fn write_bytes(path: &Path, bytes: &[u8]) -> Result<()> {
 
 /// Puts a finished temporary file at `path` so that a reader of `path` sees the old file or
 /// the new one, never none and never part of one, also after a crash just after the tool
-/// reports success: the new file gets its final permissions (those an ordinary new file
-/// gets, as a temporary file is private, or those of the file it replaces), is flushed to
+/// reports success: the new file has its final permissions (those an ordinary new file
+/// gets, or those of the file it replaces), is flushed to
 /// disk (`fsync`), renamed over the old one (atomic on POSIX), and the folder is flushed so
 /// that the rename itself survives a power cut.
 ///
@@ -126,16 +175,13 @@ pub fn persist(tmp: tempfile::NamedTempFile, path: &Path) -> Result<()> {
         .ok()
         .filter(std::fs::Metadata::is_file)
         .map(|m| m.permissions());
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        let mode = existing.map_or(0o644, |p| p.mode() & 0o7777);
+    // A new file keeps the mode it was created with (an ordinary new file's); one that
+    // replaces a file takes that file's.
+    if let Some(permissions) = existing {
         tmp.as_file()
-            .set_permissions(std::fs::Permissions::from_mode(mode))
+            .set_permissions(permissions)
             .map_err(|e| FormatError::io(path, e))?;
     }
-    #[cfg(not(unix))]
-    let _ = existing;
     tmp.as_file()
         .sync_all()
         .map_err(|e| FormatError::io(path, e))?;

@@ -1,7 +1,7 @@
 //! Reading a station list (md, inc, azi) for `trajectory` (docs/reference/formats.md#surveys-trajectory-clearance-checks-golden-file).
 //!
 //! CSV goes through the project's one delimited-text reader
-//! ([`boresight_reader::delimited`]): mapped whole, cut into pieces at line ends and read
+//! ([`boresight_reader::delimited`]): read whole, cut into pieces at line ends and read
 //! in parallel, a plain line's numbers in one walk, because a million-station survey
 //! should read in tens of milliseconds. Parquet and JSON go through the table reader.
 
@@ -154,8 +154,8 @@ fn find_columns(path: &Path, names: &[String]) -> Result<[usize; 3]> {
 pub fn read_survey(path: &Path) -> Result<SurveyColumns> {
     match survey_format(path)? {
         TableFormat::Csv => {
-            let map = boresight_reader::map_file_populated(path)?;
-            parse_csv(path, map.as_deref().unwrap_or(&[]))
+            let bytes = boresight_reader::read_file(path)?;
+            parse_csv(path, &bytes)
         }
         _ => from_table(path, read_table(path)?),
     }
@@ -213,19 +213,39 @@ fn from_table(path: &Path, table: Table) -> Result<SurveyColumns> {
 }
 
 /// The first row's TVD, north and east, when the survey has those columns (a well listed
-/// with its positions: its slot, or its kick-off point). A survey without them has none.
+/// with its positions: its slot, or its kick-off point): `tvd`, `north`/`ns`/`dispNs`,
+/// `east`/`ew`/`dispEw`, any case. A survey without them has none.
 pub fn read_slot(path: &Path) -> Result<Option<[f64; 3]>> {
-    let table = read_table(path)?;
-    let find = |aliases: &[&str]| {
-        table.columns.iter().find(|(name, _)| {
-            let n = normalized(name);
-            aliases
-                .iter()
-                .any(|a| name.trim().eq_ignore_ascii_case(a) || n == *a)
-        })
-    };
+    match survey_format(path)? {
+        // A CSV's first data row alone: a million-row survey is not read twice.
+        TableFormat::Csv => {
+            let bytes = boresight_reader::read_file(path)?;
+            csv_slot(path, &bytes)
+        }
+        _ => table_slot(path, &read_table(path)?),
+    }
+}
+
+/// The columns of a slot, each by its aliases: local offsets from the well's reference,
+/// never map coordinates (a listing's `Northing`/`Easting` are a grid's, in another frame
+/// and often another unit).
+const SLOT: [&[&str]; 3] = [
+    &["tvd", "true_vertical_depth"],
+    &["north", "ns", "dispns", "n"],
+    &["east", "ew", "dispew", "e"],
+];
+
+/// Whether a header name is one of `aliases`.
+fn is_one_of(name: &str, aliases: &[&str]) -> bool {
+    let n = normalized(name);
+    aliases
+        .iter()
+        .any(|a| name.trim().eq_ignore_ascii_case(a) || n == *a)
+}
+
+fn table_slot(path: &Path, table: &Table) -> Result<Option<[f64; 3]>> {
     let first = |aliases: &[&str]| -> Result<Option<f64>> {
-        let Some((name, values)) = find(aliases) else {
+        let Some((name, values)) = table.columns.iter().find(|(n, _)| is_one_of(n, aliases)) else {
             return Ok(None);
         };
         let v = values
@@ -240,15 +260,39 @@ pub fn read_slot(path: &Path) -> Result<Option<[f64; 3]>> {
             None => Ok(None),
         }
     };
-    let tvd = first(&["tvd", "true_vertical_depth"])?;
-    let north = first(&["north", "ns", "northing", "dispns", "n"])?;
-    let east = first(&["east", "ew", "easting", "dispew", "e"])?;
+    let [tvd, north, east] = [first(SLOT[0])?, first(SLOT[1])?, first(SLOT[2])?];
     Ok(match (tvd, north, east) {
         (Some(t), Some(n), Some(e)) => Some([t, n, e]),
         _ => None,
     })
 }
 
+fn csv_slot(path: &Path, bytes: &[u8]) -> Result<Option<[f64; 3]>> {
+    let text = |e| FormatError::text(path, e);
+    let Some(reader) = Delimited::new(bytes).map_err(text)? else {
+        return Ok(None);
+    };
+    let find = |aliases: &[&str]| reader.names().iter().position(|n| is_one_of(n, aliases));
+    let (Some(t), Some(n), Some(e)) = (find(SLOT[0]), find(SLOT[1]), find(SLOT[2])) else {
+        return Ok(None);
+    };
+    let mut slot = None;
+    // The walk stops at the first row: its visit hands back the sentinel error `stop`.
+    let stop = "the first row was read";
+    let walked = reader.for_each_row(&mut |row| {
+        let value = |i: usize| -> std::result::Result<f64, _> {
+            row.optional_number(i)?
+                .ok_or_else(|| row.error(Some(i), "empty or not a number"))
+        };
+        slot = Some([value(t)?, value(n)?, value(e)?]);
+        Err(row.error(None, stop))
+    });
+    match walked {
+        Err(e) if slot.is_some() && e.message == stop => Ok(slot),
+        Err(e) => Err(text(e)),
+        Ok(()) => Ok(None),
+    }
+}
 /// A CSV survey: the header's md, inc and azi columns, every row's numbers.
 fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
     let text = |e| FormatError::text(path, e);

@@ -1,3 +1,4 @@
+use boresight_types::Shortest;
 use std::path::PathBuf;
 
 use boresight_formats::FormatError;
@@ -43,7 +44,7 @@ pub enum PipelineError {
         path: PathBuf,
     },
     /// Two stations at one MD.
-    #[error("{}: two stations at MD {md:.3} (the second from t = {t_s:.3} s): survey each depth once", path.display())]
+    #[error("{}: two stations at MD {:.3} (the second from t = {:.3} s): survey each depth once", path.display(), Shortest(*md), Shortest(*t_s))]
     DuplicateMd {
         /// The log.
         path: PathBuf,

@@ -55,7 +55,7 @@ pub use boresight_stations::{NoiseFloor, RawStation, StationConfig};
 pub use boresight_types::{M_PER_IN, STANDARD_GRAVITY, Sample, StationReading, Units};
 pub use boresight_uncertainty::clearance::{Approach, SeparationRule};
 pub use boresight_uncertainty::{
-    Covariance, ErrorModel, Field, ModelError, RunVar, UncertaintyError, bundled_names,
+    Covariance, ErrorModel, Field, HashCheck, ModelError, RunVar, UncertaintyError, bundled_names,
 };
 pub use calibrate::{CalibrationRun, calibrate_log};
 pub use clearance::{ClearanceRow, ClearanceSettings, OffsetClearance, OffsetWell, clearance};

@@ -6,6 +6,7 @@
 
 use boresight_solver::calibrate::Reference;
 use boresight_solver::{NorthReference, QcLimits, SiteField, WmmError, wmm_field};
+use boresight_types::Shortest;
 
 /// A wellhead for the World Magnetic Model: degrees, metres above the WGS 84 ellipsoid,
 /// and the survey date.
@@ -44,13 +45,13 @@ pub struct FieldValues {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SetupError {
     /// A dip outside [−90°, 90°].
-    #[error("reference dip {dip_deg}°: a dip lies within [-90, 90] degrees")]
+    #[error("reference dip {}°: a dip lies within [-90, 90] degrees", Shortest(*dip_deg))]
     DipOutOfRange {
         /// The dip given, degrees.
         dip_deg: f64,
     },
     /// A gravity or total field that is not a positive finite number.
-    #[error("reference {what} {value}: must be a positive, finite number")]
+    #[error("reference {what} {}: must be a positive, finite number", Shortest(*value))]
     NotPositive {
         /// Which value.
         what: &'static str,

@@ -86,24 +86,18 @@ pub fn layout<'a>(path: &Path, bytes: &'a [u8]) -> Result<(Delimited<'a>, CsvLay
     Ok((table, layout))
 }
 
-/// Reads every row as a sample; `accel_to_g` scales the accelerometer columns. `release`
-/// is told every 16 MiB which bytes have been read. Returns the number of rows.
+/// Reads every row as a sample; `accel_to_g` scales the accelerometer columns. Returns the
+/// number of rows.
 pub fn read(
     path: &Path,
     table: &Delimited<'_>,
     layout: &CsvLayout,
     accel_to_g: f64,
-    release: &dyn Fn(usize, usize),
     sink: &mut dyn FnMut(Sample, usize),
 ) -> Result<u64, ReadError> {
-    let mut released = 0;
     let mut rows = 0;
     table
         .for_each_row(&mut |row| {
-            if row.offset() - released > 16 << 20 {
-                release(released, row.offset());
-                released = row.offset();
-            }
             let (ti, ns) = layout.time;
             let t_ns = if ns {
                 let cell = row.cell(ti);
@@ -152,7 +146,7 @@ mod tests {
         let p = Path::new("log.csv");
         let (table, l) = layout(p, text.as_bytes())?;
         let mut out = Vec::new();
-        read(p, &table, &l, 1.0, &|_, _| {}, &mut |s, _| out.push(s))?;
+        read(p, &table, &l, 1.0, &mut |s, _| out.push(s))?;
         Ok(out)
     }
 

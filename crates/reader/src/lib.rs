@@ -199,76 +199,54 @@ impl ReadReport {
     }
 }
 
-/// A log's bytes: a file mapped read-only, or bytes already in memory.
-#[derive(Debug)]
-enum Bytes {
-    Mapped(memmap2::Mmap),
-    Owned(Vec<u8>),
-}
-
-/// A probe log: a file mapped into memory ([`Log::open`]) or bytes a program already holds
-/// ([`Log::from_bytes`]); the reading is the same, over a byte slice.
-#[derive(Debug)]
-pub struct Log {
-    path: PathBuf,
-    bytes: Bytes,
-    format: LogKind,
-}
-
-/// Maps a file read-only. Its pages come in as they are touched (a log is read once, front
-/// to back, and given back behind the reader).
-pub fn map_file(path: &Path) -> Result<Option<memmap2::Mmap>, ReadError> {
-    map_with(path, &memmap2::MmapOptions::new())
-}
-
-/// Maps a file read-only with every page mapped up front (`MAP_POPULATE`): one call instead
-/// of a page fault per 64 KiB, for a file that will be read whole, in parallel.
-pub fn map_file_populated(path: &Path) -> Result<Option<memmap2::Mmap>, ReadError> {
-    map_with(path, memmap2::MmapOptions::new().populate())
-}
-
-fn map_with(
-    path: &Path,
-    options: &memmap2::MmapOptions,
-) -> Result<Option<memmap2::Mmap>, ReadError> {
+/// Reads a whole file into memory. Read, not mapped: another program that truncates the
+/// file meanwhile makes this an error naming the file (a mapped page past the new end
+/// would kill the process with SIGBUS), at the cost of memory the size of the file.
+pub fn read_file(path: &Path) -> Result<Vec<u8>, ReadError> {
+    use std::io::Read;
     let io = |source| ReadError::Io {
         path: path.to_path_buf(),
         source,
     };
-    let file = std::fs::File::open(path).map_err(io)?;
+    let mut file = std::fs::File::open(path).map_err(io)?;
     let len = file.metadata().map_err(io)?.len();
-    if len == 0 {
-        return Ok(None); // an empty file cannot be mapped
+    let mut bytes = Vec::with_capacity(usize::try_from(len).unwrap_or(0));
+    file.read_to_end(&mut bytes).map_err(io)?;
+    if (bytes.len() as u64) < len {
+        return Err(ReadError::Other {
+            path: path.to_path_buf(),
+            message: format!(
+                "the file shrank from {len} to {} bytes while it was read: another program is changing it",
+                bytes.len()
+            ),
+        });
     }
-    // SAFETY: read-only map of a file that the tool only reads. Another process changing
-    // it meanwhile can make the numbers wrong (as with any reader), never this code unsound:
-    // every access is bounds-checked on the slice.
-    #[allow(unsafe_code)]
-    let map = unsafe { options.map(&file) }.map_err(io)?;
-    Ok(Some(map))
+    Ok(bytes)
+}
+
+/// A probe log: a file read into memory ([`Log::open`]) or bytes a program already holds
+/// ([`Log::from_bytes`]); the reading is the same, over a byte slice.
+#[derive(Debug)]
+pub struct Log {
+    path: PathBuf,
+    bytes: Vec<u8>,
+    format: LogKind,
 }
 
 impl Log {
     /// Opens a log file: MCAP by its magic (or a `.mcap` name), CSV otherwise.
     pub fn open(path: &Path) -> Result<Log, ReadError> {
-        let bytes = match map_file(path)? {
-            Some(map) => Bytes::Mapped(map),
-            None => Bytes::Owned(Vec::new()),
-        };
-        Log::with_bytes(path.to_path_buf(), bytes)
+        Log::with_bytes(path.to_path_buf(), read_file(path)?)
     }
 
     /// A log held in memory; `name` stands for its file in messages (and its `.mcap`
     /// extension, if any, says it must be MCAP).
     pub fn from_bytes(name: impl Into<PathBuf>, bytes: Vec<u8>) -> Result<Log, ReadError> {
-        Log::with_bytes(name.into(), Bytes::Owned(bytes))
+        Log::with_bytes(name.into(), bytes)
     }
 
-    fn with_bytes(path: PathBuf, bytes: Bytes) -> Result<Log, ReadError> {
-        let data: &[u8] = match &bytes {
-            Bytes::Mapped(m) => m,
-            Bytes::Owned(v) => v,
-        };
+    fn with_bytes(path: PathBuf, bytes: Vec<u8>) -> Result<Log, ReadError> {
+        let data: &[u8] = &bytes;
         if data.is_empty() {
             return Err(ReadError::Empty { path });
         }
@@ -313,30 +291,7 @@ impl Log {
     }
 
     fn bytes(&self) -> &[u8] {
-        match &self.bytes {
-            Bytes::Mapped(m) => m,
-            Bytes::Owned(v) => v,
-        }
-    }
-
-    /// Gives the pages of bytes `from..to` back to the kernel once they have been read,
-    /// so that the resident set stays flat however long the log (they stay in the page
-    /// cache, and come back from the file if touched again).
-    fn release(&self, from: usize, to: usize) {
-        const PAGE: usize = 4096;
-        let (a, b) = (from.div_ceil(PAGE) * PAGE, to / PAGE * PAGE);
-        #[cfg(unix)]
-        if let Bytes::Mapped(map) = &self.bytes
-            && b > a
-            && b <= map.len()
-        {
-            // SAFETY: a read-only shared mapping of a file: MADV_DONTNEED drops the pages
-            // from this process, and a later access reads them again from the file, with
-            // the same contents. No reference into the range is invalidated.
-            #[allow(unsafe_code)]
-            let _ =
-                unsafe { map.unchecked_advise_range(memmap2::UncheckedAdvice::DontNeed, a, b - a) };
-        }
+        &self.bytes
     }
 
     /// Reads every sample in time order into `sink`.
@@ -361,15 +316,9 @@ impl Log {
                 report.columns = layout.names.clone();
                 report.has_depth = layout.has_depth();
                 report.has_temperature = layout.has_temperature();
-                let release = |a, b| self.release(a, b);
-                csv_log::read(
-                    &self.path,
-                    &table,
-                    &layout,
-                    opts.accel_to_g,
-                    &release,
-                    &mut |s, _| emit(s),
-                )?;
+                csv_log::read(&self.path, &table, &layout, opts.accel_to_g, &mut |s, _| {
+                    emit(s)
+                })?;
             }
             LogKind::Mcap => self.read_mcap(opts, &mut emit, &mut report)?,
         }
@@ -392,12 +341,10 @@ impl Log {
         emit: &mut dyn FnMut(Sample),
         report: &mut ReadReport,
     ) -> Result<(), ReadError> {
-        let release = |a, b| self.release(a, b);
         let log = mcap_log::McapLog {
             path: &self.path,
             bytes: self.bytes(),
             opts,
-            release: &release,
         };
         let mut assembler = Assembler::new(2_000_000_000);
         let mut reorder = Reorder::new(opts.reorder_window_ns);

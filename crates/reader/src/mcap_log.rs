@@ -279,8 +279,6 @@ pub(crate) struct McapLog<'a> {
     pub path: &'a Path,
     pub bytes: &'a [u8],
     pub opts: &'a ReadOptions,
-    /// Gives back the pages of a byte range that has been read (keeps the RSS flat).
-    pub release: &'a (dyn Fn(usize, usize) + Sync),
 }
 
 impl McapLog<'_> {
@@ -363,7 +361,6 @@ impl McapLog<'_> {
         let mut chunks: Vec<&ChunkIndex> = summary.chunk_indexes.iter().collect();
         chunks.sort_by_key(|c| (c.message_start_time, c.chunk_start_offset));
         let mut total = Pass::default();
-        let mut released = 0;
         let channels_ref = &channels;
         // Batches of chunks decoded in parallel, handed on in order: memory stays at a
         // batch's worth of readings however long the log.
@@ -398,18 +395,6 @@ impl McapLog<'_> {
                     Ok(pass)
                 })
                 .collect();
-            // Give back everything up to the end of the batch (the message indexes between
-            // chunks included). A chunk visited again later would come back from the page
-            // cache: slower, never wrong.
-            let end = batch
-                .iter()
-                .map(|c| (c.chunk_start_offset + c.chunk_length) as usize)
-                .max()
-                .unwrap_or(released);
-            if end > released {
-                (self.release)(released, end);
-                released = end;
-            }
             for p in passes {
                 let p = p?;
                 sink(&p.readings);
@@ -435,7 +420,6 @@ impl McapLog<'_> {
             return Ok(());
         }
         let mut pos = MAGIC.len();
-        let mut released = 0;
         let mut view = ChannelTable::Walk(channels);
         while let Some(record) = next_record(bytes, pos) {
             let r = match record {
@@ -455,10 +439,6 @@ impl McapLog<'_> {
                 }
             };
             pos = r.offset + 9 + r.body.len();
-            if pos - released > 8 << 20 {
-                (self.release)(released, r.offset);
-                released = r.offset;
-            }
             match r.op {
                 OP_FOOTER | OP_DATA_END => return Ok(()),
                 OP_CHUNK => self.chunk(&r, &mut view, on_reading, pass)?,

@@ -2,7 +2,7 @@
 //! the per-source table and the metadata that names the model exactly.
 
 use boresight_formats::{Table, Values};
-use boresight_pipeline::{Covariance, ErrorModel, Field, PositionUncertainty};
+use boresight_pipeline::{Covariance, ErrorModel, Field, HashCheck, PositionUncertainty};
 use boresight_survey::Trajectory;
 
 /// The covariance columns (docs/reference/columns.md), one row per row of the
@@ -42,7 +42,7 @@ pub fn covariance_columns(
     for (i, name) in ["sigma_h", "sigma_l", "sigma_a"].into_iter().enumerate() {
         table.push(
             name,
-            Values::F64(hla.iter().map(|v| v[i].max(0.0).sqrt()).collect()),
+            Values::F64(hla.iter().map(|v| sigma_of(v[i])).collect()),
         );
     }
     let ellipses: Vec<(f64, f64, f64)> = covariances
@@ -71,7 +71,7 @@ pub fn uncertainty_metadata(
     field: &Field,
     sigma: f64,
 ) -> Vec<(String, String)> {
-    vec![
+    let mut m = vec![
         ("error_model".into(), model.id.clone()),
         ("error_model_name".into(), model.short_name.clone()),
         ("error_model_revision".into(), model.revision.clone()),
@@ -94,7 +94,12 @@ pub fn uncertainty_metadata(
             field.convergence.to_degrees().to_string(),
         ),
         ("ellipse_sigma".into(), sigma.to_string()),
-    ]
+    ];
+    // A model used although its content is not what its hash says: said where it was used.
+    if let HashCheck::MismatchAccepted { .. } = model.hash_check {
+        m.push(("error_model_hash_check".into(), model.hash_check.describe()));
+    }
+    m
 }
 
 /// Every source's covariance at every station (`--error-sources`): `md, source, nn, ee,
@@ -122,4 +127,26 @@ pub fn error_sources_table(t: &Trajectory, u: &PositionUncertainty, model: &Erro
         );
     }
     table
+}
+
+/// 1σ of a variance: a rounding error below zero is 0, and a variance that is not a number
+/// gives a σ that is not one either (never a 0 that hides it).
+fn sigma_of(variance: f64) -> f64 {
+    if variance.is_nan() {
+        f64::NAN
+    } else {
+        variance.max(0.0).sqrt()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_sigma_never_hides_a_missing_variance() {
+        assert_eq!(sigma_of(4.0), 2.0);
+        assert_eq!(sigma_of(-1e-18), 0.0);
+        assert!(sigma_of(f64::NAN).is_nan());
+    }
 }

@@ -1,3 +1,4 @@
+use boresight_types::Shortest;
 use thiserror::Error;
 
 /// A station list that cannot be turned into a trajectory. `row` is the station's index in
@@ -13,7 +14,7 @@ pub enum SurveyError {
         /// The column.
         column: &'static str,
     },
-    #[error("inclination {value}° is outside [0, 180]")]
+    #[error("inclination {}° is outside [0, 180]", Shortest(*value))]
     /// An inclination outside [0, π].
     Inclination {
         /// The input row.
@@ -21,7 +22,7 @@ pub enum SurveyError {
         /// The value, rad.
         value: f64,
     },
-    #[error("azimuth {value}° is outside [0, 360]")]
+    #[error("azimuth {}° is outside [0, 360]", Shortest(*value))]
     /// An azimuth outside [0, 2π].
     Azimuth {
         /// The input row.
@@ -29,7 +30,7 @@ pub enum SurveyError {
         /// The value, rad.
         value: f64,
     },
-    #[error("MD {md} does not increase (previous station at {previous})")]
+    #[error("MD {} does not increase (previous station at {})", Shortest(*md), Shortest(*previous))]
     /// An MD that does not increase from the row before.
     MdNotIncreasing {
         /// The input row.
@@ -40,7 +41,7 @@ pub enum SurveyError {
         previous: f64,
     },
     #[error(
-        "the hole turns through 180° between MD {md_from} and {md_to}: minimum curvature is undefined for a reversal"
+        "the hole turns through 180° between MD {} and {}: minimum curvature is undefined for a reversal", Shortest(*md_from), Shortest(*md_to)
     )]
     /// A turn of 180° within one interval: no arc joins the stations.
     Reversal {
@@ -51,7 +52,7 @@ pub enum SurveyError {
         /// Its last MD.
         md_to: f64,
     },
-    #[error("the tie-in MD {tie_in} is below the first station's MD {first}")]
+    #[error("the tie-in MD {} is below the first station's MD {}", Shortest(*tie_in), Shortest(*first))]
     /// A tie-in below the first station.
     TieInBelowFirstStation {
         /// The tie-in's MD.
@@ -59,7 +60,7 @@ pub enum SurveyError {
         /// The first station's MD.
         first: f64,
     },
-    #[error("MD {md} is outside the trajectory ({first} to {last})")]
+    #[error("MD {} is outside the trajectory ({} to {})", Shortest(*md), Shortest(*first), Shortest(*last))]
     /// An MD outside the trajectory.
     OutsideTrajectory {
         /// The MD asked for.

@@ -110,3 +110,39 @@ impl Units {
         }
     }
 }
+
+/// A number in a message, in the shortest form that says it: as `{}` prints it, but in
+/// exponent form where that would run to many digits (`1e300`, not 301 of them; `2.5e-9`).
+/// A precision (`{:.3}`) applies to the plain form.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shortest(pub f64);
+
+impl std::fmt::Display for Shortest {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let x = self.0;
+        if x.is_finite() && x != 0.0 && !(1e-4..1e15).contains(&x.abs()) {
+            write!(f, "{x:e}")
+        } else if let Some(p) = f.precision() {
+            write!(f, "{x:.p$}")
+        } else {
+            write!(f, "{x}")
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_in_messages_are_short() {
+        assert_eq!(Shortest(1e300).to_string(), "1e300");
+        assert_eq!(format!("{:.3}", Shortest(-1.5e300)), "-1.5e300");
+        assert_eq!(Shortest(2.5e-9).to_string(), "2.5e-9");
+        assert_eq!(Shortest(1234.5).to_string(), "1234.5");
+        assert_eq!(format!("{:.3}", Shortest(1234.5)), "1234.500");
+        assert_eq!(Shortest(0.0).to_string(), "0");
+        assert_eq!(Shortest(f64::NAN).to_string(), "NaN");
+        assert_eq!(Shortest(f64::INFINITY).to_string(), "inf");
+    }
+}

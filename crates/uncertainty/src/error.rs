@@ -1,6 +1,7 @@
 //! What can go wrong reading a model or evaluating it: each error names the file, the term
 //! and the formula (or the station) at fault.
 
+use boresight_types::Shortest;
 use thiserror::Error;
 
 /// A model file that cannot be used.
@@ -96,7 +97,7 @@ pub enum ModelError {
         /// What it uses.
         what: String,
     },
-    #[error("{file}: term '{term}': magnitude {value} is not a finite number >= 0")]
+    #[error("{file}: term '{term}': magnitude {} is not a finite number >= 0", Shortest(*value))]
     /// A magnitude that is not a finite number ≥ 0.
     Magnitude {
         /// The file.
@@ -105,6 +106,26 @@ pub enum ModelError {
         term: String,
         /// The magnitude.
         value: f64,
+    },
+    /// A model that lists the same term twice.
+    #[error("{file}: term '{term}' is listed twice")]
+    DuplicateTerm {
+        /// The model file.
+        file: String,
+        /// The term.
+        term: String,
+    },
+    /// A file whose content is not what its declared hash says (edited by hand).
+    #[error(
+        "{file}: its content does not match its hash_value (declared {declared}, content {computed}): not the published file; accept a modified model explicitly to use it"
+    )]
+    HashMismatch {
+        /// The file.
+        file: String,
+        /// The hash it declares.
+        declared: String,
+        /// The hash of its content (RFC 8785 canonical JSON).
+        computed: String,
     },
 }
 
@@ -122,7 +143,7 @@ pub enum UncertaintyError {
         /// The value: `latitude`.
         what: &'static str,
     },
-    #[error("{what} is not a finite number ({value})")]
+    #[error("{what} is not a finite number ({})", Shortest(*value))]
     /// A field value that is not finite.
     Field {
         /// Which value.
@@ -131,7 +152,7 @@ pub enum UncertaintyError {
         value: f64,
     },
     #[error(
-        "model {model}, term '{term}', {field} formula '{formula}': not a finite number at MD {md} m (row {row})"
+        "model {model}, term '{term}', {field} formula '{formula}': not a finite number at MD {} m (row {row})", Shortest(*md)
     )]
     /// A weight that is not finite at a station.
     NonFinite {
@@ -148,13 +169,27 @@ pub enum UncertaintyError {
         /// The station's row.
         row: usize,
     },
-    #[error("a point at MD {md} m is not inside the survey interval it names")]
+    /// A term's covariance overflows (a huge magnitude or weight).
+    #[error(
+        "model {model}, term '{term}': the covariance is not a finite number at MD {} m (row {row}): the term's magnitude or weights overflow", Shortest(*md)
+    )]
+    NonFiniteCovariance {
+        /// The model's id.
+        model: String,
+        /// The term.
+        term: String,
+        /// The station's MD, m.
+        md: f64,
+        /// The station's row.
+        row: usize,
+    },
     /// A point between stations that is not on the interval it names.
+    #[error("a point at MD {} m is not inside the survey interval it names", Shortest(*md))]
     PointOutside {
         /// Its MD, m.
         md: f64,
     },
-    #[error("row {row}: MD {md} m does not increase from the row before")]
+    #[error("row {row}: MD {} m does not increase from the row before", Shortest(*md))]
     /// An MD that does not increase.
     MdNotIncreasing {
         /// The row.

@@ -31,6 +31,7 @@
 #![warn(missing_docs)]
 
 mod bundled_files;
+mod canonical;
 pub mod clearance;
 mod covariance;
 mod error;
@@ -45,6 +46,8 @@ mod weights;
 pub use covariance::{Covariance, SixTerms};
 pub use error::{ModelError, UncertaintyError};
 pub use field::{Field, TieOn};
-pub use model::{ErrorModel, Propagation, RunVar, StationVar, Term, Var, Weights, bundled_names};
+pub use model::{
+    ErrorModel, HashCheck, Propagation, RunVar, StationVar, Term, Var, Weights, bundled_names,
+};
 pub use propagate::{PerSource, propagate, propagate_with};
 pub use survey::{Survey, Virtual};

@@ -152,6 +152,8 @@ pub struct ErrorModel {
     pub declared_hash: Option<String>,
     /// SHA-256 of the file's bytes: names exactly the file that was used.
     pub file_sha256: String,
+    /// What the recomputed content hash said of the declared one.
+    pub hash_check: HashCheck,
     /// The library the terms came from (`iscwsa:rev5`).
     pub library: String,
     /// Where the model came from: `bundled` or the path given.
@@ -163,6 +165,37 @@ pub struct ErrorModel {
     pub surface_allowance: bool,
 }
 
+/// What the content hash recomputed from a file (its RFC 8785 canonical JSON) said of the
+/// hash it declares.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum HashCheck {
+    /// The declared hash is the content's: the file is the published one.
+    Verified,
+    /// The file declares no hash (a model of one's own).
+    NotDeclared,
+    /// The content is not what the declared hash says (edited by hand), and the caller
+    /// accepted it.
+    MismatchAccepted {
+        /// The hash the file declares.
+        declared: String,
+        /// The hash of its content.
+        computed: String,
+    },
+}
+
+impl HashCheck {
+    /// The check as the outputs' metadata records it.
+    pub fn describe(&self) -> String {
+        match self {
+            HashCheck::Verified => "verified".into(),
+            HashCheck::NotDeclared => "not declared".into(),
+            HashCheck::MismatchAccepted { declared, computed } => {
+                format!("mismatch accepted: declared {declared}, content {computed}")
+            }
+        }
+    }
+}
+
 /// Library capabilities the engine evaluates (a term's `requires`).
 const SUPPORTED_CAPABILITIES: &[&str] = &["xcl_position_direct"];
 
@@ -170,6 +203,12 @@ impl ErrorModel {
     /// A model bundled with the tool, by id (`A001Mc`, `generic_iscwsa:A001Mc`) or short
     /// name (`MWD+SRGM`, any case), or `iscwsa-mwd-rev4`.
     pub fn bundled(name: &str) -> Result<Self, ModelError> {
+        Self::bundled_with(name, false)
+    }
+
+    /// [`ErrorModel::bundled`]; `accept_modified` takes a file whose content does not match
+    /// its declared hash (recorded in [`ErrorModel::hash_check`]) instead of refusing it.
+    pub fn bundled_with(name: &str, accept_modified: bool) -> Result<Self, ModelError> {
         let wanted = name.trim();
         let found = MODELS.iter().find(|(stem, text)| {
             stem.eq_ignore_ascii_case(wanted)
@@ -184,28 +223,44 @@ impl ErrorModel {
                 known: bundled_names().iter().map(|(id, _)| id.clone()).collect(),
             });
         };
-        Self::from_json(text, &format!("bundled:{stem}"), "bundled", None)
+        Self::from_json_with(
+            text,
+            &format!("bundled:{stem}"),
+            "bundled",
+            None,
+            accept_modified,
+        )
     }
 
     /// A model file by path; its libraries are the bundled ones, or found in the ISCWSA
     /// repository layout above the file (`library/<namespace>/<name>.json`).
     pub fn from_path(path: &Path) -> Result<Self, ModelError> {
+        Self::from_path_with(path, false)
+    }
+
+    /// [`ErrorModel::from_path`], `accept_modified` as for [`ErrorModel::bundled_with`].
+    pub fn from_path_with(path: &Path, accept_modified: bool) -> Result<Self, ModelError> {
         let file = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| ModelError::Read {
             file: file.clone(),
             message: e.to_string(),
         })?;
-        Self::from_json(&text, &file, &file, path.parent())
+        Self::from_json_with(&text, &file, &file, path.parent(), accept_modified)
     }
 
     /// A name (bundled) or a path: a name that is a file on disk, or ends in `.json`, is a
     /// path.
     pub fn find(name_or_path: &str) -> Result<Self, ModelError> {
+        Self::find_with(name_or_path, false)
+    }
+
+    /// [`ErrorModel::find`], `accept_modified` as for [`ErrorModel::bundled_with`].
+    pub fn find_with(name_or_path: &str, accept_modified: bool) -> Result<Self, ModelError> {
         let path = Path::new(name_or_path);
         if path.is_file() || name_or_path.ends_with(".json") {
-            Self::from_path(path)
+            Self::from_path_with(path, accept_modified)
         } else {
-            Self::bundled(name_or_path)
+            Self::bundled_with(name_or_path, accept_modified)
         }
     }
 
@@ -217,6 +272,19 @@ impl ErrorModel {
         origin: &str,
         near: Option<&Path>,
     ) -> Result<Self, ModelError> {
+        Self::from_json_with(text, file, origin, near, false)
+    }
+
+    /// [`ErrorModel::from_json`], `accept_modified` as for [`ErrorModel::bundled_with`]: a
+    /// model or library whose content does not match its declared hash is refused unless
+    /// it is true.
+    pub fn from_json_with(
+        text: &str,
+        file: &str,
+        origin: &str,
+        near: Option<&Path>,
+        accept_modified: bool,
+    ) -> Result<Self, ModelError> {
         let model: ModelFile = serde_json::from_str(text).map_err(|e| ModelError::Json {
             file: file.to_string(),
             message: e.to_string(),
@@ -224,7 +292,7 @@ impl ErrorModel {
         let libraries = model
             .libraries
             .iter()
-            .map(|r| load_library(r, file, near))
+            .map(|r| load_library(r, file, near, accept_modified))
             .collect::<Result<Vec<_>, _>>()?;
         let Some(first) = libraries.first() else {
             return Err(ModelError::Json {
@@ -234,7 +302,15 @@ impl ErrorModel {
         };
         let library_id = first.library_id.clone();
         let mut terms = Vec::with_capacity(model.terms.len());
+        let mut seen = std::collections::HashSet::new();
         for picked in &model.terms {
+            // A term listed twice would be counted twice: refused, naming it.
+            if !seen.insert((picked.library.as_deref(), picked.term.as_str())) {
+                return Err(ModelError::DuplicateTerm {
+                    file: file.to_string(),
+                    term: picked.term.clone(),
+                });
+            }
             let library = match &picked.library {
                 Some(id) => libraries
                     .iter()
@@ -264,6 +340,7 @@ impl ErrorModel {
             .iter()
             .map(|b| format!("{b:02x}"))
             .collect();
+        let hash_check = check_hash(file, text, model.hash_value.as_deref(), accept_modified)?;
         Ok(Self {
             id: model.metadata.model_id.clone(),
             short_name: model.metadata.short_name.clone(),
@@ -271,6 +348,7 @@ impl ErrorModel {
             revision: model.metadata.revision.clone(),
             declared_hash: model.hash_value.clone(),
             file_sha256,
+            hash_check,
             library: library_id,
             origin: origin.to_string(),
             terms,
@@ -341,10 +419,39 @@ pub fn bundled_names() -> Vec<(String, String)> {
         .collect()
 }
 
+/// The declared hash of `text` against its content's; a mismatch is refused unless
+/// `accept_modified`.
+fn check_hash(
+    file: &str,
+    text: &str,
+    declared: Option<&str>,
+    accept_modified: bool,
+) -> Result<HashCheck, ModelError> {
+    let Some(declared) = declared else {
+        return Ok(HashCheck::NotDeclared);
+    };
+    let computed = crate::canonical::content_hash(text).unwrap_or_default();
+    if computed.eq_ignore_ascii_case(declared) {
+        Ok(HashCheck::Verified)
+    } else if accept_modified {
+        Ok(HashCheck::MismatchAccepted {
+            declared: declared.to_string(),
+            computed,
+        })
+    } else {
+        Err(ModelError::HashMismatch {
+            file: file.to_string(),
+            declared: declared.to_string(),
+            computed,
+        })
+    }
+}
+
 fn load_library(
     reference: &LibraryRef,
     file: &str,
     near: Option<&Path>,
+    accept_modified: bool,
 ) -> Result<LibraryFile, ModelError> {
     let text: String = match LIBRARIES.iter().find(|(id, _)| *id == reference.id) {
         Some((_, text)) => (*text).to_string(),
@@ -365,6 +472,12 @@ fn load_library(
         file: format!("library {}", reference.id),
         message: e.to_string(),
     })?;
+    check_hash(
+        &format!("library {}", reference.id),
+        &text,
+        library.hash_value.as_deref(),
+        accept_modified,
+    )?;
     if let (Some(want), Some(have)) = (&reference.hash_value, &library.hash_value)
         && want != have
     {

@@ -389,6 +389,14 @@ impl Walk<'_> {
                     add_to(&mut total, &outer(&s));
                 }
                 add_to(&mut total, &r.tie);
+                if !total.iter().all(|x| x.is_finite()) {
+                    return Err(UncertaintyError::NonFiniteCovariance {
+                        model: self.model.id.clone(),
+                        term: b_name(self.model, t),
+                        md: v.md,
+                        row: k,
+                    });
+                }
             }
             self.at_points[j] = Covariance {
                 nev: to_matrix(&total),
@@ -486,6 +494,16 @@ impl Walk<'_> {
                 if uncorrelated_tie {
                     add_to(&mut contribution, &r.tie);
                 }
+                // A magnitude or weight large enough to overflow is an error naming the
+                // term, never an infinite covariance written out.
+                if !contribution.iter().all(|x| x.is_finite()) {
+                    return Err(UncertaintyError::NonFiniteCovariance {
+                        model: self.model.id.clone(),
+                        term: b_name(self.model, t),
+                        md: self.survey.md[k],
+                        row: k,
+                    });
+                }
                 add_to(&mut total, &contribution);
                 if let Some(cb) = per_source.as_mut() {
                     cb(
@@ -503,6 +521,14 @@ impl Walk<'_> {
         }
         Ok(())
     }
+}
+
+/// The name of term `t`.
+fn b_name(model: &ErrorModel, t: usize) -> String {
+    model
+        .terms
+        .get(t)
+        .map_or_else(String::new, |term| term.name.clone())
 }
 
 #[cfg(test)]

@@ -140,7 +140,10 @@ pub fn setup_error(e: SetupError, error_model: Option<&str>) -> anyhow::Error {
     let model = error_model.unwrap_or("?");
     match e {
         SetupError::DipOutOfRange { dip_deg } => {
-            anyhow!("--ref-dip {dip_deg}: a dip lies within [-90, 90] degrees")
+            anyhow!(
+                "--ref-dip {}: a dip lies within [-90, 90] degrees",
+                boresight_types::Shortest(dip_deg)
+            )
         }
         SetupError::Wmm(e) => anyhow!("--site/--date: {e}"),
         SetupError::StandNeeds(FieldValue::BTotal) => anyhow!(
@@ -377,6 +380,10 @@ pub struct ErrorModelArgs {
     /// the ISCWSA clearance standard set's Rev 4 listings.
     #[arg(long, value_enum, default_value_t = AllowanceArg::Auto)]
     pub first_station_allowance: AllowanceArg,
+    /// Use a model or library file whose content does not match its declared hash_value
+    /// (edited by hand); the outputs' metadata records it.
+    #[arg(long, requires = "error_model")]
+    pub accept_modified_model: bool,
 }
 
 /// `--first-station-allowance`.
@@ -395,7 +402,7 @@ impl ErrorModelArgs {
         let Some(name) = &self.error_model else {
             return Ok(None);
         };
-        let model = ErrorModel::find(name)?;
+        let model = ErrorModel::find_with(name, self.accept_modified_model)?;
         let options = UncertaintyOptions {
             gravity_mps2: self.gravity_mps2,
             latitude_deg: self.latitude,
@@ -417,4 +424,23 @@ impl ErrorModelArgs {
 pub fn stem(path: &std::path::Path) -> String {
     path.file_stem()
         .map_or_else(|| "log".into(), |s| s.to_string_lossy().to_string())
+}
+
+/// Names for files given on the command line (logs' outputs in the `-o` folder, offset
+/// wells): each file's stem, made unique in input order when two share one (`run`,
+/// `run-2`, `run-3`, ...), so that no output overwrites another and no two wells merge.
+pub fn unique_stems(logs: &[PathBuf]) -> Vec<String> {
+    let mut taken = std::collections::HashSet::new();
+    logs.iter()
+        .map(|path| {
+            let base = stem(path);
+            let mut name = base.clone();
+            let mut k = 1;
+            while !taken.insert(name.clone()) {
+                k += 1;
+                name = format!("{base}-{k}");
+            }
+            name
+        })
+        .collect()
 }

@@ -4,13 +4,13 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Result, bail};
-use boresight_formats::{write_bytes, write_table};
+use boresight_formats::{TableFormat, write_bytes, write_table};
 use boresight_pipeline::{ClearanceSettings, OffsetWell, Units, clearance};
 use boresight_render::{ClearanceRun, clearance_output, clearance_summary};
-use boresight_survey::{TieIn, Trajectory};
+use boresight_survey::Trajectory;
 
 use crate::args::{
-    ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, finite, non_negative, positive, stem,
+    ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, finite, non_negative, positive, unique_stems,
 };
 use crate::plot::{Bands, SfSeries, Trace, render};
 use crate::{Outcome, survey_input};
@@ -70,17 +70,7 @@ pub struct Args {
 fn well(path: &Path, units: Units, args: &SurveyArgs) -> Result<Trajectory> {
     let source = path.display().to_string();
     let mut survey = survey_input::read(path, units, true)?;
-    let tie_in = match survey.slot {
-        Some([tvd, north, east]) => TieIn {
-            md: survey.md[0],
-            inc: survey.inc[0].to_radians(),
-            azi: survey.azi[0].to_radians(),
-            tvd,
-            north,
-            east,
-        },
-        None => args.tie_in.unwrap_or_default(),
-    };
+    let tie_in = survey_input::slot_tie_in(&survey).unwrap_or(args.tie_in.unwrap_or_default());
     survey_input::compute(&mut survey, &source, &tie_in, args)
 }
 
@@ -94,8 +84,10 @@ pub fn run(args: &Args) -> Result<Outcome> {
         bail!("--error-sources is for trajectory and process, not clearance");
     }
     if args.output != Path::new("-") {
-        match args.output.extension().and_then(|e| e.to_str()) {
-            Some("csv" | "json" | "parquet") => {}
+        // The extension read as every command reads it (any case, `.pq`); the trajectory
+        // formats have no place for a table of approaches.
+        match TableFormat::from_path(&args.output) {
+            Ok(TableFormat::Csv | TableFormat::Json | TableFormat::Parquet) => {}
             _ => bail!(
                 "{}: clearance writes .csv, .json or .parquet (a table of approaches, not a \
                  trajectory)",
@@ -104,12 +96,18 @@ pub fn run(args: &Args) -> Result<Outcome> {
         }
     }
     let reference = well(&args.reference, units, &args.survey)?;
+    // Wells that share a file stem keep names of their own (`A-2`, `A-2-2`): in the
+    // output's `offset` column and on the plot.
+    let mut files = vec![args.reference.clone()];
+    files.extend(args.offsets.iter().cloned());
+    let names = unique_stems(&files);
     let offsets = args
         .offsets
         .iter()
-        .map(|path| {
+        .zip(names.iter().skip(1).cloned())
+        .map(|(path, name)| {
             Ok(OffsetWell {
-                name: stem(path),
+                name,
                 trajectory: well(path, units, &args.survey)?,
             })
         })
@@ -123,7 +121,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     };
     let results = clearance(&reference, &offsets, &uncertainty, &settings.rule(units))?;
     if let Some(path) = &args.plot {
-        let mut traces = vec![Trace::from_trajectory(&stem(&args.reference), &reference)];
+        let mut traces = vec![Trace::from_trajectory(&names[0], &reference)];
         traces.extend(
             offsets
                 .iter()

@@ -19,7 +19,7 @@ use rayon::prelude::*;
 
 use crate::Outcome;
 use crate::args::{
-    DetectArgs, ErrorModelArgs, LogArgs, NorthArgs, QcArgs, SensorArgs, SurveyArgs, stem,
+    DetectArgs, ErrorModelArgs, LogArgs, NorthArgs, QcArgs, SensorArgs, SurveyArgs, unique_stems,
 };
 use crate::plot::{Bands, Trace};
 
@@ -143,40 +143,51 @@ fn spinner() -> ProgressBar {
     progress
 }
 
-/// The names of the logs' outputs in the `-o` folder: each log's file stem, made unique in
-/// input order when two logs share one (`run`, `run-2`, `run-3`, ...), so that no output
-/// overwrites another.
-fn unique_stems(logs: &[PathBuf]) -> Vec<String> {
-    let mut taken = std::collections::HashSet::new();
-    logs.iter()
-        .map(|path| {
-            let base = stem(path);
-            let mut name = base.clone();
-            let mut k = 1;
-            while !taken.insert(name.clone()) {
-                k += 1;
-                name = format!("{base}-{k}");
-            }
-            name
-        })
-        .collect()
+/// A file written beside each log's output (`--stations-out`, `--error-sources`): the
+/// path given, or with several logs, the log's name with that path's extension; where that
+/// would be a file this log already writes (its output in the same folder, its other side
+/// file), the log's name and the file's `kind` (`run.stations.csv`).
+fn side_file(given: &Path, name: &str, several: bool, kind: &str, taken: &[&Path]) -> PathBuf {
+    if !several {
+        return given.to_path_buf();
+    }
+    let ext = given.extension().and_then(|e| e.to_str()).unwrap_or("csv");
+    let plain = given.with_file_name(format!("{name}.{ext}"));
+    if taken.iter().any(|t| *t == plain) {
+        given.with_file_name(format!("{name}.{kind}.{ext}"))
+    } else {
+        plain
+    }
 }
 
-/// A file written beside each log's output (`--stations-out`, `--error-sources`): the
-/// path given, or with several logs, the log's name with that path's extension.
-fn side_file(given: &Path, name: &str, several: bool) -> PathBuf {
-    if several {
-        given.with_file_name(format!(
-            "{name}.{}",
-            given.extension().and_then(|e| e.to_str()).unwrap_or("csv")
-        ))
-    } else {
-        given.to_path_buf()
+/// With one log, the paths given for its files must differ: the last write would replace
+/// the others.
+fn check_distinct(args: &Args) -> Result<()> {
+    let given = [
+        Some(("-o", args.output.as_path())),
+        args.stations_out.as_deref().map(|p| ("--stations-out", p)),
+        args.error_model
+            .error_sources
+            .as_deref()
+            .map(|p| ("--error-sources", p)),
+        args.plot.as_deref().map(|p| ("--plot", p)),
+    ];
+    let given: Vec<(&str, &Path)> = given.into_iter().flatten().collect();
+    for (i, (a, pa)) in given.iter().enumerate() {
+        for (b, pb) in &given[i + 1..] {
+            if pa == pb && *pa != Path::new("-") {
+                bail!("{a} and {b} name the same file, {}", pa.display());
+            }
+        }
     }
+    Ok(())
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
     let settings = settings(args)?;
+    if args.logs.len() == 1 {
+        check_distinct(args)?;
+    }
     let several = args.logs.len() > 1;
     if several {
         std::fs::create_dir_all(&args.output)
@@ -237,7 +248,13 @@ pub fn run(args: &Args) -> Result<Outcome> {
             &settings.uncertainty,
             &p.uncertainty,
         ) {
-            let target = side_file(sources, name, several);
+            let stations = args
+                .stations_out
+                .as_deref()
+                .map(|s| side_file(s, name, several, "stations", &[&out]));
+            let mut taken = vec![out.as_path()];
+            taken.extend(stations.as_deref());
+            let target = side_file(sources, name, several, "sources", &taken);
             let sources = error_sources_table(&p.trajectory, covariance, &u.model);
             if let Err(e) = write_table(sources, &target, args.precision) {
                 if !several {
@@ -252,7 +269,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
             traces.push(Trace::from_table(name, &table)?);
         }
         if let Some(stations_out) = &args.stations_out {
-            let target = side_file(stations_out, name, several);
+            let target = side_file(stations_out, name, several, "stations", &[&out]);
             // A failed write fails this log alone.
             if let Err(e) = write_table(stations_table(&p.stations), &target, args.precision) {
                 if !several {

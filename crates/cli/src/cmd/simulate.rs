@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, anyhow, bail};
 use boresight_formats::log_writer::{LogFormat, LogWriter, McapOptions};
 use boresight_formats::{persist, read_survey, temp_beside, write_table};
-use boresight_pipeline::{Sample, load_probe};
+use boresight_pipeline::{Sample, Units, load_probe};
 use boresight_render::{plan_truth_table, stand_truth_table, survey_truth_table};
 use boresight_sim::simulate::{RunShape, StandShape, stand_run};
 use boresight_sim::{demo_plan, survey_run};
@@ -134,7 +134,16 @@ fn plan(args: &Args) -> Result<Vec<Station>> {
     match &args.plan {
         None => Ok(demo_plan()),
         Some(p) => {
-            let s = read_survey(p)?;
+            // The simulator works in metres: a plan that declares another unit (WITSML, a
+            // Parquet file of this tool) is converted, MDs and all.
+            let mut s = read_survey(p)?;
+            if let Some(declared) = s.convert_to(Units::M) {
+                eprintln!(
+                    "{}: depths in {}, converted to m",
+                    p.display(),
+                    declared.name()
+                );
+            }
             Ok((0..s.md.len())
                 .map(|i| Station {
                     md: s.md[i],

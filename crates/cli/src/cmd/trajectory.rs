@@ -53,8 +53,14 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<Outcome> {
     let source = args.survey.display().to_string();
     let units: Units = args.survey_args.units.into();
-    let mut survey = survey_input::read(&args.survey, units, false)?;
-    let tie_in = args.survey_args.tie_in.unwrap_or_default();
+    let mut survey = survey_input::read(&args.survey, units, true)?;
+    // A survey that lists its first row's position is tied in there (a trajectory this
+    // tool wrote, a WITSML listing), unless --tie-in says otherwise.
+    let tie_in = args
+        .survey_args
+        .tie_in
+        .or_else(|| survey_input::slot_tie_in(&survey))
+        .unwrap_or_default();
     let stations = survey.md.len();
     let t = survey_input::compute(&mut survey, &source, &tie_in, &args.survey_args)?;
     let summary = trajectory_summary(&t);
