@@ -389,14 +389,9 @@ impl Walk<'_> {
                     add_to(&mut total, &outer(&s));
                 }
                 add_to(&mut total, &r.tie);
-                if !total.iter().all(|x| x.is_finite()) {
-                    return Err(UncertaintyError::NonFiniteCovariance {
-                        model: self.model.id.clone(),
-                        term: b_name(self.model, t),
-                        md: v.md,
-                        row: k,
-                    });
-                }
+            }
+            if !total.iter().all(|x| x.is_finite()) {
+                return Err(self.overflow(v.md, k));
             }
             self.at_points[j] = Covariance {
                 nev: to_matrix(&total),
@@ -494,16 +489,6 @@ impl Walk<'_> {
                 if uncorrelated_tie {
                     add_to(&mut contribution, &r.tie);
                 }
-                // A magnitude or weight large enough to overflow is an error naming the
-                // term, never an infinite covariance written out.
-                if !contribution.iter().all(|x| x.is_finite()) {
-                    return Err(UncertaintyError::NonFiniteCovariance {
-                        model: self.model.id.clone(),
-                        term: b_name(self.model, t),
-                        md: self.survey.md[k],
-                        row: k,
-                    });
-                }
                 add_to(&mut total, &contribution);
                 if let Some(cb) = per_source.as_mut() {
                     cb(
@@ -515,11 +500,36 @@ impl Walk<'_> {
                     );
                 }
             }
+            // A magnitude or weight large enough to overflow is an error naming the term,
+            // never an infinite covariance written out (checked once per station; the term
+            // is looked for only when the station fails).
+            if !total.iter().all(|x| x.is_finite()) {
+                return Err(self.overflow(self.survey.md[k], k));
+            }
             *row = Covariance {
                 nev: to_matrix(&total),
             };
         }
         Ok(())
+    }
+
+    /// The error of a covariance that overflowed at a station: the first term whose
+    /// running sums did.
+    fn overflow(&self, md: f64, row: usize) -> UncertaintyError {
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        let t = self
+            .running
+            .iter()
+            .position(|r| {
+                !(finite(&r.random_sum) && finite(&outer(&r.systematic_sum)) && finite(&r.tie))
+            })
+            .unwrap_or(0);
+        UncertaintyError::NonFiniteCovariance {
+            model: self.model.id.clone(),
+            term: b_name(self.model, t),
+            md,
+            row,
+        }
     }
 }
 

@@ -132,6 +132,8 @@ pub(crate) fn model_at(revision: Revision) -> ErrorModel {
     assert_ne!(form, xcla.as_str().unwrap());
     *xcla = form.into();
     let mut model = read("generic_iscwsa/A001Mc.json");
+    // A model of its own: it declares no hash (the published one's would not match).
+    model.as_object_mut().unwrap().remove("hash_value");
     model["libraries"] = serde_json::json!([{"id": "test:rev5-0"}]);
     for t in model["terms"].as_array_mut().unwrap() {
         if t["term"] == "DEC-OH" {
