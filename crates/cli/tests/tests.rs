@@ -7,6 +7,7 @@ mod defects;
 mod docs;
 mod errors;
 mod fuzz_regressions;
+mod las;
 mod msa;
 mod plot;
 mod process;

@@ -35,6 +35,7 @@ mod durable;
 mod error;
 mod json;
 mod las;
+mod las_read;
 pub mod log_writer;
 mod output;
 #[cfg(feature = "parquet")]
@@ -77,7 +78,9 @@ pub use las::write_las;
 pub use output::write_table;
 pub use read::{read_table, table_from_bytes};
 pub use readings::{read_station_readings, station_readings};
-pub use survey::{RowSource, SurveyColumns, read_slot, read_survey, survey_from_bytes};
+pub use survey::{
+    HeaderField, RowSource, SurveyColumns, read_slot, read_survey, survey_from_bytes,
+};
 pub use table::{Table, TableFormat, Values};
 pub use witsml::{witsml_table, write_witsml};
 

@@ -24,7 +24,7 @@ fn table_format(path: &Path) -> Result<TableFormat> {
     TableFormat::from_path(path).map_err(|_| {
         FormatError::invalid(
             path,
-            "cannot read: unknown format (a .csv, .json, .parquet or .xml (WITSML) file)",
+            "cannot read: unknown format (a .csv, .json, .parquet, .xml (WITSML) or .las file)",
         )
     })
 }
@@ -35,9 +35,6 @@ fn parse_table(path: &Path, format: TableFormat, bytes: Vec<u8>) -> Result<Table
         TableFormat::Json => crate::json::json_table(path, &bytes),
         TableFormat::Parquet => crate::parquet_table::read_table(path, bytes),
         TableFormat::Witsml => crate::witsml::witsml_table(path, &bytes),
-        TableFormat::Las => Err(FormatError::invalid(
-            path,
-            "LAS files are written, not read (a .csv, .json, .parquet or .xml (WITSML) file)",
-        )),
+        TableFormat::Las => crate::las_read::las_table(path, &bytes),
     }
 }

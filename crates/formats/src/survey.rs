@@ -32,6 +32,42 @@ pub struct SurveyColumns {
     /// The first station's TVD, north and east, when asked for ([`read_slot`]) and the
     /// file lists them: where the well is tied in. In the same unit as `md`.
     pub slot: Option<[f64; 3]>,
+    /// The field the file's header says the survey was made in (a LAS file's `MFLD`,
+    /// `MDIP`, `MDEC`, ...), for a run that is not given it.
+    pub field: HeaderField,
+}
+
+/// What a survey file's header says of the field it was made in: nT and degrees, each
+/// when present.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct HeaderField {
+    /// Total magnetic field, nT (`MFLD`).
+    pub b_total_nt: Option<f64>,
+    /// Magnetic dip, degrees (`MDIP`).
+    pub dip_deg: Option<f64>,
+    /// Declination, degrees east (`MDEC`).
+    pub declination_deg: Option<f64>,
+    /// Grid convergence, degrees (`GRDC`).
+    pub grid_convergence_deg: Option<f64>,
+    /// Latitude of the site, degrees (`LATI`).
+    pub latitude_deg: Option<f64>,
+    /// Longitude of the site, degrees (`LONG`).
+    pub longitude_deg: Option<f64>,
+}
+
+impl HeaderField {
+    /// The values of a table's `las_*` metadata.
+    fn of(table: &Table) -> Self {
+        let number = |key: &str| table.meta(key).and_then(|v| v.parse::<f64>().ok());
+        HeaderField {
+            b_total_nt: number("las_b_total_nt"),
+            dip_deg: number("las_dip_deg"),
+            declination_deg: number("las_declination_deg"),
+            grid_convergence_deg: number("las_grid_convergence_deg"),
+            latitude_deg: number("las_latitude_deg"),
+            longitude_deg: number("las_longitude_deg"),
+        }
+    }
 }
 
 /// How row numbers map to lines of the file, worked out only when an error needs it
@@ -43,6 +79,8 @@ pub enum RowSource {
     /// Row r is record r + 1 (Parquet, JSON).
     #[default]
     Records,
+    /// Row r is on line `lines[r]` of the file (LAS).
+    Lines(Vec<u32>),
 }
 
 impl SurveyColumns {
@@ -64,6 +102,7 @@ impl SurveyColumns {
     pub fn place_of_row(&self, r: usize) -> String {
         let line = match &self.rows {
             RowSource::Records => return format!("record {}", r + 1),
+            RowSource::Lines(lines) => lines.get(r).map(|l| *l as usize),
             RowSource::Csv(path) => std::fs::read(path).ok().and_then(|bytes| {
                 Delimited::new(&bytes)
                     .ok()
@@ -174,7 +213,7 @@ fn survey_format(path: &Path) -> Result<TableFormat> {
     TableFormat::from_path(path).map_err(|_| {
         FormatError::invalid(
             path,
-            "unknown survey format (a .csv, .parquet, .json or .xml (WITSML) file)",
+            "unknown survey format (a .csv, .parquet, .json, .xml (WITSML) or .las (LAS 2.0) file)",
         )
     })
 }
@@ -206,9 +245,13 @@ fn from_table(path: &Path, table: Table) -> Result<SurveyColumns> {
         md: column(0)?,
         inc: column(1)?,
         azi: column(2)?,
-        rows: RowSource::Records,
+        rows: match table.extra.iter().find(|(n, _)| n == "line") {
+            Some((_, Values::U32(lines))) => RowSource::Lines(lines.clone()),
+            _ => RowSource::Records,
+        },
         units,
         slot: None,
+        field: HeaderField::of(&table),
     })
 }
 
@@ -308,6 +351,7 @@ fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
         rows: RowSource::Csv(path.to_path_buf()),
         units: None,
         slot: None,
+        field: HeaderField::default(),
     })
 }
 
@@ -382,6 +426,7 @@ mod tests {
             rows: RowSource::Csv("s.csv".into()),
             units: None,
             slot: None,
+            field: HeaderField::default(),
         };
         for text in [
             "\u{feff}MD,Incl,Azim\r\n0,0,0\r\n100,5.5,45.25\r\n",

@@ -7,6 +7,7 @@ mod parse;
 use std::path::PathBuf;
 
 use anyhow::{Result, anyhow};
+use boresight_formats::HeaderField;
 use boresight_pipeline::{
     ErrorModel, FieldValue, FieldValues, ReadOptions, ReferenceField, SetupError, StationConfig,
     StationMode, UncertaintyOptions, UncertaintySettings, Units, load_probe,
@@ -351,6 +352,54 @@ impl FieldArgs {
     /// The run's reference field.
     pub fn reference(&self, north: &NorthArgs) -> Result<ReferenceField> {
         north.reference(self.ref_gravity, self.ref_b_total, self.ref_dip)
+    }
+
+    /// The run's reference field, the survey file's header (`header`, of the file
+    /// `source`) giving what neither an option nor a site does, each value so taken said on
+    /// stderr; and the latitude (given, else the header's), for the error model.
+    pub fn reference_with_header(
+        &self,
+        north: &NorthArgs,
+        latitude_given: Option<f64>,
+        header: &HeaderField,
+        source: &str,
+    ) -> Result<(ReferenceField, Option<f64>)> {
+        let from_site = north.site.is_some();
+        let mut said = Vec::new();
+        let mut offer =
+            |given: Option<f64>, header: Option<f64>, what: &str, item: &str| match (given, header)
+            {
+                (None, Some(v)) if !from_site => {
+                    said.push(format!("{what} {v} from its header ({item})"));
+                    Some(v)
+                }
+                (given, _) => given,
+            };
+        let b_total = offer(
+            self.ref_b_total,
+            header.b_total_nt,
+            "total field (nT)",
+            "MFLD",
+        );
+        let dip = offer(self.ref_dip, header.dip_deg, "dip (°)", "MDIP");
+        let mut north = north.clone();
+        north.declination = offer(
+            north.declination,
+            header.declination_deg,
+            "declination (°)",
+            "MDEC",
+        );
+        north.grid_convergence = offer(
+            north.grid_convergence,
+            header.grid_convergence_deg,
+            "grid convergence (°)",
+            "GRDC",
+        );
+        let latitude = offer(latitude_given, header.latitude_deg, "latitude (°)", "LATI");
+        for s in &said {
+            eprintln!("{source}: {s}, as no option gives it");
+        }
+        Ok((north.reference(self.ref_gravity, b_total, dip)?, latitude))
     }
 }
 

@@ -17,7 +17,7 @@ use crate::{Outcome, survey_input};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The reference well: a survey (CSV, Parquet, JSON or WITSML); a first row with tvd,
+    /// The reference well: a survey (CSV, Parquet, JSON, WITSML or LAS 2.0); a first row with tvd,
     /// north and east ties it in there (its slot), else at --tie-in.
     #[arg(value_name = "REF")]
     pub reference: PathBuf,

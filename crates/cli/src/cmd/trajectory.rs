@@ -24,7 +24,7 @@ fn parse_mds(text: &str) -> Result<MdList, String> {
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Station list: CSV, Parquet, JSON or WITSML 1.4.1.1 with md, inc, azi (aliases accepted).
+    /// Station list: CSV, Parquet, JSON, WITSML 1.4.1.1 or LAS 2.0 with md, inc, azi (aliases accepted).
     #[arg(value_name = "SURVEY")]
     pub survey: PathBuf,
     /// Output: .csv, .json, .parquet, .xml (WITSML 1.4.1.1) or .las (LAS 2.0); - for CSV on
@@ -64,8 +64,21 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let stations = survey.md.len();
     let t = survey_input::compute(&mut survey, &source, &tie_in, &args.survey_args)?;
     let summary = trajectory_summary(&t);
-    let reference = args.field.reference(&args.north)?;
-    let uncertainty = args.error_model.settings(&reference)?;
+    // A survey file's header (LAS `MFLD`, `MDEC`, ...) gives the error model's field where
+    // the options do not; an option always wins.
+    let header = match args.error_model.error_model {
+        Some(_) => survey.field,
+        None => Default::default(),
+    };
+    let (reference, latitude) = args.field.reference_with_header(
+        &args.north,
+        args.error_model.latitude,
+        &header,
+        &source,
+    )?;
+    let mut error_model = args.error_model.clone();
+    error_model.latitude = latitude;
+    let uncertainty = error_model.settings(&reference)?;
     let points = match (&args.at, args.step) {
         (Some(mds), _) => Some(t.at_mds(&mds.0).map_err(|e| anyhow!("--at: {e}"))?),
         (None, Some(step)) => Some(t.with_step(step).map_err(|e| anyhow!("--step: {e}"))?),
