@@ -108,7 +108,11 @@ fn a_las_listing_is_a_golden_file() {
         .assert()
         .success();
     boresight()
-        .args(["check", &out.display().to_string(), &fixture("las/wrapped_m.las")])
+        .args([
+            "check",
+            &out.display().to_string(),
+            &fixture("las/wrapped_m.las"),
+        ])
         .args(["--tol-pos", "1e-9", "--tol-angle", "1e-9"])
         .assert()
         .success();
@@ -139,7 +143,14 @@ fn bad_las_files_name_the_line() {
         let path = dir.path().join("bad.las");
         std::fs::write(&path, text).expect("write"); // ok: test
         let out = boresight()
-            .args(["trajectory", &path.display().to_string(), "--units", "ft", "-o", "-"])
+            .args([
+                "trajectory",
+                &path.display().to_string(),
+                "--units",
+                "ft",
+                "-o",
+                "-",
+            ])
             .output()
             .expect("run"); // ok: test
         let stderr = String::from_utf8_lossy(&out.stderr);
@@ -147,4 +158,23 @@ fn bad_las_files_name_the_line() {
         assert!(stderr.contains(says), "{says}: {stderr}");
         assert_eq!(stderr.lines().count(), 1, "{stderr}");
     }
+}
+
+/// `clearance` takes LAS wells, the reference's header field used as `trajectory` uses it.
+#[test]
+fn clearance_takes_las_wells_and_the_references_field() {
+    let out = boresight()
+        .args(["clearance", &fixture("las/vendor_ft.las"), "--units", "ft"])
+        .args(["--offset", &fixture("las/vendor_ft.las")])
+        .args(["--error-model", "A001Mc", "-o", "-"])
+        .output()
+        .expect("run"); // ok: test
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(
+        stderr.contains("declination (°) -1.8 from its header (MDEC)"),
+        "{stderr}"
+    );
+    let rows = Csv::parse(&String::from_utf8_lossy(&out.stdout));
+    assert!(!rows.rows.is_empty());
 }

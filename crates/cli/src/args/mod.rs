@@ -349,11 +349,6 @@ pub struct FieldArgs {
 }
 
 impl FieldArgs {
-    /// The run's reference field.
-    pub fn reference(&self, north: &NorthArgs) -> Result<ReferenceField> {
-        north.reference(self.ref_gravity, self.ref_b_total, self.ref_dip)
-    }
-
     /// The run's reference field, the survey file's header (`header`, of the file
     /// `source`) giving what neither an option nor a site does, each value so taken said on
     /// stderr; and the latitude (given, else the header's), for the error model.

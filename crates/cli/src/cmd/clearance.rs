@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Result, bail};
-use boresight_formats::{TableFormat, write_bytes, write_table};
+use boresight_formats::{SurveyColumns, TableFormat, write_bytes, write_table};
 use boresight_pipeline::{ClearanceSettings, OffsetWell, Units, clearance};
 use boresight_render::{ClearanceRun, clearance_output, clearance_summary};
 use boresight_survey::Trajectory;
@@ -68,16 +68,30 @@ pub struct Args {
 
 /// A survey file to its trajectory, tied in at its first row's position when it has one.
 fn well(path: &Path, units: Units, args: &SurveyArgs) -> Result<Trajectory> {
+    well_of(path, survey_input::read(path, units, true)?, args)
+}
+
+/// The trajectory of a survey read from `path`.
+fn well_of(path: &Path, mut survey: SurveyColumns, args: &SurveyArgs) -> Result<Trajectory> {
     let source = path.display().to_string();
-    let mut survey = survey_input::read(path, units, true)?;
     let tie_in = survey_input::slot_tie_in(&survey).unwrap_or(args.tie_in.unwrap_or_default());
     survey_input::compute(&mut survey, &source, &tie_in, args)
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
     let units: Units = args.survey.units.into();
-    let reference_field = args.field.reference(&args.north)?;
-    let Some(uncertainty) = args.error_model.settings(&reference_field)? else {
+    // The reference's file may say the field it was surveyed in (a LAS header): used where
+    // no option gives it, and said.
+    let reference_survey = survey_input::read(&args.reference, units, true)?;
+    let (reference_field, latitude) = args.field.reference_with_header(
+        &args.north,
+        args.error_model.latitude,
+        &reference_survey.field,
+        &args.reference.display().to_string(),
+    )?;
+    let mut error_model = args.error_model.clone();
+    error_model.latitude = latitude;
+    let Some(uncertainty) = error_model.settings(&reference_field)? else {
         bail!("clearance needs --error-model (the wells' position uncertainty)");
     };
     if args.error_model.error_sources.is_some() {
@@ -95,7 +109,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
             ),
         }
     }
-    let reference = well(&args.reference, units, &args.survey)?;
+    let reference = well_of(&args.reference, reference_survey, &args.survey)?;
     // Wells that share a file stem keep names of their own (`A-2`, `A-2-2`): in the
     // output's `offset` column and on the plot.
     let mut files = vec![args.reference.clone()];
