@@ -65,7 +65,7 @@ fn crash_inputs_of_the_log_readers_are_refused_or_recovered() {
 
 #[test]
 fn crash_inputs_of_the_table_readers_are_refused() {
-    for target in ["survey", "witsml"] {
+    for target in ["survey", "witsml", "las"] {
         for input in regressions(target) {
             survives(&["trajectory", &input.display().to_string()], &input);
         }

@@ -105,6 +105,12 @@ pub(crate) fn las_table(path: &Path, bytes: &[u8]) -> Result<Table> {
             continue;
         }
         if let Some(rest) = line.strip_prefix('~') {
+            if saw_data {
+                return Err(bad(
+                    n,
+                    "a section after ~ASCII, which must be the last".into(),
+                ));
+            }
             section = rest.chars().next().map_or(' ', |c| c.to_ascii_uppercase());
             if section == 'A' {
                 if curves.is_empty() {
@@ -256,7 +262,7 @@ pub(crate) fn las_table(path: &Path, bytes: &[u8]) -> Result<Table> {
         let values: Vec<Option<f64>> = rows
             .iter()
             .map(|r| {
-                let v = r[i];
+                let v = r.get(i).copied().unwrap_or(f64::NAN);
                 (Some(v) != null && v.is_finite()).then_some(v * factor)
             })
             .collect();
@@ -369,6 +375,13 @@ mod tests {
         assert_eq!(
             e,
             "b.las: line 6: 2 values, the ~Curve section names 3 curves"
+        );
+        // Found by the `las` fuzz target (kept in fuzz/regressions/las): a ~Curve section
+        // after the data made the curves outnumber the rows' values.
+        let e = error("~C\n MD.M :\n~A\n0\n~C\n INC.DEG :\n");
+        assert_eq!(
+            e,
+            "b.las: line 5: a section after ~ASCII, which must be the last"
         );
         let e = error("~V\n VERS. 3.0 :\n");
         assert!(e.contains("LAS 3.0"), "{e}");
