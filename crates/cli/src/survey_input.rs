@@ -5,23 +5,20 @@
 use std::path::Path;
 
 use anyhow::{Result, anyhow, bail};
-use boresight_formats::{SurveyColumns, read_slot, read_survey};
+use boresight_formats::{SurveyColumns, read_survey};
 use boresight_pipeline::Units;
 use boresight_survey::{Stations, SurveyError, TieIn, Trajectory};
 
 use crate::args::SurveyArgs;
 
-/// Reads a survey (with its slot, the first row's position, when `with_slot`); a file that
-/// says its length unit (WITSML, a Parquet file of this tool) is converted to the run's,
-/// with a note on stderr.
-pub fn read(path: &Path, units: Units, with_slot: bool) -> Result<SurveyColumns> {
+/// Reads a survey (with its slot, the first row's position, when it lists one); a file
+/// that says its length unit (WITSML, LAS, a Parquet file of this tool) is converted to the
+/// run's, with a note on stderr.
+pub fn read(path: &Path, units: Units) -> Result<SurveyColumns> {
     let source = path.display().to_string();
     let mut survey = read_survey(path)?;
     if survey.md.is_empty() {
         bail!("{source}: no stations");
-    }
-    if with_slot {
-        survey.slot = read_slot(path)?;
     }
     if let Some(declared) = survey.convert_to(units) {
         eprintln!(

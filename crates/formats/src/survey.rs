@@ -29,8 +29,9 @@ pub struct SurveyColumns {
     /// Parquet file this tool wrote); `None` for CSV and JSON, whose numbers are taken to
     /// be in the run's unit.
     pub units: Option<Units>,
-    /// The first station's TVD, north and east, when asked for ([`read_slot`]) and the
-    /// file lists them: where the well is tied in. In the same unit as `md`.
+    /// The first station's TVD, north and east, when the file lists them (`tvd`,
+    /// `north`/`ns`/`dispNs`, `east`/`ew`/`dispEw`, any case; never a grid's
+    /// `Northing`/`Easting`): where the well is tied in. In the same unit as `md`.
     pub slot: Option<[f64; 3]>,
     /// The field the file's header says the survey was made in (a LAS file's `MFLD`,
     /// `MDIP`, `MDEC`, ...), for a run that is not given it.
@@ -250,23 +251,9 @@ fn from_table(path: &Path, table: Table) -> Result<SurveyColumns> {
             _ => RowSource::Records,
         },
         units,
-        slot: None,
+        slot: table_slot(path, &table)?,
         field: HeaderField::of(&table),
     })
-}
-
-/// The first row's TVD, north and east, when the survey has those columns (a well listed
-/// with its positions: its slot, or its kick-off point): `tvd`, `north`/`ns`/`dispNs`,
-/// `east`/`ew`/`dispEw`, any case. A survey without them has none.
-pub fn read_slot(path: &Path) -> Result<Option<[f64; 3]>> {
-    match survey_format(path)? {
-        // A CSV's first data row alone: a million-row survey is not read twice.
-        TableFormat::Csv => {
-            let bytes = boresight_reader::read_file(path)?;
-            csv_slot(path, &bytes)
-        }
-        _ => table_slot(path, &read_table(path)?),
-    }
 }
 
 /// The columns of a slot, each by its aliases: local offsets from the well's reference,
@@ -350,7 +337,8 @@ fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
         azi,
         rows: RowSource::Csv(path.to_path_buf()),
         units: None,
-        slot: None,
+        // The first data row of the same bytes: the file is read once.
+        slot: csv_slot(path, bytes)?,
         field: HeaderField::default(),
     })
 }

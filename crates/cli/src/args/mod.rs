@@ -167,15 +167,8 @@ pub fn setup_error(e: SetupError, error_model: Option<&str>) -> anyhow::Error {
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct QcArgs {
-    /// Reference gravity in g.
-    #[arg(long, value_name = "G", value_parser = positive, default_value_t = ReferenceField::DEFAULT_GRAVITY_G)]
-    pub ref_gravity: f64,
-    /// Reference total field in nT (default: WMM at --site, else not checked).
-    #[arg(long, value_name = "NT", value_parser = positive)]
-    pub ref_b_total: Option<f64>,
-    /// Reference dip in degrees (default: WMM at --site, else not checked).
-    #[arg(long, value_name = "DEG", value_parser = finite, allow_hyphen_values = true)]
-    pub ref_dip: Option<f64>,
+    #[command(flatten)]
+    pub field: FieldArgs,
     /// Gravity tolerance in g.
     #[arg(long, value_name = "G", value_parser = positive, default_value_t = QcLimits::DEFAULT_TOL_GRAVITY_G)]
     pub tol_g: f64,
@@ -200,7 +193,7 @@ pub struct QcArgs {
 impl QcArgs {
     /// The reference field of a run that is quality-controlled.
     pub fn reference(&self, north: &NorthArgs) -> Result<ReferenceField> {
-        north.reference(self.ref_gravity, self.ref_b_total, self.ref_dip)
+        self.field.reference(north)
     }
 
     /// The QC limits: the reference's values, these tolerances.
@@ -333,22 +326,27 @@ pub struct SurveyArgs {
     pub method: MethodArg,
 }
 
-/// The reference field for `trajectory`'s error model (`process` has it from its QC
-/// options).
+/// The reference field: what QC checks against, what a stand is calibrated in, what an
+/// error model is evaluated in.
 #[derive(Debug, Clone, clap::Args)]
 pub struct FieldArgs {
-    /// Reference gravity in g, for the error model.
+    /// Reference gravity in g.
     #[arg(long, value_name = "G", value_parser = positive, default_value_t = ReferenceField::DEFAULT_GRAVITY_G)]
     pub ref_gravity: f64,
-    /// Reference total field in nT, for the error model (default: WMM at --site).
+    /// Reference total field in nT (default: WMM at --site).
     #[arg(long, value_name = "NT", value_parser = positive)]
     pub ref_b_total: Option<f64>,
-    /// Reference dip in degrees, for the error model (default: WMM at --site).
+    /// Reference dip in degrees (default: WMM at --site).
     #[arg(long, value_name = "DEG", value_parser = finite, allow_hyphen_values = true)]
     pub ref_dip: Option<f64>,
 }
 
 impl FieldArgs {
+    /// The run's reference field, resolved once (WMM at the site).
+    pub fn reference(&self, north: &NorthArgs) -> Result<ReferenceField> {
+        north.reference(self.ref_gravity, self.ref_b_total, self.ref_dip)
+    }
+
     /// The run's reference field, the survey file's header (`header`, of the file
     /// `source`) giving what neither an option nor a site does, each value so taken said on
     /// stderr; and the latitude (given, else the header's), for the error model.

@@ -7,11 +7,11 @@ use std::path::PathBuf;
 
 use anyhow::Result;
 use boresight_formats::write_bytes;
-use boresight_pipeline::{Log, ReferenceField, calibrate_log};
+use boresight_pipeline::{Log, calibrate_log};
 use boresight_render::{calibration_file, calibration_report};
 
 use crate::Outcome;
-use crate::args::{AccelUnit, DetectArgs, LogArgs, NorthArgs, finite, positive, setup_error};
+use crate::args::{AccelUnit, DetectArgs, FieldArgs, LogArgs, NorthArgs, setup_error};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -21,15 +21,9 @@ pub struct Args {
     /// The calibration file to write.
     #[arg(short, long, value_name = "PROBE.toml")]
     pub output: PathBuf,
-    /// Reference gravity, g.
-    #[arg(long, value_name = "G", value_parser = positive, default_value_t = ReferenceField::DEFAULT_GRAVITY_G)]
-    pub ref_gravity: f64,
-    /// Reference total field, nT (or --site/--date for WMM).
-    #[arg(long, value_name = "NT", value_parser = positive)]
-    pub ref_b_total: Option<f64>,
-    /// Reference dip, degrees (or --site/--date for WMM).
-    #[arg(long, value_name = "DEG", value_parser = finite, allow_hyphen_values = true)]
-    pub ref_dip: Option<f64>,
+    /// The stand's field (or --site/--date for WMM).
+    #[command(flatten)]
+    pub field: FieldArgs,
     #[command(flatten)]
     pub north: NorthArgs,
     #[command(flatten)]
@@ -42,9 +36,7 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
-    let field = args
-        .north
-        .reference(args.ref_gravity, args.ref_b_total, args.ref_dip)?;
+    let field = args.field.reference(&args.north)?;
     let reference = field.stand().map_err(|e| setup_error(e, None))?;
     let log = Log::open(&args.log)?;
     let run = calibrate_log(

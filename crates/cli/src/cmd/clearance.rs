@@ -68,7 +68,7 @@ pub struct Args {
 
 /// A survey file to its trajectory, tied in at its first row's position when it has one.
 fn well(path: &Path, units: Units, args: &SurveyArgs) -> Result<Trajectory> {
-    well_of(path, survey_input::read(path, units, true)?, args)
+    well_of(path, survey_input::read(path, units)?, args)
 }
 
 /// The trajectory of a survey read from `path`.
@@ -82,7 +82,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let units: Units = args.survey.units.into();
     // The reference's file may say the field it was surveyed in (a LAS header): used where
     // no option gives it, and said.
-    let reference_survey = survey_input::read(&args.reference, units, true)?;
+    let reference_survey = survey_input::read(&args.reference, units)?;
     let (reference_field, latitude) = args.field.reference_with_header(
         &args.north,
         args.error_model.latitude,

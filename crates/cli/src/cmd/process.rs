@@ -243,17 +243,17 @@ pub fn run(args: &Args) -> Result<Outcome> {
             eprint!("{}", msa_report(fit, &mds, Some(settings.units)));
         }
         let table = process_output(&p, &settings, &path);
+        let stations_target = args
+            .stations_out
+            .as_deref()
+            .map(|s| side_file(s, name, several, "stations", &[&out]));
         if let (Some(sources), Some(u), Some(covariance)) = (
             &args.error_model.error_sources,
             &settings.uncertainty,
             &p.uncertainty,
         ) {
-            let stations = args
-                .stations_out
-                .as_deref()
-                .map(|s| side_file(s, name, several, "stations", &[&out]));
             let mut taken = vec![out.as_path()];
-            taken.extend(stations.as_deref());
+            taken.extend(stations_target.as_deref());
             let target = side_file(sources, name, several, "sources", &taken);
             let sources = error_sources_table(&p.trajectory, covariance, &u.model);
             if let Err(e) = write_table(sources, &target, args.precision) {
@@ -268,10 +268,9 @@ pub fn run(args: &Args) -> Result<Outcome> {
         if args.plot.is_some() {
             traces.push(Trace::from_table(name, &table)?);
         }
-        if let Some(stations_out) = &args.stations_out {
-            let target = side_file(stations_out, name, several, "stations", &[&out]);
+        if let Some(target) = &stations_target {
             // A failed write fails this log alone.
-            if let Err(e) = write_table(stations_table(&p.stations), &target, args.precision) {
+            if let Err(e) = write_table(stations_table(&p.stations), target, args.precision) {
                 if !several {
                     return Err(e.into());
                 }

@@ -53,7 +53,7 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<Outcome> {
     let source = args.survey.display().to_string();
     let units: Units = args.survey_args.units.into();
-    let mut survey = survey_input::read(&args.survey, units, true)?;
+    let mut survey = survey_input::read(&args.survey, units)?;
     // A survey that lists its first row's position is tied in there (a trajectory this
     // tool wrote, a WITSML listing), unless --tie-in says otherwise.
     let tie_in = args
