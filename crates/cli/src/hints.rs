@@ -3,7 +3,7 @@
 //! `--min-still`, ...), so that a library caller never gets advice about options it does
 //! not have.
 
-use boresight_pipeline::{ModelError, PipelineError, ReadError, UncertaintyError};
+use boresight_pipeline::{Assumption, ModelError, PipelineError, ReadError, UncertaintyError};
 use boresight_solver::msa::MsaError;
 
 /// `cause`'s message with the option that fixes it, when it is an error this binary knows
@@ -18,18 +18,43 @@ pub fn in_cli_words(cause: &(dyn std::error::Error + 'static)) -> Option<String>
     if let Some(e) = cause.downcast_ref::<MsaError>() {
         return Some(msa(e));
     }
-    if let Some(ModelError::HashMismatch {
-        file,
-        declared,
-        computed,
-    }) = cause.downcast_ref::<ModelError>()
-    {
-        return Some(format!(
-            "{file}: its content does not match its hash_value (declared {declared}, content \
-             {computed}): not the published file; --accept-modified-model uses it anyway"
-        ));
+    match cause.downcast_ref::<ModelError>() {
+        Some(ModelError::HashMismatch {
+            file,
+            declared,
+            computed,
+        }) => {
+            return Some(format!(
+                "{file}: its content does not match its hash_value (declared {declared}, \
+                 content {computed}): not the published file; --accept-modified-model uses it \
+                 anyway"
+            ));
+        }
+        Some(e @ ModelError::UnknownModel { .. }) => {
+            return Some(format!(
+                "--error-model: {e}; `boresight models` lists them with their long names"
+            ));
+        }
+        _ => {}
     }
     cause.downcast_ref::<UncertaintyError>().map(uncertainty)
+}
+
+/// A run's assumption as a warning with the options that replace it by a value.
+pub fn assumption(a: &Assumption) -> String {
+    let fix = match a {
+        Assumption::DeclinationZero => {
+            "give --declination, or --site and --date; --declination 0 says the survey is \
+             magnetic"
+        }
+        Assumption::IdealProbe => "give the probe's --calibration PROBE.toml",
+        Assumption::RunMedian(_) | Assumption::FieldUnchecked => {
+            "give --ref-b-total and --ref-dip, or --site and --date"
+        }
+        a @ Assumption::GravityScale { .. } if a.reads_mps2_as_g() => "give --accel-unit mps2",
+        Assumption::GravityScale { .. } => "give --accel-unit g",
+    };
+    format!("{a} ({fix})")
 }
 
 fn pipeline(e: &PipelineError) -> Option<String> {
@@ -39,10 +64,16 @@ fn pipeline(e: &PipelineError) -> Option<String> {
             "{}: no stations found (no still of at least the --min-still duration)",
             path.display()
         )),
-        PipelineError::NoDepth { path } => Some(format!(
-            "{}: the log has no depth, so its stations have no MD (a stand run? see `boresight \
-             calibrate`)",
+        PipelineError::NoDepth { path, columns } if columns.is_empty() => Some(format!(
+            "{}: the log has no depth, so its stations have no MD (looked for /depth or \
+             /probe/depth; --depth-topic names another; a stand run? see `boresight calibrate`)",
             path.display()
+        )),
+        PipelineError::NoDepth { path, columns } => Some(format!(
+            "{}: the log has no depth, so its stations have no MD (looked for the column md_m, \
+             in metres; the header has: {}; rename the depth column md_m)",
+            path.display(),
+            columns.join(", ")
         )),
         PipelineError::Msa { path, source } => {
             Some(format!("{}: --msa: {}", path.display(), msa(source)))

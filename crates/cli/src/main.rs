@@ -7,7 +7,7 @@
 
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 
 /// mimalloc keeps freed memory for the next allocation instead of handing it back to the
 /// kernel: a run that builds large columns one after another then touches fresh pages
@@ -25,6 +25,7 @@ mod survey_input;
 #[command(
     name = "boresight",
     version,
+    arg_required_else_help = true,
     about = "Borehole survey probe logs to well trajectories",
     long_about = "Borehole survey probe logs to well trajectories: station readings to inclination, azimuth, toolface and dip with the tilted-fluxgate sensor model solved exactly; stations to positions by minimum curvature; CSV, JSON and Parquet out."
 )]
@@ -53,6 +54,12 @@ enum Command {
     Check(cmd::check::Args),
     /// Anti-collision: closest approach and ISCWSA separation factor against offset wells.
     Clearance(Box<cmd::clearance::Args>),
+    /// The bundled ISCWSA error models: ids and short names for --error-model.
+    Models(cmd::models::Args),
+    /// A shell completion script on stdout (bash, zsh, fish, elvish, powershell).
+    Completions(cmd::shell::CompletionsArgs),
+    /// The man page (roff) on stdout, or one per command in a folder.
+    Man(cmd::shell::ManArgs),
 }
 
 /// What a command reports besides success: exit statuses of docs/reference/exit-codes.md.
@@ -76,11 +83,7 @@ fn main() -> ExitCode {
             return ExitCode::SUCCESS;
         }
         Err(e) => {
-            // Usage errors: one line, status 2 (clap's own text spans several).
-            let text = e.render().to_string();
-            let first = text.lines().next().unwrap_or("bad usage");
-            let first = first.strip_prefix("error: ").unwrap_or(first);
-            eprintln!("boresight: error: {first} (see --help)");
+            eprint!("{}", usage_error(&e.render().to_string()));
             return ExitCode::from(2);
         }
     };
@@ -94,6 +97,9 @@ fn main() -> ExitCode {
         Command::Check(a) => cmd::check::run(a),
         Command::Plot(a) => cmd::plot::run(a),
         Command::Clearance(a) => cmd::clearance::run(a),
+        Command::Models(a) => cmd::models::run(a),
+        Command::Completions(a) => cmd::shell::completions(a, Cli::command()),
+        Command::Man(a) => cmd::shell::man(a, Cli::command()),
     };
     match result {
         Ok(Outcome::Success) => ExitCode::SUCCESS,
@@ -104,6 +110,18 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+/// A usage error as clap wrote it (what is missing or wrong, its suggestions and possible
+/// values, the usage line), its first line prefixed with the tool's name so that a script's
+/// log says who spoke; a bare `boresight` gets the help, on stderr.
+fn usage_error(text: &str) -> String {
+    let text = text.trim_end();
+    let body = match text.strip_prefix("error: ") {
+        Some(rest) => format!("boresight: error: {rest}"),
+        None => text.to_string(),
+    };
+    format!("{body}\n")
 }
 
 /// An error as one line: the context chain joined by ": ", each library error in this

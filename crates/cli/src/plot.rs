@@ -117,9 +117,17 @@ impl Trace {
     /// A trace from a trajectory table (process or trajectory output).
     pub fn from_table(name: &str, t: &Table) -> Result<Trace> {
         let col = |c: &str| -> Result<Vec<f64>> {
-            t.column(c)
-                .and_then(|v| v.as_f64())
-                .ok_or_else(|| anyhow!("{name}: no numeric column '{c}'"))
+            t.column(c).and_then(|v| v.as_f64()).ok_or_else(|| {
+                let positions = ["tvd", "north", "east"];
+                if positions.contains(&c) {
+                    anyhow!(
+                        "{name}: no numeric column '{c}': a station list (md, inc, azi) has no \
+                         positions; run `boresight trajectory` on it first and plot its output"
+                    )
+                } else {
+                    anyhow!("{name}: no numeric column '{c}'")
+                }
+            })
         };
         let md = col("md")?;
         let pairs = |c: &str| -> Vec<(f64, f64)> {

@@ -27,6 +27,13 @@ pub fn read(path: &Path, units: Units) -> Result<SurveyColumns> {
             units.name()
         );
     }
+    if survey.looks_like_radians() {
+        eprintln!(
+            "boresight: warning: {source}: every inclination lies within 0..π and every \
+             azimuth within 0..2π, and the header names no angle unit: read as degrees; if \
+             the file is in radians, say so in its header (inc (rad), azi (rad))"
+        );
+    }
     Ok(survey)
 }
 

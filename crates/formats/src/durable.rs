@@ -140,10 +140,19 @@ pub fn temp_beside(path: &Path) -> Result<tempfile::NamedTempFile> {
         use std::os::unix::fs::PermissionsExt;
         builder.permissions(std::fs::Permissions::from_mode(0o666));
     }
+    if !dir.is_dir() {
+        return Err(FormatError::invalid(
+            path,
+            format!("the folder {} does not exist", dir.display()),
+        ));
+    }
     let tmp = builder.tempfile_in(dir).map_err(|e| {
+        // tempfile's message ends with the temporary file's name, which the user never
+        // gave: the target and its folder are what to fix.
+        let io = std::io::Error::from(e.kind()).to_string();
         FormatError::invalid(
             path,
-            format!("cannot create a file in {}: {e}", dir.display()),
+            format!("cannot create a file in {}: {io}", dir.display()),
         )
     })?;
     // Held until the file is renamed over the target or dropped: the mark of a live writer.

@@ -36,6 +36,9 @@ pub struct SurveyColumns {
     /// The field the file's header says the survey was made in (a LAS file's `MFLD`,
     /// `MDIP`, `MDEC`, ...), for a run that is not given it.
     pub field: HeaderField,
+    /// Whether the file says what unit its angles are in (a header's `inc (deg)`, WITSML's
+    /// and LAS's units); a file that does not is read as degrees.
+    pub angles_declared: bool,
 }
 
 /// What a survey file's header says of the field it was made in: nT and degrees, each
@@ -99,6 +102,23 @@ impl SurveyColumns {
         Some(declared)
     }
 
+    /// Whether every angle lies where radians would (inclinations within 0..π, azimuths
+    /// within 0..2π) in a file that does not say its angle unit: a survey in radians read
+    /// as degrees gives a well that barely leaves the vertical, so the reader says so.
+    pub fn looks_like_radians(&self) -> bool {
+        !self.angles_declared
+            && self.inc.len() >= 2
+            && self
+                .inc
+                .iter()
+                .all(|i| (0.0..=std::f64::consts::PI).contains(i))
+            && self
+                .azi
+                .iter()
+                .all(|a| (0.0..=std::f64::consts::TAU).contains(a))
+            && self.inc.iter().chain(&self.azi).any(|x| *x > 0.0)
+    }
+
     /// "line N" (CSV) or "record N" of row `r`.
     pub fn place_of_row(&self, r: usize) -> String {
         let line = match &self.rows {
@@ -136,7 +156,7 @@ fn normalized(name: &str) -> String {
         }
     }
     let mut s = out.split_whitespace().collect::<Vec<_>>().join("_");
-    for suffix in ["_deg", "_m", "_ft"] {
+    for suffix in ["_deg", "_rad", "_m", "_ft"] {
         if let Some(t) = s.strip_suffix(suffix) {
             s = t.to_string();
         }
@@ -147,6 +167,67 @@ fn normalized(name: &str) -> String {
         }
     }
     s
+}
+
+/// A unit that a header name states, in brackets or as a suffix (`Measured Depth ( ft )`,
+/// `inc [rad]`, `md_m`, `azi_deg`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Stated {
+    /// A length unit.
+    Length(Units),
+    /// Degrees.
+    Degrees,
+    /// Radians.
+    Radians,
+}
+
+/// The unit `name` states, when it states one this reader knows; a bracket that holds
+/// anything else (`MD (RKB)`) states none.
+fn stated_unit(name: &str) -> Option<Stated> {
+    let lower = name.trim().to_ascii_lowercase();
+    let inside = lower.find(['(', '[']).and_then(|open| {
+        let rest = &lower[open + 1..];
+        rest.find([')', ']'])
+            .map(|close| rest[..close].trim().to_string())
+    });
+    let word = match inside {
+        Some(w) => w,
+        None => lower.rsplit_once('_').map(|(_, w)| w.to_string())?,
+    };
+    match word.as_str() {
+        "m" | "meter" | "meters" | "metre" | "metres" => Some(Stated::Length(Units::M)),
+        "ft" | "feet" | "foot" => Some(Stated::Length(Units::Ft)),
+        "deg" | "degree" | "degrees" | "°" | "dega" => Some(Stated::Degrees),
+        "rad" | "radian" | "radians" => Some(Stated::Radians),
+        _ => None,
+    }
+}
+
+/// The header's units applied to the three columns: the MD column's length unit returned
+/// (converted later with the slot, [`SurveyColumns::convert_to`]), angles stated in radians
+/// converted to degrees here; and whether either angle column stated its unit.
+fn apply_header_units(
+    names: &[String],
+    idx: [usize; 3],
+    inc: &mut [f64],
+    azi: &mut [f64],
+) -> (Option<Units>, bool) {
+    let units = match stated_unit(&names[idx[0]]) {
+        Some(Stated::Length(u)) => Some(u),
+        _ => None,
+    };
+    let mut declared = false;
+    for (k, column) in [(1, inc), (2, azi)] {
+        match stated_unit(&names[idx[k]]) {
+            Some(Stated::Radians) => {
+                column.iter_mut().for_each(|x| *x = x.to_degrees());
+                declared = true;
+            }
+            Some(Stated::Degrees) => declared = true,
+            _ => {}
+        }
+    }
+    (units, declared)
 }
 
 /// The index of each role's column: an exact alias first, else a normalized one.
@@ -237,22 +318,28 @@ fn from_table(path: &Path, table: Table) -> Result<SurveyColumns> {
         }
         Ok(v)
     };
-    let units = match table.meta("units") {
+    let (mut inc, mut azi) = (column(1)?, column(2)?);
+    let (header_units, header_angles) = apply_header_units(&names, idx, &mut inc, &mut azi);
+    let declared = match table.meta("units") {
         Some("m") => Some(Units::M),
         Some("ft") => Some(Units::Ft),
         _ => None,
     };
+    // A file that declares its unit in its metadata (WITSML's uom, LAS's curves, this
+    // tool's Parquet) declares its angles' too.
+    let angles_declared = header_angles || declared.is_some();
     Ok(SurveyColumns {
         md: column(0)?,
-        inc: column(1)?,
-        azi: column(2)?,
+        inc,
+        azi,
         rows: match table.extra.iter().find(|(n, _)| n == "line") {
             Some((_, Values::U32(lines))) => RowSource::Lines(lines.clone()),
             _ => RowSource::Records,
         },
-        units,
+        units: declared.or(header_units),
         slot: table_slot(path, &table)?,
         field: HeaderField::of(&table),
+        angles_declared,
     })
 }
 
@@ -330,16 +417,18 @@ fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
         return Err(FormatError::invalid(path, "empty file (no header)"));
     };
     let idx = find_columns(path, reader.names())?;
-    let [md, inc, azi] = reader.numeric_columns(idx).map_err(text)?;
+    let [md, mut inc, mut azi] = reader.numeric_columns(idx).map_err(text)?;
+    let (units, angles_declared) = apply_header_units(reader.names(), idx, &mut inc, &mut azi);
     Ok(SurveyColumns {
         md,
         inc,
         azi,
         rows: RowSource::Csv(path.to_path_buf()),
-        units: None,
+        units,
         // The first data row of the same bytes: the file is read once.
         slot: csv_slot(path, bytes)?,
         field: HeaderField::default(),
+        angles_declared,
     })
 }
 
@@ -388,6 +477,31 @@ mod tests {
     }
 
     #[test]
+    fn units_in_the_header_are_honoured() {
+        let p = Path::new("s.csv");
+        let s = parse_csv(
+            p,
+            b"Measured Depth ( ft ),Inclination (rad),Azimuth [radians]\n0,0,0\n100,0.5,3\n",
+        )
+        .expect("ok"); // ok: test
+        assert_eq!(s.units, Some(Units::Ft));
+        assert_eq!(s.inc, vec![0.0, 0.5_f64.to_degrees()]);
+        assert_eq!(s.azi, vec![0.0, 3.0_f64.to_degrees()]);
+        assert!(s.angles_declared && !s.looks_like_radians());
+        let s = parse_csv(p, b"md_m,inc_deg,azi\n0,0,0\n100,0.5,3\n").expect("ok"); // ok: test
+        assert_eq!(
+            (s.units, s.inc[1], s.angles_declared),
+            (Some(Units::M), 0.5, true)
+        );
+        // A bracket that holds no unit states none; angles that all fit radians are suspect.
+        let s = parse_csv(p, b"MD (RKB),inc,azi\n0,0,0\n100,0.5,3\n200,1.2,3.1\n").expect("ok"); // ok: test
+        assert_eq!(s.units, None);
+        assert!(s.looks_like_radians());
+        let s = parse_csv(p, b"md,inc,azi\n0,0,0\n100,0.5,30\n").expect("ok"); // ok: test
+        assert!(!s.looks_like_radians());
+    }
+
+    #[test]
     fn the_slot_converts_with_the_mds() {
         let mut s = SurveyColumns {
             md: vec![0.0, 1000.0],
@@ -415,6 +529,7 @@ mod tests {
             units: None,
             slot: None,
             field: HeaderField::default(),
+            angles_declared: false,
         };
         for text in [
             "\u{feff}MD,Incl,Azim\r\n0,0,0\r\n100,5.5,45.25\r\n",
@@ -422,7 +537,9 @@ mod tests {
             "md\tinc (deg)\tazi (deg)\n0\t0\t0\n 100 \t 5.5\t45.25\n",
             "\u{feff}\"MD\";\"Inc\";\"Azi\"\n0;0;0\n100;5.5;45.25\n",
         ] {
-            let got = parse_csv(Path::new("s.csv"), text.as_bytes()).expect("ok"); // ok: test
+            let mut got = parse_csv(Path::new("s.csv"), text.as_bytes()).expect("ok"); // ok: test
+            let declared = std::mem::take(&mut got.angles_declared);
+            assert_eq!(declared, text.contains("(deg)"), "{text:?}");
             assert_eq!(got, want, "{text:?}");
         }
         // A decimal comma in a semicolon file is named, not misread.

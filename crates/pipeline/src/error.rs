@@ -38,10 +38,12 @@ pub enum PipelineError {
         path: PathBuf,
     },
     /// The log has no depth channel.
-    #[error("{}: the log has no depth, so its stations have no MD (a stand run? it calibrates a probe, it does not survey a well)", path.display())]
+    #[error("{}: the log has no depth, so its stations have no MD ({})", path.display(), no_depth_hint(columns))]
     NoDepth {
         /// The log.
         path: PathBuf,
+        /// A CSV log's header (empty for MCAP): where the depth column was looked for.
+        columns: Vec<String>,
     },
     /// Two stations at one MD.
     #[error("{}: two stations at MD {:.3} (the second from t = {:.3} s): survey each depth once", path.display(), Shortest(*md), Shortest(*t_s))]
@@ -98,4 +100,18 @@ pub enum PipelineError {
         /// The well's unit.
         found: &'static str,
     },
+}
+
+/// Where a log's depth is looked for, for [`PipelineError::NoDepth`].
+fn no_depth_hint(columns: &[String]) -> String {
+    if columns.is_empty() {
+        "looked for a depth topic, /depth (std_msgs/msg/Float64) or /probe/depth; a stand run \
+         calibrates a probe, it does not survey a well"
+            .into()
+    } else {
+        format!(
+            "looked for the column md_m, in metres; the header has: {}",
+            columns.join(", ")
+        )
+    }
 }

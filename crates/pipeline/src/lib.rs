@@ -39,23 +39,27 @@
 
 #![warn(missing_docs)]
 
+mod assumptions;
 mod calibrate;
 mod clearance;
 mod error;
 mod inspect;
 mod probe;
 mod process;
+mod run_median;
 mod setup;
 mod solve;
 mod uncertainty;
 mod window;
 
+pub use assumptions::{Assumption, field_assumption, gravity_scale, run_assumptions};
 pub use boresight_reader::{Log, ReadError, ReadOptions, ReadReport};
 pub use boresight_stations::{NoiseFloor, RawStation, StationConfig};
 pub use boresight_types::{M_PER_IN, STANDARD_GRAVITY, Sample, StationReading, Units};
 pub use boresight_uncertainty::clearance::{Approach, SeparationRule};
 pub use boresight_uncertainty::{
-    Covariance, ErrorModel, Field, HashCheck, ModelError, RunVar, UncertaintyError, bundled_names,
+    BundledModel, Covariance, ErrorModel, Field, HashCheck, ModelError, RunVar, UncertaintyError,
+    bundled_models, bundled_names,
 };
 pub use calibrate::{CalibrationRun, calibrate_log};
 pub use clearance::{ClearanceRow, ClearanceSettings, OffsetClearance, OffsetWell, clearance};
@@ -66,6 +70,7 @@ pub use process::{
     Processed, Settings, SolvedStation, StationMode, Surveyed, detect_stations, find_stations,
     process_log, solve_and_survey,
 };
+pub use run_median::RunMedian;
 pub use setup::{FieldValue, FieldValues, ReferenceField, SetupError, Site, UncertaintyOptions};
 pub use solve::{QcSummary, SolvedReading, solve_readings, summarize};
 pub use uncertainty::{

@@ -16,6 +16,8 @@ use boresight_survey::{Method, Station, Stations, TieIn, Trajectory};
 use boresight_types::{Sample, Units};
 
 use crate::PipelineError;
+use crate::run_median::{RunMedian, with_run_median};
+use crate::setup::ReferenceField;
 use crate::uncertainty::{PositionUncertainty, UncertaintySettings, position_uncertainty};
 
 /// Where stations come from (docs/model.md#stations).
@@ -33,6 +35,9 @@ pub enum StationMode {
 pub struct Settings {
     /// The sensor model and north reference.
     pub solver: Solver,
+    /// The reference field the run was set up with (the solver's north and the limits'
+    /// values come from it), for saying where each value came from.
+    pub reference: ReferenceField,
     /// Where the probe model came from (its calibration file), for the outputs' metadata;
     /// `None`: an ideal orthogonal probe.
     pub calibration: Option<PathBuf>,
@@ -65,6 +70,7 @@ impl Settings {
     pub fn new(solver: Solver) -> Settings {
         Settings {
             solver,
+            reference: ReferenceField::unknown(),
             calibration: None,
             limits: QcLimits::default(),
             read: ReadOptions::default(),
@@ -108,6 +114,8 @@ pub struct Processed {
     /// The covariance of every row of the trajectory, when `Settings::uncertainty` asked
     /// for an error model.
     pub uncertainty: Option<PositionUncertainty>,
+    /// What B_total and dip were checked against where the reference field gave no value.
+    pub run_median: Option<RunMedian>,
 }
 
 impl Processed {
@@ -176,6 +184,8 @@ pub struct Surveyed {
     pub trajectory: Trajectory,
     /// The multi-station fit, when asked for.
     pub msa: Option<MsaFit>,
+    /// What B_total and dip were checked against where the reference field gave no value.
+    pub run_median: Option<RunMedian>,
 }
 
 /// Solves the stations (ordered by MD: a run out of the hole surveys upward), corrects
@@ -192,7 +202,10 @@ pub fn solve_and_survey(
         return Err(PipelineError::NoStations { path: path_buf() });
     }
     if raw.iter().any(|s| s.md.is_none()) {
-        return Err(PipelineError::NoDepth { path: path_buf() });
+        return Err(PipelineError::NoDepth {
+            path: path_buf(),
+            columns: Vec::new(),
+        });
     }
     let md_of = |s: &RawStation| s.md.unwrap_or(f64::NAN);
     raw.sort_by(|a, b| md_of(a).total_cmp(&md_of(b)));
@@ -212,11 +225,13 @@ pub fn solve_and_survey(
             path: path_buf(),
             source,
         })?;
+    let (limits, run_median) =
+        with_run_median(&settings.limits, solutions.iter().map(|(s, _)| &s.angles));
     let scale = settings.units.per_metre();
     let mut solved = Vec::with_capacity(raw.len());
     let mut survey = Vec::with_capacity(raw.len());
     for (s, (sol, uncorrected)) in raw.into_iter().zip(solutions) {
-        let mut flags = settings.limits.check(&sol.angles);
+        let mut flags = limits.check(&sol.angles);
         if s.noisy {
             flags.insert(QcFlag::Noisy);
         }
@@ -261,6 +276,7 @@ pub fn solve_and_survey(
         stations: solved,
         trajectory: t,
         msa,
+        run_median,
     })
 }
 
@@ -271,7 +287,13 @@ pub fn process_log(
     progress: &mut dyn FnMut(u64),
 ) -> Result<Processed, PipelineError> {
     let (raw, report) = detect_stations(log, settings, progress)?;
-    let surveyed = solve_and_survey(log.path(), raw, settings)?;
+    let surveyed = solve_and_survey(log.path(), raw, settings).map_err(|e| match e {
+        PipelineError::NoDepth { path, .. } => PipelineError::NoDepth {
+            path,
+            columns: report.columns.clone(),
+        },
+        e => e,
+    })?;
     let uncertainty = match &settings.uncertainty {
         Some(u) => Some(
             position_uncertainty(&surveyed.trajectory, u).map_err(|e| match e {
@@ -290,5 +312,6 @@ pub fn process_log(
         report,
         msa: surveyed.msa,
         uncertainty,
+        run_median: surveyed.run_median,
     })
 }

@@ -163,6 +163,60 @@ impl ReferenceField {
         })
     }
 
+    /// Nothing known but 1 g: what a caller that sets the solver's north itself starts from.
+    pub const fn unknown() -> Self {
+        Self {
+            gravity: Self::DEFAULT_GRAVITY_G,
+            b_total: None,
+            dip: None,
+            declination_given: None,
+            grid_convergence: 0.0,
+            site: None,
+        }
+    }
+
+    /// The field in use in words, each value with where it came from (given, or the World
+    /// Magnetic Model at the site on the date), for a run's summary.
+    pub fn describe(&self) -> String {
+        let wmm = |given: bool| if given { "given" } else { "WMM" };
+        let mut parts = Vec::new();
+        match (self.declination_given, self.site_field()) {
+            (Some(d), _) => parts.push(format!("declination {:.2}° (given)", d.to_degrees())),
+            (None, Some(f)) => parts.push(format!(
+                "declination {:.2}° ±{:.2}° (WMM)",
+                f.declination.to_degrees(),
+                f.declination_uncertainty.to_degrees()
+            )),
+            (None, None) => parts.push("declination 0 (none given: azimuths magnetic)".into()),
+        }
+        let from_site = self.site_field();
+        if let Some(dip) = self.dip {
+            let given = from_site.is_none_or(|f| f.dip != dip);
+            parts.push(format!("dip {:.2}° ({})", dip.to_degrees(), wmm(given)));
+        }
+        if let Some(b) = self.b_total {
+            let given = from_site.is_none_or(|f| f.b_total != b);
+            parts.push(format!("B_total {b:.0} nT ({})", wmm(given)));
+        }
+        if self.grid_convergence != 0.0 {
+            parts.push(format!(
+                "grid convergence {:.2}°",
+                self.grid_convergence.to_degrees()
+            ));
+        }
+        let mut text = parts.join(", ");
+        if let Some((site, _)) = &self.site {
+            let (y, m, d) = site.date;
+            text.push_str(&format!(
+                "; WMM2025 at {:.4}°, {:.4}°, {} m on {y:04}-{m:02}-{d:02}",
+                site.latitude_deg,
+                site.longitude_deg,
+                boresight_types::Shortest(site.altitude_m)
+            ));
+        }
+        text
+    }
+
     /// The WMM field at the site, when one was given.
     pub fn site_field(&self) -> Option<&SiteField> {
         self.site.as_ref().map(|(_, f)| f)

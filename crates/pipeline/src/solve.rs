@@ -4,6 +4,8 @@ use boresight_solver::msa::{self, MsaError, MsaFit, MsaSettings, MsaStation};
 use boresight_solver::{QcFlag, QcFlags, QcLimits, SolveModel, Solver, StationSolution, Vector3};
 use boresight_types::StationReading;
 
+use crate::run_median::{RunMedian, with_run_median};
+
 /// A reading with its solution and flags.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolvedReading {
@@ -29,6 +31,8 @@ pub struct QcSummary {
     /// Largest |azimuth difference| of the chosen model from the exact solve (radians) and
     /// the MD where it occurs; only for `paper-eq10`.
     pub worst_model_difference: Option<(f64, f64)>,
+    /// What B_total and dip were checked against where the reference field gave no value.
+    pub run_median: Option<RunMedian>,
 }
 
 /// Solves every reading and counts the flags; with `msa`, corrects the field by one
@@ -47,6 +51,7 @@ pub fn solve_readings(
         })
         .collect();
     let (fit, solutions) = solve_bodies(&body, solver, limits, msa)?;
+    let (limits, run_median) = with_run_median(limits, solutions.iter().map(|(s, _)| &s.angles));
     let mut worst: Option<(f64, f64)> = None;
     let solved: Vec<SolvedReading> = readings
         .iter()
@@ -69,7 +74,11 @@ pub fn solve_readings(
         })
         .collect();
     let flags: Vec<QcFlags> = solved.iter().map(|s| s.flags).collect();
-    Ok((solved, summarize(&flags, worst), fit))
+    let summary = QcSummary {
+        run_median,
+        ..summarize(&flags, worst)
+    };
+    Ok((solved, summary, fit))
 }
 
 /// A station's solution, and the one before the multi-station correction when there is one.
@@ -116,6 +125,7 @@ pub fn summarize(flags: &[QcFlags], worst: Option<(f64, f64)>) -> QcSummary {
             .filter(|(_, n)| *n > 0)
             .collect(),
         worst_model_difference: worst,
+        run_median: None,
     }
 }
 

@@ -119,12 +119,14 @@ pub fn trajectory_summary(t: &Trajectory) -> String {
         Some(p) => {
             let c = t.closure();
             format!(
-                "{} points, TD {:.2} {u} MD, TVD {:.2} {u}, closure {:.2} {u} at {:.2}°",
+                "{} points, TD {:.2} {u} MD, TVD {:.2} {u}, closure {:.2} {u} at {:.2}°, VS \
+                 azimuth {:.2}°",
                 t.len(),
                 p.md,
                 p.tvd,
                 c.distance,
-                c.azimuth.to_degrees()
+                c.azimuth.to_degrees(),
+                t.vs_azimuth().to_degrees()
             )
         }
         None => "no points".into(),

@@ -47,7 +47,8 @@ pub use covariance::{Covariance, SixTerms};
 pub use error::{ModelError, UncertaintyError};
 pub use field::{Field, TieOn};
 pub use model::{
-    ErrorModel, HashCheck, Propagation, RunVar, StationVar, Term, Var, Weights, bundled_names,
+    BundledModel, ErrorModel, HashCheck, Propagation, RunVar, StationVar, Term, Var, Weights,
+    bundled_models, bundled_names,
 };
 pub use propagate::{PerSource, propagate, propagate_with};
 pub use survey::{Survey, Virtual};

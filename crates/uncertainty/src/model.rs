@@ -220,7 +220,16 @@ impl ErrorModel {
         let Some((stem, text)) = found else {
             return Err(ModelError::UnknownModel {
                 name: wanted.to_string(),
-                known: bundled_names().iter().map(|(id, _)| id.clone()).collect(),
+                known: bundled_names()
+                    .into_iter()
+                    .map(|(id, short)| {
+                        if short.is_empty() || short.eq_ignore_ascii_case(&id) {
+                            id
+                        } else {
+                            format!("{id} ({short})")
+                        }
+                    })
+                    .collect(),
             });
         };
         Self::from_json_with(
@@ -402,6 +411,42 @@ fn framework_revision(framework: &str) -> Option<f64> {
         .find(|c: char| !(c.is_ascii_digit() || c == '.'))
         .unwrap_or(number.len());
     number[..end].parse().ok()
+}
+
+/// A bundled model's identity, for listing what `bundled` accepts.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct BundledModel {
+    /// The id without its namespace (`A001Mc`), or the file's stem where it has none.
+    pub id: String,
+    /// `MWD+SRGM`, ...; empty when the file gives none.
+    pub short_name: String,
+    /// The long name.
+    pub long_name: String,
+    /// `magnetic`, `gyro`, ...
+    pub tool_type: String,
+    /// The model's revision.
+    pub revision: String,
+}
+
+/// Every bundled model, in the library's order.
+pub fn bundled_models() -> Vec<BundledModel> {
+    MODELS
+        .iter()
+        .filter_map(|(stem, text)| {
+            let m: ModelFile = serde_json::from_str(text).ok()?;
+            let id = match m.metadata.model_id.split_once(':') {
+                Some((_, id)) => id.to_string(),
+                None => stem.to_string(),
+            };
+            Some(BundledModel {
+                id,
+                short_name: m.metadata.short_name,
+                long_name: m.metadata.long_name,
+                tool_type: m.metadata.tool_type,
+                revision: m.metadata.revision,
+            })
+        })
+        .collect()
 }
 
 /// Every bundled model: (id, short name).

@@ -9,7 +9,9 @@ use std::time::Duration;
 
 use anyhow::{Result, anyhow, bail};
 use boresight_formats::{TableFormat, write_bytes, write_table};
-use boresight_pipeline::{Log, Processed, Settings, process_log, summarize};
+use boresight_pipeline::{
+    Log, Processed, Settings, field_assumption, gravity_scale, process_log, summarize,
+};
 use boresight_render::{
     error_sources_table, msa_report, process_output, stations_table, trajectory_summary,
 };
@@ -99,6 +101,7 @@ fn settings(args: &Args) -> Result<Settings> {
     let solver = Solver::new(probe, args.sensor.model.into(), reference.north())?;
     Ok(Settings {
         solver,
+        reference,
         calibration: args.sensor.calibration.clone(),
         limits,
         read: args.log.options(args.sensor.accel_unit),
@@ -183,13 +186,43 @@ fn check_distinct(args: &Args) -> Result<()> {
     Ok(())
 }
 
+/// With several logs `-o` is a folder: a name that reads as one output file (`multi.csv`,
+/// `-`) is refused rather than made a folder of that name.
+fn check_folder(args: &Args) -> Result<()> {
+    let out = &args.output;
+    let n = args.logs.len();
+    if out == Path::new("-") {
+        bail!("{n} logs write one output each, into a folder: -o - (stdout) takes one log");
+    }
+    if out.is_dir() {
+        return Ok(());
+    }
+    if let Some(ext) = out.extension().and_then(|e| e.to_str())
+        && TableFormat::from_path(out).is_ok()
+    {
+        bail!(
+            "{n} logs write one output each, into a folder, but -o {} names a .{ext} file: \
+             give a folder (and --format for its files' extension)",
+            out.display()
+        );
+    }
+    Ok(())
+}
+
 pub fn run(args: &Args) -> Result<Outcome> {
     let settings = settings(args)?;
+    for a in settings.assumptions() {
+        eprintln!("boresight: warning: {}", crate::hints::assumption(&a));
+    }
+    if settings.reference.site.is_some() {
+        eprintln!("process: field: {}", settings.reference.describe());
+    }
     if args.logs.len() == 1 {
         check_distinct(args)?;
     }
     let several = args.logs.len() > 1;
     if several {
+        check_folder(args)?;
         std::fs::create_dir_all(&args.output)
             .map_err(|e| anyhow!("{}: {e}", args.output.display()))?;
     } else if args.output != Path::new("-") {
@@ -229,6 +262,21 @@ pub fn run(args: &Args) -> Result<Outcome> {
         {
             eprintln!("boresight: warning: {}: {w}", path.display());
         }
+        let g_totals = p.stations.iter().map(|s| s.solution.angles.g_total);
+        if let Some(a) = gravity_scale(g_totals) {
+            eprintln!(
+                "boresight: warning: {}: {}",
+                path.display(),
+                crate::hints::assumption(&a)
+            );
+        }
+        if let Some(a) = field_assumption(&settings.limits, p.run_median.as_ref()) {
+            eprintln!(
+                "boresight: warning: {}: {}",
+                path.display(),
+                crate::hints::assumption(&a)
+            );
+        }
         flagged |= p.flagged();
         let out = if several {
             args.output
@@ -236,12 +284,6 @@ pub fn run(args: &Args) -> Result<Outcome> {
         } else {
             args.output.clone()
         };
-        eprintln!("process: {}: {}", path.display(), summary(&p));
-        if let Some(fit) = &p.msa {
-            let offset = p.tie_in_rows();
-            let mds: Vec<f64> = p.trajectory.stations().md()[offset..].to_vec();
-            eprint!("{}", msa_report(fit, &mds, Some(settings.units)));
-        }
         let table = process_output(&p, &settings, &path);
         let stations_target = args
             .stations_out
@@ -280,8 +322,19 @@ pub fn run(args: &Args) -> Result<Outcome> {
             }
         }
         if let Err(e) = write_table(table, &out, args.precision) {
+            if !several {
+                return Err(e.into());
+            }
             failed += 1;
             eprintln!("boresight: error: {}", crate::one_line(&e.into()));
+            continue;
+        }
+        // Said once the files are written: a summary above an error would read as success.
+        eprintln!("process: {}: {}", path.display(), summary(&p));
+        if let Some(fit) = &p.msa {
+            let offset = p.tie_in_rows();
+            let mds: Vec<f64> = p.trajectory.stations().md()[offset..].to_vec();
+            eprint!("{}", msa_report(fit, &mds, Some(settings.units)));
         }
     }
     if let Some(plot) = &args.plot

@@ -118,9 +118,10 @@ pub struct Args {
     /// Seed of the noise and toolfaces.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Log format for a .mcap output.
-    #[arg(long, value_enum, default_value_t = LogFormatArg::Json)]
-    pub format: LogFormatArg,
+    /// Log format: csv for a .csv output; json (the default) or ros2 for a .mcap one. A
+    /// format that the extension contradicts is refused.
+    #[arg(long, value_enum)]
+    pub format: Option<LogFormatArg>,
     /// Leave out the MCAP summary and index (as a recorder that lost power).
     #[arg(long)]
     pub no_summary: bool,
@@ -163,12 +164,34 @@ fn log_format(args: &Args) -> Result<LogFormat> {
         .map(str::to_ascii_lowercase)
         .as_deref()
     {
-        Some("csv") => Ok(LogFormat::Csv),
-        Some("mcap") => Ok(match args.format {
-            LogFormatArg::Ros2 => LogFormat::McapRos2,
-            _ => LogFormat::McapJson,
-        }),
+        Some("csv") => match args.format {
+            None | Some(LogFormatArg::Csv) => Ok(LogFormat::Csv),
+            Some(f) => bail!(
+                "--format {} writes MCAP but -o {} names a .csv file: give a .mcap name, or \
+                 --format csv",
+                format_name(f),
+                args.output.display()
+            ),
+        },
+        Some("mcap") => match args.format {
+            None | Some(LogFormatArg::Json) => Ok(LogFormat::McapJson),
+            Some(LogFormatArg::Ros2) => Ok(LogFormat::McapRos2),
+            Some(LogFormatArg::Csv) => bail!(
+                "--format csv writes CSV but -o {} names a .mcap file: give a .csv name, or \
+                 --format json or ros2",
+                args.output.display()
+            ),
+        },
         _ => bail!("{}: the log is .csv or .mcap", args.output.display()),
+    }
+}
+
+/// The option's spelling of a log format, for messages.
+fn format_name(f: LogFormatArg) -> &'static str {
+    match f {
+        LogFormatArg::Csv => "csv",
+        LogFormatArg::Json => "json",
+        LogFormatArg::Ros2 => "ros2",
     }
 }
 

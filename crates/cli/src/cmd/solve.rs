@@ -5,7 +5,9 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use boresight_formats::{read_station_readings, write_table};
-use boresight_pipeline::{PipelineError, solve_readings};
+use boresight_pipeline::{
+    PipelineError, field_assumption, gravity_scale, run_assumptions, solve_readings,
+};
 use boresight_render::{msa_metadata, msa_report, solve_table, solver_metadata};
 use boresight_solver::Solver;
 
@@ -47,6 +49,10 @@ pub fn run(args: &Args) -> Result<Outcome> {
         },
     )?;
     let readings = read_station_readings(&args.raw, args.sensor.accel_unit.to_g())?;
+    let declination_zero = !reference.declination_known();
+    for a in run_assumptions(declination_zero, args.sensor.calibration.is_some()) {
+        eprintln!("boresight: warning: {}", crate::hints::assumption(&a));
+    }
     let (solved, summary, fit) =
         solve_readings(&readings, &solver, &limits, args.msa).map_err(|source| {
             PipelineError::Msa {
@@ -68,6 +74,23 @@ pub fn run(args: &Args) -> Result<Outcome> {
         eprint!("{}", msa_report(fit, &mds, None));
     }
     write_table(table, &args.output, args.precision)?;
+    if let Some(a) = gravity_scale(solved.iter().map(|s| s.solution.angles.g_total)) {
+        eprintln!(
+            "boresight: warning: {}: {}",
+            args.raw.display(),
+            crate::hints::assumption(&a)
+        );
+    }
+    if let Some(a) = field_assumption(&limits, summary.run_median.as_ref()) {
+        eprintln!(
+            "boresight: warning: {}: {}",
+            args.raw.display(),
+            crate::hints::assumption(&a)
+        );
+    }
+    if reference.site.is_some() {
+        eprintln!("solve: field: {}", reference.describe());
+    }
     eprintln!("solve: {}", summary.line());
     Ok(if args.qc.strict && summary.flagged > 0 {
         Outcome::Flagged

@@ -63,7 +63,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         .unwrap_or_default();
     let stations = survey.md.len();
     let t = survey_input::compute(&mut survey, &source, &tie_in, &args.survey_args)?;
-    let summary = trajectory_summary(&t);
+    let mut summary = trajectory_summary(&t);
     // A survey file's header (LAS `MFLD`, `MDEC`, ...) gives the error model's field where
     // the options do not; an option always wins.
     let header = match args.error_model.error_model {
@@ -98,6 +98,14 @@ pub fn run(args: &Args) -> Result<Outcome> {
         (&args.error_model.error_sources, &uncertainty, &covariance)
     {
         write_table(error_sources_table(&t, all, &u.model), path, args.precision)?;
+    }
+    if let Some(points) = &points {
+        let what = if args.at.is_some() {
+            "at the MDs given"
+        } else {
+            "with the steps"
+        };
+        summary = format!("{} rows {what}, of {summary}", points.len());
     }
     let rows = match &points {
         Some(points) => Rows::Points(points),
