@@ -19,6 +19,7 @@ mod args;
 mod cmd;
 mod hints;
 mod plot;
+mod progress;
 mod survey_input;
 
 #[derive(Debug, Parser)]

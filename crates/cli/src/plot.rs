@@ -46,11 +46,13 @@ pub struct Trace {
     pub g_total: Vec<(f64, f64)>,
     pub b_total: Vec<(f64, f64)>,
     pub dip: Vec<(f64, f64)>,
-    /// MDs of flagged stations.
-    pub flagged: Vec<f64>,
+    /// Flagged stations: MD and the `qc` column's flags.
+    pub flagged: Vec<(f64, String)>,
     /// Horizontal error ellipses (east, north, semi-major, semi-minor, azimuth of the
     /// major axis in degrees), where the file has the ellipse columns of --error-model.
     pub ellipses: Vec<[f64; 5]>,
+    /// The σ multiple of the ellipses (the file's `ellipse_sigma`), for the legend.
+    pub ellipse_sigma: Option<f64>,
 }
 
 impl Trace {
@@ -129,6 +131,10 @@ impl Trace {
                 }
             })
         };
+        // A table without positions is a station list, whatever it calls its MD.
+        if t.column("north").is_none() {
+            col("north")?;
+        }
         let md = col("md")?;
         let pairs = |c: &str| -> Vec<(f64, f64)> {
             t.column(c)
@@ -149,7 +155,7 @@ impl Trace {
                     .iter()
                     .zip(&md)
                     .filter(|(q, _)| !q.is_empty())
-                    .map(|(_, m)| *m)
+                    .map(|(q, m)| (*m, q.clone()))
                     .collect()
             })
             .unwrap_or_default();
@@ -179,6 +185,12 @@ impl Trace {
             dip: pairs("dip"),
             flagged,
             ellipses: ellipses(t),
+            ellipse_sigma: t
+                .metadata
+                .iter()
+                .find(|(k, _)| k == "ellipse_sigma")
+                .and_then(|(_, v)| v.parse().ok())
+                .or_else(|| boresight_render::ellipse_sigma_of(t)),
             md,
         })
     }
@@ -235,9 +247,30 @@ fn span(values: impl Iterator<Item = f64>) -> (f64, f64) {
 
 type DrawResult = Result<(), Box<dyn std::error::Error>>;
 
+/// The east and north ranges of the plan view: every point and every ellipse's reach (its
+/// semi-major axis around its centre), so that the ellipse at TD is not cut off.
+fn plan_extent(traces: &[Trace]) -> ((f64, f64), (f64, f64)) {
+    let reach = |t: &Trace, i: usize| -> Vec<f64> {
+        t.ellipses
+            .iter()
+            .flat_map(|e| [e[i] - e[2], e[i] + e[2]])
+            .collect()
+    };
+    let east = span(traces.iter().flat_map(|t| {
+        let mut v = t.east.clone();
+        v.extend(reach(t, 0));
+        v
+    }));
+    let north = span(traces.iter().flat_map(|t| {
+        let mut v = t.north.clone();
+        v.extend(reach(t, 1));
+        v
+    }));
+    (east, north)
+}
+
 fn plan_view(area: &DrawingArea<SVGBackend<'_>, Shift>, traces: &[Trace], u: &str) -> DrawResult {
-    let (e0, e1) = span(traces.iter().flat_map(|t| t.east.iter().copied()));
-    let (n0, n1) = span(traces.iter().flat_map(|t| t.north.iter().copied()));
+    let ((e0, e1), (n0, n1)) = plan_extent(traces);
     // Equal aspect: one metre is as long east as north.
     let (w, h) = area.dim_in_pixel();
     let (pw, ph) = ((w as f64 - 90.0).max(1.0), (h as f64 - 80.0).max(1.0));
@@ -268,10 +301,19 @@ fn plan_view(area: &DrawingArea<SVGBackend<'_>, Shift>, traces: &[Trace], u: &st
                 PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
             });
     }
+    let mut labelled = false;
     for (k, t) in traces.iter().enumerate() {
         let color = PALETTE[k % PALETTE.len()];
         let step = t.ellipses.len().div_ceil(MAX_ELLIPSES).max(1);
-        for e in t.ellipses.iter().step_by(step) {
+        // The last ellipse (at TD) always, the others evenly spaced.
+        let last = t.ellipses.len().checked_sub(1);
+        let picked = t
+            .ellipses
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| i % step == 0 || Some(*i) == last)
+            .map(|(_, e)| e);
+        for (j, e) in picked.enumerate() {
             let [east, north, major, minor, azi] = *e;
             let (sa, ca) = azi.to_radians().sin_cos();
             // The major axis at `azi` from north: north = major cos, east = major sin.
@@ -282,10 +324,20 @@ fn plan_view(area: &DrawingArea<SVGBackend<'_>, Shift>, traces: &[Trace], u: &st
                     (east + a * sa + b * ca, north + a * ca - b * sa)
                 })
                 .collect();
-            chart.draw_series(std::iter::once(PathElement::new(outline, color.mix(0.6))))?;
+            let series =
+                chart.draw_series(std::iter::once(PathElement::new(outline, color.mix(0.6))))?;
+            if j == 0 && !labelled {
+                labelled = true;
+                let sigma = t
+                    .ellipse_sigma
+                    .map_or_else(|| "?".into(), |s| boresight_types::Shortest(s).to_string());
+                series
+                    .label(format!("error ellipse, {sigma} σ"))
+                    .legend(move |(x, y)| Circle::new((x + 8, y), 5, color.mix(0.6)));
+            }
         }
     }
-    if traces.len() > 1 {
+    if traces.len() > 1 || labelled {
         chart
             .configure_series_labels()
             .background_style(WHITE.mix(0.8))
@@ -324,11 +376,12 @@ fn section_view(
     Ok(())
 }
 
-/// A QC quantity against MD, with its band and the flagged stations marked.
+/// A QC quantity against MD, with its band and the stations that failed this check (its
+/// `flag` in the `qc` column) marked; a legend says which is which.
 fn qc_panel(
     area: &DrawingArea<SVGBackend<'_>, Shift>,
     traces: &[Trace],
-    title: &str,
+    (title, flag): (&str, &str),
     values: &dyn Fn(&Trace) -> &[(f64, f64)],
     band: Option<(f64, f64)>,
     u: &str,
@@ -353,22 +406,55 @@ fn qc_panel(
         .x_desc(format!("MD ({u})"))
         .y_desc(title)
         .draw()?;
+    let band_color = RGBColor(44, 160, 44);
     if let Some((r, tol)) = band {
-        chart.draw_series(std::iter::once(Rectangle::new(
-            [(m0, r - tol), (m1, r + tol)],
-            RGBColor(44, 160, 44).mix(0.15).filled(),
-        )))?;
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(m0, r - tol), (m1, r + tol)],
+                band_color.mix(0.15).filled(),
+            )))?
+            .label("reference ± tolerance")
+            .legend(move |(x, y)| {
+                Rectangle::new([(x, y - 4), (x + 16, y + 4)], band_color.mix(0.3).filled())
+            });
         chart.draw_series(LineSeries::new(
             [(m0, r), (m1, r)],
-            RGBColor(44, 160, 44).stroke_width(1),
+            band_color.stroke_width(1),
         ))?;
     }
+    let mut any_flagged = false;
     for (k, t) in traces.iter().enumerate() {
         let color = PALETTE[k % PALETTE.len()];
         let v = values(t);
         chart.draw_series(v.iter().map(|p| Circle::new(*p, 2, color.filled())))?;
-        let flagged = v.iter().filter(|p| t.flagged.contains(&p.0));
-        chart.draw_series(flagged.map(|p| Cross::new(*p, 5, RED.stroke_width(2))))?;
+        let failed = |md: f64| {
+            t.flagged
+                .iter()
+                .any(|(m, q)| *m == md && q.split(';').any(|f| f == flag))
+        };
+        let flagged: Vec<(f64, f64)> = v.iter().copied().filter(|p| failed(p.0)).collect();
+        if flagged.is_empty() {
+            continue;
+        }
+        let series = chart.draw_series(
+            flagged
+                .iter()
+                .map(|p| Cross::new(*p, 5, RED.stroke_width(2))),
+        )?;
+        if !any_flagged {
+            any_flagged = true;
+            series
+                .label(format!("flagged {flag}"))
+                .legend(|(x, y)| Cross::new((x + 8, y), 5, RED.stroke_width(2)));
+        }
+    }
+    if band.is_some() || any_flagged {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
     }
     Ok(())
 }
@@ -400,12 +486,22 @@ fn sf_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, series: &[SfSeries], u: &
         .x_desc(format!("Reference MD ({u})"))
         .y_desc("SF")
         .draw()?;
-    for (level, color) in [(1.0, RED), (1.5, RGBColor(255, 127, 14))] {
-        chart.draw_series(LineSeries::new(
-            [(m0, level), (m1, level)],
-            color.stroke_width(1),
-        ))?;
-    }
+    // The rule's lines in colours no offset curve takes: red for SF 1, dashed dark grey for
+    // 1.5.
+    chart
+        .draw_series(LineSeries::new([(m0, 1.0), (m1, 1.0)], RED.stroke_width(1)))?
+        .label("SF = 1")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RED.stroke_width(1)));
+    let grey = RGBColor(80, 80, 80);
+    chart
+        .draw_series(DashedLineSeries::new(
+            [(m0, 1.5), (m1, 1.5)],
+            6,
+            4,
+            grey.stroke_width(1),
+        ))?
+        .label("SF = 1.5")
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], grey.stroke_width(1)));
     for (k, s) in series.iter().enumerate() {
         // Offset k is trace k + 1 (the reference is the first trace).
         let color = PALETTE[(k + 1) % PALETTE.len()];
@@ -468,7 +564,7 @@ pub fn render(
                 qc_panel(
                     &panels[0],
                     traces,
-                    "G total (g)",
+                    ("G total (g)", "G"),
                     &|t| &t.g_total,
                     Some((bands.ref_gravity, bands.tol_g)),
                     units,
@@ -476,7 +572,7 @@ pub fn render(
                 qc_panel(
                     &panels[1],
                     traces,
-                    "B total (nT)",
+                    ("B total (nT)", "B"),
                     &|t| &t.b_total,
                     bands.ref_b_total.map(|b| (b, bands.tol_b)),
                     units,
@@ -484,7 +580,7 @@ pub fn render(
                 qc_panel(
                     &panels[2],
                     traces,
-                    "Dip (°)",
+                    ("Dip (°)", "DIP"),
                     &|t| &t.dip,
                     bands.ref_dip.map(|d| (d, bands.tol_dip)),
                     units,
@@ -496,4 +592,28 @@ pub fn render(
         draw().map_err(|e| anyhow!("drawing: {e}"))?;
     }
     Ok(svg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_plan_view_holds_the_ellipse_at_td() {
+        let t = Trace {
+            name: "w".into(),
+            md: vec![0.0, 1000.0],
+            tvd: vec![0.0, 900.0],
+            north: vec![0.0, 400.0],
+            east: vec![0.0, 300.0],
+            vsec: vec![0.0, 500.0],
+            ellipses: vec![[300.0, 400.0, 50.0, 20.0, 30.0]],
+            ..Trace::default()
+        };
+        let ((e0, e1), (n0, n1)) = plan_extent(std::slice::from_ref(&t));
+        assert!(e1 >= 350.0 && n1 >= 450.0, "{e1} {n1}");
+        assert!(e0 <= 0.0 && n0 <= 0.0);
+        let svg = render(&[t], "m", &Bands::default(), None).expect("drawn"); // ok: test
+        assert!(svg.contains("error ellipse, ? σ"), "an unknown σ says so");
+    }
 }

@@ -27,14 +27,19 @@ pub fn read(path: &Path, units: Units) -> Result<SurveyColumns> {
             units.name()
         );
     }
-    if survey.looks_like_radians() {
-        eprintln!(
+    Ok(survey)
+}
+
+/// The warning for a survey whose angles all fit radians (read as degrees), to be said
+/// with its result: `None` for one that does not look so.
+pub fn radians_warning(survey: &SurveyColumns, source: &str) -> Option<String> {
+    survey.looks_like_radians().then(|| {
+        format!(
             "boresight: warning: {source}: every inclination lies within 0..π and every \
              azimuth within 0..2π, and the header names no angle unit: read as degrees; if \
              the file is in radians, say so in its header (inc (rad), azi (rad))"
-        );
-    }
-    Ok(survey)
+        )
+    })
 }
 
 /// Computes the trajectory in `units`, naming the file's line when a station is at fault.

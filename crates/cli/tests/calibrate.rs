@@ -8,7 +8,7 @@ fn a_stand_run_gives_a_model_that_surveys_like_the_true_one() {
     let dir = tempfile::tempdir().expect("tempdir");
     let d = |n: &str| dir.path().join(n);
     // The tilted misaligned probe on a stand: 72 orientations, noise, CSV and MCAP.
-    for (log, format) in [("stand.csv", "json"), ("stand.mcap", "ros2")] {
+    for (log, format) in [("stand.csv", "csv"), ("stand.mcap", "ros2")] {
         boresight()
             .args([
                 "simulate",

@@ -262,6 +262,9 @@ fn the_reference_lists_every_option_of_every_command() {
         "plot",
         "check",
         "clearance",
+        "models",
+        "completions",
+        "man",
     ] {
         assert!(reference.contains(&format!("## `boresight {command}")));
         let help = Command::new(bin)

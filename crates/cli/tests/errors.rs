@@ -1,19 +1,29 @@
-//! Bad input exits 2 with one line naming the file and the place at fault, without a
-//! panic, and leaves an existing output file untouched.
+//! Bad input exits 2 with one error line naming the file and the place at fault (a usage
+//! error: clap's short block under it, its possible values and usage), without a panic,
+//! and leaves an existing output file untouched.
 
 use std::path::Path;
 
 use crate::util::{boresight, fixture};
 
-/// Runs `args` with `-o OUT` where OUT already exists; checks exit 2, one stderr line
-/// containing every `needles`, and OUT unchanged.
+/// Runs `args` with `-o OUT` where OUT already exists; checks exit 2, one error on stderr
+/// (its first line; clap's block at most 8 lines) containing every `needles`, and OUT
+/// unchanged.
 fn fails(args: &[&str], needles: &[&str]) {
     let dir = tempfile::tempdir().expect("tempdir");
     let out = dir.path().join("out.csv");
     std::fs::write(&out, "precious\n").expect("write");
     let assert = boresight().args(args).arg("-o").arg(&out).assert().code(2);
     let stderr = String::from_utf8_lossy(&assert.get_output().stderr).to_string();
-    assert_eq!(stderr.trim_end().lines().count(), 1, "one line: {stderr}");
+    let lines: Vec<&str> = stderr.trim_end().lines().collect();
+    assert!(lines[0].starts_with("boresight: error: "), "{stderr}");
+    assert_eq!(
+        lines.iter().filter(|l| l.contains("error:")).count(),
+        1,
+        "one error: {stderr}"
+    );
+    let usage = stderr.contains("For more information, try '--help'.");
+    assert!(lines.len() == 1 || (usage && lines.len() <= 8), "{stderr}");
     assert!(
         !stderr.contains("panicked") && !stderr.contains("backtrace"),
         "{stderr}"

@@ -6,6 +6,7 @@ mod continuous;
 mod defects;
 mod docs;
 mod errors;
+mod first_hour;
 mod fuzz_regressions;
 mod las;
 mod msa;

@@ -7,15 +7,38 @@ use std::path::Path;
 
 use boresight_reader::delimited::Delimited;
 
+use crate::column_units::{TextOptions, column_unit};
 use crate::error::{FormatError, Result};
 use crate::table::{Table, Values};
 
 impl Table {
     /// CSV with a header; numbers at full precision unless `precision` says otherwise.
     pub fn write_csv(&self, out: &mut dyn Write, precision: Option<usize>) -> std::io::Result<()> {
+        self.write_csv_with(
+            out,
+            &TextOptions {
+                precision,
+                units_row: false,
+            },
+        )
+    }
+
+    /// CSV as [`Table::write_csv`], with a units row under the header when `options` ask
+    /// for one (the length unit from the `units` metadata, metres when it has none).
+    pub fn write_csv_with(
+        &self,
+        out: &mut dyn Write,
+        options: &TextOptions,
+    ) -> std::io::Result<()> {
+        let precision = options.precision;
         let mut line = String::with_capacity(256);
         let names: Vec<&str> = self.columns.iter().map(|(n, _)| n.as_str()).collect();
         writeln!(out, "{}", names.join(","))?;
+        if options.units_row {
+            let feet = self.meta("units") == Some("ft");
+            let units: Vec<&str> = names.iter().map(|n| column_unit(n, feet)).collect();
+            writeln!(out, "{}", units.join(","))?;
+        }
         for i in 0..self.rows() {
             line.clear();
             for (k, (_, values)) in self.columns.iter().enumerate() {

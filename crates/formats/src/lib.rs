@@ -30,6 +30,7 @@
 
 mod calibration;
 pub mod check;
+mod column_units;
 mod csv;
 mod durable;
 mod error;
@@ -71,11 +72,12 @@ mod table;
 mod witsml;
 
 pub use calibration::{calibration_from_toml, calibration_toml, read_calibration};
+pub use column_units::{TextOptions, column_unit};
 pub use csv::csv_table;
 pub use durable::{persist, temp_beside, write_bytes};
 pub use error::{FormatError, Result};
 pub use las::write_las;
-pub use output::write_table;
+pub use output::{write_table, write_table_with};
 pub use read::{read_table, table_from_bytes};
 pub use readings::{read_station_readings, station_readings};
 pub use survey::{HeaderField, RowSource, SurveyColumns, read_survey, survey_from_bytes};

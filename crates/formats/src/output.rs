@@ -4,6 +4,7 @@
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
+use crate::column_units::TextOptions;
 use crate::durable::{EarlySync, persist, temp_beside};
 use crate::error::{FormatError, Result};
 use crate::table::{Table, TableFormat};
@@ -11,11 +12,21 @@ use crate::table::{Table, TableFormat};
 /// Writes `table` to `path` (or CSV to standard output for `-`). Takes the table by value:
 /// Parquet columns are handed to polars without a copy.
 pub fn write_table(table: Table, path: &Path, precision: Option<usize>) -> Result<()> {
+    let options = TextOptions {
+        precision,
+        units_row: false,
+    };
+    write_table_with(table, path, &options)
+}
+
+/// [`write_table`] with the text formats' options (decimals, a CSV units row).
+pub fn write_table_with(table: Table, path: &Path, options: &TextOptions) -> Result<()> {
+    let precision = options.precision;
     if path == Path::new("-") {
         let stdout = std::io::stdout();
         let mut out = BufWriter::new(stdout.lock());
         return match table
-            .write_csv(&mut out, precision)
+            .write_csv_with(&mut out, options)
             .and_then(|()| out.flush())
         {
             // The reader stopped reading (`| head`): what it took was written whole.
@@ -30,7 +41,7 @@ pub fn write_table(table: Table, path: &Path, precision: Option<usize>) -> Resul
         TableFormat::Csv | TableFormat::Json => {
             let mut out = BufWriter::with_capacity(1 << 20, &mut file);
             let written = if format == TableFormat::Csv {
-                table.write_csv(&mut out, precision)
+                table.write_csv_with(&mut out, options)
             } else {
                 table.write_json(&mut out, precision)
             };

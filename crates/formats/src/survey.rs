@@ -194,7 +194,12 @@ fn stated_unit(name: &str) -> Option<Stated> {
         Some(w) => w,
         None => lower.rsplit_once('_').map(|(_, w)| w.to_string())?,
     };
-    match word.as_str() {
+    unit_word(&word)
+}
+
+/// The unit a word names (a header's bracket, a units row's cell), any case.
+fn unit_word(word: &str) -> Option<Stated> {
+    match word.trim().to_ascii_lowercase().as_str() {
         "m" | "meter" | "meters" | "metre" | "metres" => Some(Stated::Length(Units::M)),
         "ft" | "feet" | "foot" => Some(Stated::Length(Units::Ft)),
         "deg" | "degree" | "degrees" | "°" | "dega" => Some(Stated::Degrees),
@@ -208,17 +213,22 @@ fn stated_unit(name: &str) -> Option<Stated> {
 /// converted to degrees here; and whether either angle column stated its unit.
 fn apply_header_units(
     names: &[String],
+    units_row: Option<&[String]>,
     idx: [usize; 3],
     inc: &mut [f64],
     azi: &mut [f64],
 ) -> (Option<Units>, bool) {
-    let units = match stated_unit(&names[idx[0]]) {
+    let stated_unit = |i: usize| {
+        stated_unit(&names[i])
+            .or_else(|| units_row.and_then(|u| u.get(i)).and_then(|w| unit_word(w)))
+    };
+    let units = match stated_unit(idx[0]) {
         Some(Stated::Length(u)) => Some(u),
         _ => None,
     };
     let mut declared = false;
     for (k, column) in [(1, inc), (2, azi)] {
-        match stated_unit(&names[idx[k]]) {
+        match stated_unit(idx[k]) {
             Some(Stated::Radians) => {
                 column.iter_mut().for_each(|x| *x = x.to_degrees());
                 declared = true;
@@ -319,7 +329,7 @@ fn from_table(path: &Path, table: Table) -> Result<SurveyColumns> {
         Ok(v)
     };
     let (mut inc, mut azi) = (column(1)?, column(2)?);
-    let (header_units, header_angles) = apply_header_units(&names, idx, &mut inc, &mut azi);
+    let (header_units, header_angles) = apply_header_units(&names, None, idx, &mut inc, &mut azi);
     let declared = match table.meta("units") {
         Some("m") => Some(Units::M),
         Some("ft") => Some(Units::Ft),
@@ -418,7 +428,8 @@ fn parse_csv(path: &Path, bytes: &[u8]) -> Result<SurveyColumns> {
     };
     let idx = find_columns(path, reader.names())?;
     let [md, mut inc, mut azi] = reader.numeric_columns(idx).map_err(text)?;
-    let (units, angles_declared) = apply_header_units(reader.names(), idx, &mut inc, &mut azi);
+    let (units, angles_declared) =
+        apply_header_units(reader.names(), reader.units(), idx, &mut inc, &mut azi);
     Ok(SurveyColumns {
         md,
         inc,
@@ -499,6 +510,13 @@ mod tests {
         assert!(s.looks_like_radians());
         let s = parse_csv(p, b"md,inc,azi\n0,0,0\n100,0.5,30\n").expect("ok"); // ok: test
         assert!(!s.looks_like_radians());
+        // A units row under the header (`--units-row`) says them too.
+        let s = parse_csv(p, b"md,inc,azi,qc\nft,rad,deg,\n0,0,0,\n100,0.5,30,B\n").expect("ok"); // ok: test
+        assert_eq!(
+            (s.units, s.md.len(), s.angles_declared),
+            (Some(Units::Ft), 2, true)
+        );
+        assert_eq!(s.inc[1], 0.5_f64.to_degrees());
     }
 
     #[test]

@@ -71,7 +71,14 @@ impl Values {
                     x.to_string()
                 }
             }
-            Some(p) => format!("{x:.p$}"),
+            Some(p) => {
+                let text = format!("{x:.p$}");
+                // A small negative rounds to "-0.000": a sign that says nothing.
+                match text.strip_prefix('-') {
+                    Some(rest) if rest.bytes().all(|b| b == b'0' || b == b'.') => rest.to_string(),
+                    _ => text,
+                }
+            }
             None => ryu::Buffer::new().format_finite(x).to_string(),
         };
         match self {

@@ -7,7 +7,7 @@ use std::fmt;
 use boresight_solver::QcLimits;
 use boresight_types::STANDARD_GRAVITY;
 
-use crate::process::Settings;
+use crate::process::{Processed, Settings};
 use crate::run_median::RunMedian;
 
 /// One assumption of a run.
@@ -117,6 +117,30 @@ pub fn run_assumptions(declination_zero: bool, calibrated: bool) -> Vec<Assumpti
         out.push(Assumption::IdealProbe);
     }
     out
+}
+
+/// What a run's stations say was assumed: the accelerometers' unit ([`gravity_scale`]) and
+/// the field QC checked against ([`field_assumption`]).
+pub fn station_assumptions(
+    g_totals: impl Iterator<Item = f64>,
+    limits: &QcLimits,
+    median: Option<&RunMedian>,
+) -> Vec<Assumption> {
+    gravity_scale(g_totals)
+        .into_iter()
+        .chain(field_assumption(limits, median))
+        .collect()
+}
+
+impl Processed {
+    /// What this log's stations say was assumed ([`station_assumptions`]).
+    pub fn assumptions(&self, settings: &Settings) -> Vec<Assumption> {
+        station_assumptions(
+            self.stations.iter().map(|s| s.solution.angles.g_total),
+            &settings.limits,
+            self.run_median.as_ref(),
+        )
+    }
 }
 
 /// What one run's QC assumed of the field: its median (when one was taken), or nothing

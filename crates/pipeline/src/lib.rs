@@ -52,7 +52,9 @@ mod solve;
 mod uncertainty;
 mod window;
 
-pub use assumptions::{Assumption, field_assumption, gravity_scale, run_assumptions};
+pub use assumptions::{
+    Assumption, field_assumption, gravity_scale, run_assumptions, station_assumptions,
+};
 pub use boresight_reader::{Log, ReadError, ReadOptions, ReadReport};
 pub use boresight_stations::{NoiseFloor, RawStation, StationConfig};
 pub use boresight_types::{M_PER_IN, STANDARD_GRAVITY, Sample, StationReading, Units};
@@ -67,8 +69,8 @@ pub use error::PipelineError;
 pub use inspect::{Inspection, SampleSpan, inspect_log};
 pub use probe::load_probe;
 pub use process::{
-    Processed, Settings, SolvedStation, StationMode, Surveyed, detect_stations, find_stations,
-    process_log, solve_and_survey,
+    Processed, ReadProgress, Settings, SolvedStation, StationMode, Surveyed, detect_stations,
+    find_stations, process_log, solve_and_survey,
 };
 pub use run_median::RunMedian;
 pub use setup::{FieldValue, FieldValues, ReferenceField, SetupError, Site, UncertaintyOptions};

@@ -147,12 +147,26 @@ pub fn find_stations(
     Ok((found, report))
 }
 
-/// Finds the stations of a log the way the settings say; `progress` is told every 65 536
-/// samples how many more were read.
+/// How far the read of a log has got: told every [`ReadProgress::EVERY`] samples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ReadProgress {
+    /// Samples read since the last report.
+    pub samples: u64,
+    /// The time of the latest sample, ns: against [`Log::time_span`], the fraction done.
+    pub t_ns: i64,
+}
+
+impl ReadProgress {
+    /// Samples between two reports.
+    pub const EVERY: u64 = 65_536;
+}
+
+/// Finds the stations of a log the way the settings say; `progress` is told every
+/// [`ReadProgress::EVERY`] samples how many more were read and where in time the read is.
 pub fn detect_stations(
     log: &Log,
     settings: &Settings,
-    progress: &mut dyn FnMut(u64),
+    progress: &mut dyn FnMut(ReadProgress),
 ) -> Result<(Vec<RawStation>, ReadReport), PipelineError> {
     // Stations that do not depend on toolface (docs/model.md#stations-while-moving): every depth bin, and a still
     // in which the tool turned.
@@ -167,10 +181,13 @@ pub fn detect_stations(
         }
     };
     let mut count = 0u64;
-    find_stations(log, &settings.read, finder, &mut |_| {
+    find_stations(log, &settings.read, finder, &mut |sample| {
         count += 1;
-        if count.is_multiple_of(65_536) {
-            progress(65_536);
+        if count.is_multiple_of(ReadProgress::EVERY) {
+            progress(ReadProgress {
+                samples: ReadProgress::EVERY,
+                t_ns: sample.t_ns,
+            });
         }
     })
 }
@@ -284,7 +301,7 @@ pub fn solve_and_survey(
 pub fn process_log(
     log: &Log,
     settings: &Settings,
-    progress: &mut dyn FnMut(u64),
+    progress: &mut dyn FnMut(ReadProgress),
 ) -> Result<Processed, PipelineError> {
     let (raw, report) = detect_stations(log, settings, progress)?;
     let surveyed = solve_and_survey(log.path(), raw, settings).map_err(|e| match e {

@@ -86,6 +86,35 @@ pub fn layout<'a>(path: &Path, bytes: &'a [u8]) -> Result<(Delimited<'a>, CsvLay
     Ok((table, layout))
 }
 
+/// The times of the first and last rows, ns, read without walking the file (the first
+/// data row, and the last line from the end): what a progress bar measures against.
+/// `None` when either does not read as a time.
+pub fn time_span(path: &Path, bytes: &[u8]) -> Option<(i64, i64)> {
+    let (table, layout) = layout(path, bytes).ok()?;
+    let (ti, ns) = layout.time;
+    let parse = |cell: &[u8]| -> Option<i64> {
+        let text = std::str::from_utf8(cell).ok()?.trim();
+        if ns {
+            text.parse().ok()
+        } else {
+            let s: f64 = text.parse().ok()?;
+            (s.is_finite() && s.abs() < 9.2e9).then(|| (s * 1e9).round() as i64)
+        }
+    };
+    let mut first = None;
+    let _ = table.for_each_row(&mut |row| {
+        first = parse(row.cell(ti));
+        Err(row.error(None, "first row read"))
+    });
+    let last_line = bytes
+        .split(|b| *b == b'\n')
+        .rev()
+        .map(|l| l.strip_suffix(b"\r").unwrap_or(l))
+        .find(|l| !l.trim_ascii().is_empty())?;
+    let last = parse(last_line.split(|b| *b == table.separator()).nth(ti)?)?;
+    Some((first?, last))
+}
+
 /// Reads every row as a sample; `accel_to_g` scales the accelerometer columns. Returns the
 /// number of rows.
 pub fn read(

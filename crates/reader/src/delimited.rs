@@ -53,8 +53,28 @@ pub struct Delimited<'a> {
     separator: u8,
     names: Vec<String>,
     header_line: usize,
-    /// Offset of the first byte after the header record.
+    /// Offset of the first byte after the header record (and its units row).
     body: usize,
+    /// The units row under the header, when there is one (`--units-row`): one per column.
+    units: Option<Vec<String>>,
+}
+
+/// Whether the line under a header is a row of units (`m,deg,deg,...`): not a comment, no
+/// quotes, at least one cell, and no cell a number. A data row always has a number in the
+/// tables this reader reads.
+fn units_row(line: &[u8], separator: u8) -> Option<Vec<String>> {
+    let line = line.trim_ascii_end();
+    if line.is_empty() || line[0] == b'#' || memchr::memchr(b'"', line).is_some() {
+        return None;
+    }
+    let cells: Vec<&str> = std::str::from_utf8(line)
+        .ok()?
+        .split(separator as char)
+        .map(str::trim)
+        .collect();
+    let numeric = cells.iter().any(|c| c.parse::<f64>().is_ok());
+    let any = cells.iter().any(|c| !c.is_empty());
+    (any && !numeric).then(|| cells.iter().map(|c| c.to_string()).collect())
 }
 
 /// The next line from `pos` (without its `\r\n`), and the offset after it.
@@ -244,12 +264,16 @@ impl<'a> Delimited<'a> {
                         column: None,
                         message: "the header is not UTF-8".into(),
                     })?;
+                let (next_line, after) = line_at(bytes, body.min(bytes.len()), bytes.len());
+                let units = units_row(next_line, separator);
+                let body = if units.is_some() { after } else { body };
                 return Ok(Some(Delimited {
                     bytes,
                     separator,
                     names,
                     header_line: number,
                     body,
+                    units,
                 }));
             }
             pos = next;
@@ -260,6 +284,11 @@ impl<'a> Delimited<'a> {
     /// The header's column names, trimmed.
     pub fn names(&self) -> &[String] {
         &self.names
+    }
+
+    /// The units row under the header, one cell per column, when the file has one.
+    pub fn units(&self) -> Option<&[String]> {
+        self.units.as_deref()
     }
 
     /// The first column named `name`, ignoring ASCII case.

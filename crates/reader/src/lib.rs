@@ -294,6 +294,30 @@ impl Log {
         &self.bytes
     }
 
+    /// The times of the log's first and last messages (or rows), ns, when the file says
+    /// them without being read through: an MCAP file's chunk index, a CSV file's first and
+    /// last rows. For a progress bar; `None` for an MCAP file without a summary.
+    pub fn time_span(&self) -> Option<(i64, i64)> {
+        match self.format {
+            LogKind::Csv => csv_log::time_span(&self.path, self.bytes()),
+            LogKind::Mcap => {
+                let summary = mcap_records::summary(self.bytes())?;
+                let start = summary
+                    .chunk_indexes
+                    .iter()
+                    .map(|c| c.message_start_time)
+                    .min()?;
+                let end = summary
+                    .chunk_indexes
+                    .iter()
+                    .map(|c| c.message_end_time)
+                    .max()?;
+                let ns = |t: u64| i64::try_from(t).ok();
+                Some((ns(start)?, ns(end)?)).filter(|(a, b)| a <= b)
+            }
+        }
+    }
+
     /// Reads every sample in time order into `sink`.
     pub fn read(
         &self,

@@ -29,6 +29,7 @@ pub(crate) struct Channel<'a> {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct ChunkIndex {
     pub message_start_time: u64,
+    pub message_end_time: u64,
     pub chunk_start_offset: u64,
     pub chunk_length: u64,
 }
@@ -143,12 +144,13 @@ pub(crate) fn channel(body: &[u8]) -> Result<Channel<'_>, &'static str> {
 fn chunk_index(body: &[u8]) -> Option<ChunkIndex> {
     let mut f = Fields::new(body);
     let message_start_time = f.u64()?;
-    let _message_end_time = f.u64()?;
+    let message_end_time = f.u64()?;
     let chunk_start_offset = f.u64()?;
     let chunk_length = f.u64()?;
     f.prefixed()?; // message index offsets
     Some(ChunkIndex {
         message_start_time,
+        message_end_time,
         chunk_start_offset,
         chunk_length,
     })

@@ -10,6 +10,34 @@ fn seconds(ns: Option<i64>) -> Option<f64> {
     ns.map(|t| t as f64 * 1e-9)
 }
 
+/// Nanoseconds since 1970-01-01 UTC as ISO 8601 (`2025-12-06T05:46:40.000Z`), for times
+/// after 1990 only: an earlier one is a log's own clock from its start, not a date.
+pub fn iso_time(ns: i64) -> Option<String> {
+    const SINCE_1990_S: i64 = 631_152_000;
+    let secs = ns.div_euclid(1_000_000_000);
+    if secs < SINCE_1990_S {
+        return None;
+    }
+    let millis = ns.rem_euclid(1_000_000_000) / 1_000_000;
+    let (days, rest) = (secs.div_euclid(86_400), secs.rem_euclid(86_400));
+    // Days to a civil date (H. Hinnant's `civil_from_days`).
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = doy - (153 * mp + 2) / 5 + 1;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 };
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    Some(format!(
+        "{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}.{millis:03}Z",
+        rest / 3600,
+        rest % 3600 / 60,
+        rest % 60
+    ))
+}
+
 /// The readable report. Pure.
 pub fn inspect_text(path: &str, inspection: &Inspection) -> String {
     let (report, span) = (&inspection.report, &inspection.span);
@@ -45,6 +73,12 @@ pub fn inspect_text(path: &str, inspection: &Inspection) -> String {
             String::new()
         };
         let _ = writeln!(s, "time: {a:.3} s to {b:.3} s ({:.3} s{rate})", b - a);
+        if let (Some(from), Some(to)) = (
+            report.first_ns.and_then(iso_time),
+            report.last_ns.and_then(iso_time),
+        ) {
+            let _ = writeln!(s, "      {from} to {to}");
+        }
     }
     match (span.md_min, span.md_max) {
         (Some(a), Some(b)) => {
@@ -99,6 +133,8 @@ pub fn inspect_json(path: &str, inspection: &Inspection) -> serde_json::Value {
         "samples": report.samples,
         "first_s": seconds(report.first_ns),
         "last_s": seconds(report.last_ns),
+        "first_utc": report.first_ns.and_then(iso_time),
+        "last_utc": report.last_ns.and_then(iso_time),
         "md_min": span.md_min,
         "md_max": span.md_max,
         "longest_gap_s": span.longest_gap.map(|g| g.0),
@@ -109,4 +145,22 @@ pub fn inspect_json(path: &str, inspection: &Inspection) -> serde_json::Value {
         "truncated": report.truncation.is_some(),
         "warnings": report.truncation_warning().into_iter().chain(report.warnings.iter().cloned()).collect::<Vec<_>>(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn epoch_nanoseconds_read_as_iso_time() {
+        assert_eq!(
+            iso_time(1_765_000_000_050_000_000).as_deref(),
+            Some("2025-12-06T05:46:40.050Z")
+        );
+        assert_eq!(
+            iso_time(951_782_400_000_000_000).as_deref(),
+            Some("2000-02-29T00:00:00.000Z")
+        );
+        assert_eq!(iso_time(500_000_000), None, "a log's own clock");
+    }
 }

@@ -51,5 +51,6 @@ pub use trajectory::{
 };
 pub use truth::{plan_truth_table, stand_truth_table, survey_truth_table};
 pub use uncertainty::{
-    covariance_columns, error_sources_table, uncertainty_columns, uncertainty_metadata,
+    covariance_columns, ellipse_sigma_of, error_sources_table, uncertainty_columns,
+    uncertainty_metadata,
 };

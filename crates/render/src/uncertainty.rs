@@ -131,6 +131,20 @@ pub fn error_sources_table(t: &Trajectory, u: &PositionUncertainty, model: &Erro
 
 /// 1σ of a variance: a rounding error below zero is 0, and a variance that is not a number
 /// gives a σ that is not one either (never a 0 that hides it).
+/// The σ multiple of a trajectory table's ellipses where its metadata does not say it (a
+/// CSV file): the semi-major axis over the 1σ one of the horizontal covariance (`nn`, `ee`,
+/// `ne`) of the first row that has one, rounded to 0.01.
+pub fn ellipse_sigma_of(t: &Table) -> Option<f64> {
+    let col = |c: &str| t.column(c).and_then(|v| v.as_f64());
+    let (nn, ee, ne, major) = (col("nn")?, col("ee")?, col("ne")?, col("ellipse_major")?);
+    (0..major.len()).find_map(|i| {
+        let (a, b, c) = (nn[i], ee[i], ne[i]);
+        let largest = 0.5 * (a + b) + (0.5 * (a - b)).hypot(c);
+        let k = major[i] / largest.sqrt();
+        (largest > 0.0 && k.is_finite()).then(|| (k * 100.0).round() / 100.0)
+    })
+}
+
 fn sigma_of(variance: f64) -> f64 {
     if variance.is_nan() {
         f64::NAN

@@ -451,16 +451,9 @@ pub fn bundled_models() -> Vec<BundledModel> {
 
 /// Every bundled model: (id, short name).
 pub fn bundled_names() -> Vec<(String, String)> {
-    MODELS
-        .iter()
-        .filter_map(|(stem, text)| {
-            let m: ModelFile = serde_json::from_str(text).ok()?;
-            let id = match m.metadata.model_id.split_once(':') {
-                Some((_, id)) => id.to_string(),
-                None => stem.to_string(),
-            };
-            Some((id, m.metadata.short_name))
-        })
+    bundled_models()
+        .into_iter()
+        .map(|m| (m.id, m.short_name))
         .collect()
 }
 

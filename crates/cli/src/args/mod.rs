@@ -7,7 +7,7 @@ mod parse;
 use std::path::PathBuf;
 
 use anyhow::{Result, anyhow};
-use boresight_formats::HeaderField;
+use boresight_formats::{HeaderField, TextOptions};
 use boresight_pipeline::{
     ErrorModel, FieldValue, FieldValues, ReadOptions, ReferenceField, SetupError, StationConfig,
     StationMode, UncertaintyOptions, UncertaintySettings, Units, load_probe,
@@ -459,6 +459,28 @@ impl ErrorModelArgs {
         UncertaintySettings::new(model, reference, &options)
             .map(Some)
             .map_err(|e| setup_error(e, Some(name)))
+    }
+}
+
+/// How CSV and JSON outputs are written.
+#[derive(Debug, Clone, clap::Args)]
+pub struct TextArgs {
+    /// Decimals in CSV and JSON (default: the shortest form that reads back exactly).
+    #[arg(long, value_name = "N")]
+    pub precision: Option<usize>,
+    /// A row of units under the CSV header (m, deg, deg/30m, nT, ...); this tool's readers
+    /// skip it and honour its units.
+    #[arg(long)]
+    pub units_row: bool,
+}
+
+impl TextArgs {
+    /// The formats' options.
+    pub fn options(&self) -> TextOptions {
+        TextOptions {
+            precision: self.precision,
+            units_row: self.units_row,
+        }
     }
 }
 

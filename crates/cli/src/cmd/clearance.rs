@@ -4,13 +4,14 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Result, bail};
-use boresight_formats::{SurveyColumns, TableFormat, write_bytes, write_table};
+use boresight_formats::{SurveyColumns, TableFormat, write_bytes, write_table_with};
 use boresight_pipeline::{ClearanceSettings, OffsetWell, Units, clearance};
 use boresight_render::{ClearanceRun, clearance_output, clearance_summary};
 use boresight_survey::Trajectory;
 
 use crate::args::{
-    ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, finite, non_negative, positive, unique_stems,
+    ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, TextArgs, finite, non_negative, positive,
+    unique_stems,
 };
 use crate::plot::{Bands, SfSeries, Trace, render};
 use crate::{Outcome, survey_input};
@@ -57,9 +58,8 @@ pub struct Args {
     /// Exit with status 3 when a separation factor is below --min-sf.
     #[arg(long, requires = "min_sf")]
     pub strict: bool,
-    /// Decimals in CSV and JSON (default: the shortest form that reads back exactly).
-    #[arg(long, value_name = "N")]
-    pub precision: Option<usize>,
+    #[command(flatten)]
+    pub text: TextArgs,
     /// Also draw the wells on the plan view and vertical section, and the separation
     /// factor against MD (with SF = 1 and 1.5), as an SVG.
     #[arg(long, value_name = "FILE.svg")]
@@ -75,7 +75,12 @@ fn well(path: &Path, units: Units, args: &SurveyArgs) -> Result<Trajectory> {
 fn well_of(path: &Path, mut survey: SurveyColumns, args: &SurveyArgs) -> Result<Trajectory> {
     let source = path.display().to_string();
     let tie_in = survey_input::slot_tie_in(&survey).unwrap_or(args.tie_in.unwrap_or_default());
-    survey_input::compute(&mut survey, &source, &tie_in, args)
+    let radians = survey_input::radians_warning(&survey, &source);
+    let t = survey_input::compute(&mut survey, &source, &tie_in, args)?;
+    if let Some(w) = radians {
+        eprintln!("{w}");
+    }
+    Ok(t)
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
@@ -160,7 +165,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
             uncertainty: &uncertainty,
         },
     );
-    write_table(table, &args.output, args.precision)?;
+    write_table_with(table, &args.output, &args.text.options())?;
     eprint!("{}", clearance_summary(&results, units));
     if args.ref_hole == 0.0 && args.offset_hole == 0.0 {
         eprintln!("clearance: hole diameters 0 (give --ref-hole and --offset-hole, inches)");

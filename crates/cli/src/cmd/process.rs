@@ -5,23 +5,20 @@
 //! still finish. This module wires options, progress and files.
 
 use std::path::{Path, PathBuf};
-use std::time::Duration;
 
 use anyhow::{Result, anyhow, bail};
-use boresight_formats::{TableFormat, write_bytes, write_table};
-use boresight_pipeline::{
-    Log, Processed, Settings, field_assumption, gravity_scale, process_log, summarize,
-};
+use boresight_formats::{TableFormat, write_bytes, write_table_with};
+use boresight_pipeline::{Log, Processed, ReadProgress, Settings, process_log, summarize};
 use boresight_render::{
     error_sources_table, msa_report, process_output, stations_table, trajectory_summary,
 };
 use boresight_solver::{QcFlags, Solver};
-use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
 use crate::Outcome;
 use crate::args::{
-    DetectArgs, ErrorModelArgs, LogArgs, NorthArgs, QcArgs, SensorArgs, SurveyArgs, unique_stems,
+    DetectArgs, ErrorModelArgs, LogArgs, NorthArgs, QcArgs, SensorArgs, SurveyArgs, TextArgs,
+    unique_stems,
 };
 use crate::plot::{Bands, Trace};
 
@@ -79,9 +76,8 @@ pub struct Args {
     /// several logs, all of them on one plot.
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
-    /// Decimals in CSV and JSON (default: the shortest form that reads back exactly).
-    #[arg(long, value_name = "N")]
-    pub precision: Option<usize>,
+    #[command(flatten)]
+    pub text: TextArgs,
     /// Correct the azimuths for drill-string magnetisation by multi-station analysis
     /// against the reference field (--ref-b-total/--ref-dip or --site/--date): the axial
     /// term, and cross-axial biases and scales where the toolfaces determine them. Adds
@@ -126,24 +122,17 @@ fn summary(p: &Processed) -> String {
     )
 }
 
-/// A progress spinner on stderr, hidden for the first second (a run that ends sooner never
-/// shows it; indicatif leaves stderr alone when it is not a terminal).
-fn spinner() -> ProgressBar {
-    let progress = ProgressBar::with_draw_target(None, indicatif::ProgressDrawTarget::hidden());
-    progress.set_style(
-        ProgressStyle::with_template("{spinner} {msg} {human_pos} samples, {elapsed}")
-            .unwrap_or_else(|_| ProgressStyle::default_spinner()),
-    );
-    progress.set_message("reading");
-    let handle = progress.clone();
-    std::thread::spawn(move || {
-        std::thread::sleep(Duration::from_secs(1));
-        if !handle.is_finished() {
-            handle.set_draw_target(indicatif::ProgressDrawTarget::stderr());
-            handle.enable_steady_tick(Duration::from_millis(120));
-        }
-    });
-    progress
+/// Steps of the progress bar per log: each log's share is the fraction of its time span
+/// read (`Log::time_span`), or all of it at its end when it has none.
+const PER_LOG: u64 = 1000;
+
+/// The steps of one log done when the read is at `t_ns` of the span `(start, end)`.
+fn steps_at(t_ns: i64, (start, end): (i64, i64)) -> u64 {
+    if end <= start {
+        return 0;
+    }
+    let fraction = (t_ns.saturating_sub(start)) as f64 / (end - start) as f64;
+    (fraction.clamp(0.0, 1.0) * PER_LOG as f64) as u64
 }
 
 /// A file written beside each log's output (`--stations-out`, `--error-sources`): the
@@ -211,12 +200,6 @@ fn check_folder(args: &Args) -> Result<()> {
 
 pub fn run(args: &Args) -> Result<Outcome> {
     let settings = settings(args)?;
-    for a in settings.assumptions() {
-        eprintln!("boresight: warning: {}", crate::hints::assumption(&a));
-    }
-    if settings.reference.site.is_some() {
-        eprintln!("process: field: {}", settings.reference.describe());
-    }
     if args.logs.len() == 1 {
         check_distinct(args)?;
     }
@@ -228,20 +211,47 @@ pub fn run(args: &Args) -> Result<Outcome> {
     } else if args.output != Path::new("-") {
         TableFormat::from_path(&args.output)?;
     }
-    let progress = spinner();
+    // Several logs share the bar in equal parts, each by the fraction of its time read.
+    let progress = crate::progress::delayed_bar(PER_LOG * args.logs.len() as u64, "reading");
+    let single = args.logs.len() == 1;
     let results: Vec<(PathBuf, Result<Processed>)> = args
         .logs
         .par_iter()
         .map(|path| {
             let processed = Log::open(path)
                 .map_err(anyhow::Error::from)
-                .and_then(|log| Ok(process_log(&log, &settings, &mut |n| progress.inc(n))?));
+                .and_then(|log| {
+                    let span = log.time_span();
+                    let counting = single && span.is_none();
+                    if counting {
+                        progress.unset_length();
+                        progress.set_style(crate::progress::counting_style("samples"));
+                    }
+                    let mut done = 0;
+                    let mut tick = |p: ReadProgress| match span {
+                        _ if counting => progress.inc(p.samples),
+                        Some(span) => {
+                            let now = steps_at(p.t_ns, span).max(done);
+                            progress.inc(now - done);
+                            done = now;
+                        }
+                        None => {}
+                    };
+                    let processed = process_log(&log, &settings, &mut tick);
+                    if !counting {
+                        progress.inc(PER_LOG.saturating_sub(done));
+                    }
+                    Ok(processed?)
+                });
             (path.clone(), processed)
         })
         .collect();
     progress.finish_and_clear();
     let mut failed = 0;
     let mut flagged = false;
+    // What the run assumed, said with its first result (a run that fails has nothing that
+    // the assumptions would qualify).
+    let mut run_said = false;
     let mut traces = Vec::new();
     let stems = unique_stems(&args.logs);
     for ((path, result), name) in results.into_iter().zip(&stems) {
@@ -261,21 +271,6 @@ pub fn run(args: &Args) -> Result<Outcome> {
             .chain(&p.report.warnings)
         {
             eprintln!("boresight: warning: {}: {w}", path.display());
-        }
-        let g_totals = p.stations.iter().map(|s| s.solution.angles.g_total);
-        if let Some(a) = gravity_scale(g_totals) {
-            eprintln!(
-                "boresight: warning: {}: {}",
-                path.display(),
-                crate::hints::assumption(&a)
-            );
-        }
-        if let Some(a) = field_assumption(&settings.limits, p.run_median.as_ref()) {
-            eprintln!(
-                "boresight: warning: {}: {}",
-                path.display(),
-                crate::hints::assumption(&a)
-            );
         }
         flagged |= p.flagged();
         let out = if several {
@@ -298,7 +293,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
             taken.extend(stations_target.as_deref());
             let target = side_file(sources, name, several, "sources", &taken);
             let sources = error_sources_table(&p.trajectory, covariance, &u.model);
-            if let Err(e) = write_table(sources, &target, args.precision) {
+            if let Err(e) = write_table_with(sources, &target, &args.text.options()) {
                 if !several {
                     return Err(e.into());
                 }
@@ -312,7 +307,9 @@ pub fn run(args: &Args) -> Result<Outcome> {
         }
         if let Some(target) = &stations_target {
             // A failed write fails this log alone.
-            if let Err(e) = write_table(stations_table(&p.stations), target, args.precision) {
+            if let Err(e) =
+                write_table_with(stations_table(&p.stations), target, &args.text.options())
+            {
                 if !several {
                     return Err(e.into());
                 }
@@ -321,7 +318,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
                 continue;
             }
         }
-        if let Err(e) = write_table(table, &out, args.precision) {
+        if let Err(e) = write_table_with(table, &out, &args.text.options()) {
             if !several {
                 return Err(e.into());
             }
@@ -330,6 +327,19 @@ pub fn run(args: &Args) -> Result<Outcome> {
             continue;
         }
         // Said once the files are written: a summary above an error would read as success.
+        if !run_said {
+            run_said = true;
+            for a in settings.assumptions() {
+                eprintln!("boresight: warning: {}", crate::hints::assumption(&a));
+            }
+            if settings.reference.site.is_some() {
+                eprintln!("process: field: {}", settings.reference.describe());
+            }
+        }
+        for a in p.assumptions(&settings) {
+            let warning = crate::hints::assumption(&a);
+            eprintln!("boresight: warning: {}: {warning}", path.display());
+        }
         eprintln!("process: {}: {}", path.display(), summary(&p));
         if let Some(fit) = &p.msa {
             let offset = p.tie_in_rows();

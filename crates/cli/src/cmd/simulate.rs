@@ -186,6 +186,18 @@ fn log_format(args: &Args) -> Result<LogFormat> {
     }
 }
 
+/// Steps of the progress bar.
+const PROGRESS_STEPS: u64 = 1000;
+
+/// The steps done at `fraction` of the run (clamped: an estimate may overshoot).
+fn progress_steps(fraction: f64) -> u64 {
+    if fraction.is_finite() {
+        (fraction.clamp(0.0, 1.0) * PROGRESS_STEPS as f64) as u64
+    } else {
+        0
+    }
+}
+
 /// The option's spelling of a log format, for messages.
 fn format_name(f: LogFormatArg) -> &'static str {
     match f {
@@ -230,12 +242,30 @@ pub fn run(args: &Args) -> Result<Outcome> {
         args.slow_every,
     )
     .map_err(|e| anyhow!("{}: {e}", args.output.display()))?;
+    // Progress as the fraction of the plan's MD reached, or of a stand's samples written.
+    let plan = if stand { Vec::new() } else { plan(args)? };
+    let total_md = plan.last().map_or(0.0, |p| p.md);
+    let stand_samples = args
+        .stand
+        .map(|n| n as f64 * (args.stop_seconds + 3.0) * args.rate);
+    let progress = crate::progress::delayed_bar(PROGRESS_STEPS, "simulating");
+    let (mut written, mut shown) = (0u64, 0u64);
     let mut write_error = None;
     let mut emit = |s: Sample| {
         if write_error.is_none()
             && let Err(e) = writer.write(&s)
         {
             write_error = Some(e);
+        }
+        written += 1;
+        if written.is_multiple_of(4096) {
+            let fraction = match stand_samples {
+                Some(n) => written as f64 / n,
+                None => s.md.unwrap_or(0.0) / total_md,
+            };
+            let now = progress_steps(fraction).max(shown);
+            progress.inc(now - shown);
+            shown = now;
         }
     };
     let truth = if let Some(count) = args.stand {
@@ -269,7 +299,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
             ..RunShape::default()
         };
         let run = survey_run(
-            &plan(args)?,
+            &plan,
             args.stop_every,
             shape,
             &probe,
@@ -283,6 +313,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
             None => survey_truth_table(&run, args.dip, args.b_total),
         }
     };
+    progress.finish_and_clear();
     if let Some(e) = write_error {
         bail!("{}: {e}", args.output.display());
     }

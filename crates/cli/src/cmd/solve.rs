@@ -4,15 +4,13 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
-use boresight_formats::{read_station_readings, write_table};
-use boresight_pipeline::{
-    PipelineError, field_assumption, gravity_scale, run_assumptions, solve_readings,
-};
+use boresight_formats::{read_station_readings, write_table_with};
+use boresight_pipeline::{PipelineError, run_assumptions, solve_readings, station_assumptions};
 use boresight_render::{msa_metadata, msa_report, solve_table, solver_metadata};
 use boresight_solver::Solver;
 
 use crate::Outcome;
-use crate::args::{NorthArgs, QcArgs, SensorArgs};
+use crate::args::{NorthArgs, QcArgs, SensorArgs, TextArgs};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -29,9 +27,8 @@ pub struct Args {
     pub north: NorthArgs,
     #[command(flatten)]
     pub qc: QcArgs,
-    /// Decimals in CSV and JSON (default: the shortest form that reads back exactly).
-    #[arg(long, value_name = "N")]
-    pub precision: Option<usize>,
+    #[command(flatten)]
+    pub text: TextArgs,
     /// Correct the field by multi-station analysis over all the readings (as `process
     /// --msa`); adds azi_raw.
     #[arg(long)]
@@ -49,10 +46,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         },
     )?;
     let readings = read_station_readings(&args.raw, args.sensor.accel_unit.to_g())?;
-    let declination_zero = !reference.declination_known();
-    for a in run_assumptions(declination_zero, args.sensor.calibration.is_some()) {
-        eprintln!("boresight: warning: {}", crate::hints::assumption(&a));
-    }
+
     let (solved, summary, fit) =
         solve_readings(&readings, &solver, &limits, args.msa).map_err(|source| {
             PipelineError::Msa {
@@ -73,20 +67,15 @@ pub fn run(args: &Args) -> Result<Outcome> {
         let mds: Vec<f64> = readings.iter().map(|r| r.md).collect();
         eprint!("{}", msa_report(fit, &mds, None));
     }
-    write_table(table, &args.output, args.precision)?;
-    if let Some(a) = gravity_scale(solved.iter().map(|s| s.solution.angles.g_total)) {
-        eprintln!(
-            "boresight: warning: {}: {}",
-            args.raw.display(),
-            crate::hints::assumption(&a)
-        );
+    write_table_with(table, &args.output, &args.text.options())?;
+    let declination_zero = !reference.declination_known();
+    for a in run_assumptions(declination_zero, args.sensor.calibration.is_some()) {
+        eprintln!("boresight: warning: {}", crate::hints::assumption(&a));
     }
-    if let Some(a) = field_assumption(&limits, summary.run_median.as_ref()) {
-        eprintln!(
-            "boresight: warning: {}: {}",
-            args.raw.display(),
-            crate::hints::assumption(&a)
-        );
+    let g_totals = solved.iter().map(|s| s.solution.angles.g_total);
+    for a in station_assumptions(g_totals, &limits, summary.run_median.as_ref()) {
+        let warning = crate::hints::assumption(&a);
+        eprintln!("boresight: warning: {}: {warning}", args.raw.display());
     }
     if reference.site.is_some() {
         eprintln!("solve: field: {}", reference.describe());

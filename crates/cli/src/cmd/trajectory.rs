@@ -4,11 +4,11 @@
 use std::path::PathBuf;
 
 use anyhow::{Result, anyhow};
-use boresight_formats::write_table;
+use boresight_formats::write_table_with;
 use boresight_pipeline::{Units, position_uncertainty, uncertainty_at_points};
 use boresight_render::{Rows, error_sources_table, trajectory_output, trajectory_summary};
 
-use crate::args::{ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, finite, positive};
+use crate::args::{ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, TextArgs, finite, positive};
 use crate::{Outcome, survey_input};
 
 /// A comma-separated list of MDs (one clap value, not several).
@@ -39,9 +39,8 @@ pub struct Args {
     /// The stations plus a row every M along hole.
     #[arg(long, value_name = "M", value_parser = positive)]
     pub step: Option<f64>,
-    /// Decimals in CSV and JSON (default: the shortest form that reads back exactly).
-    #[arg(long, value_name = "N")]
-    pub precision: Option<usize>,
+    #[command(flatten)]
+    pub text: TextArgs,
     #[command(flatten)]
     pub error_model: ErrorModelArgs,
     #[command(flatten)]
@@ -62,6 +61,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         .or_else(|| survey_input::slot_tie_in(&survey))
         .unwrap_or_default();
     let stations = survey.md.len();
+    let radians = survey_input::radians_warning(&survey, &source);
     let t = survey_input::compute(&mut survey, &source, &tie_in, &args.survey_args)?;
     let mut summary = trajectory_summary(&t);
     // A survey file's header (LAS `MFLD`, `MDEC`, ...) gives the error model's field where
@@ -97,7 +97,11 @@ pub fn run(args: &Args) -> Result<Outcome> {
     if let (Some(path), Some(u), Some((all, _))) =
         (&args.error_model.error_sources, &uncertainty, &covariance)
     {
-        write_table(error_sources_table(&t, all, &u.model), path, args.precision)?;
+        write_table_with(
+            error_sources_table(&t, all, &u.model),
+            path,
+            &args.text.options(),
+        )?;
     }
     if let Some(points) = &points {
         let what = if args.at.is_some() {
@@ -124,7 +128,10 @@ pub fn run(args: &Args) -> Result<Outcome> {
         &source,
         uncertainty.as_ref().zip(row_covariances),
     );
-    write_table(table, &args.output, args.precision)?;
+    write_table_with(table, &args.output, &args.text.options())?;
+    if let Some(w) = radians {
+        eprintln!("{w}");
+    }
     eprintln!("trajectory: {summary}");
     Ok(Outcome::Success)
 }
