@@ -10,6 +10,8 @@ pub fn run_log(name: &str, data: &[u8]) {
     let Ok(log) = Log::from_bytes(name, data.to_vec()) else {
         return;
     };
+    // What the progress bar asks of a log before it is read.
+    let _ = log.time_span();
     let Ok(spec) = calibration_from_toml(
         include_str!("../../fixtures/solve/probe.toml"),
         "probe.toml".as_ref(),
@@ -26,7 +28,9 @@ pub fn run_log(name: &str, data: &[u8]) {
     for (mode, skip_corrupt) in [(StationMode::Stops, false), (StationMode::Every(2.0), true)] {
         settings.mode = mode;
         settings.read.skip_corrupt = skip_corrupt;
-        let _ = process_log(&log, &settings, &mut |_| {});
+        if let Ok(p) = process_log(&log, &settings, &mut |_| {}) {
+            let _ = p.assumptions(&settings);
+        }
     }
     let _ = inspect_log(&log, &settings.read, StationConfig::default());
 }
