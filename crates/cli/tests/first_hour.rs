@@ -162,6 +162,27 @@ fn i05_the_field_used_and_the_vs_azimuth_are_in_the_summary() {
         "{err}"
     );
     assert!(err.contains("VS azimuth 58.03°"), "{err}");
+    // The field an error model is evaluated in, for a listing.
+    let out = boresight()
+        .args([
+            "trajectory",
+            &fixture("reference/iscwsa1_mwd_rev5_wellpath_cov.csv"),
+            "--error-model",
+            "A001Mc",
+            "--site",
+            "57,2",
+            "--date",
+            "2026-01-01",
+            "-o",
+        ])
+        .arg(dir.path().join("t.csv"))
+        .output()
+        .expect("ran"); // ok: test
+    let err = stderr_of(&out);
+    assert!(
+        err.contains("trajectory: field: declination 1.45° ±0.42° (WMM)"),
+        "{err}"
+    );
 }
 
 /// Item 6: Usage errors keep clap's content: what is missing, suggestions, possible values; a

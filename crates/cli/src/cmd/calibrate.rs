@@ -55,6 +55,9 @@ pub fn run(args: &Args) -> Result<Outcome> {
     }
     let text = calibration_file(&args.log.display().to_string(), &run, &reference);
     write_bytes(&args.output, text.as_bytes())?;
+    if field.site.is_some() {
+        eprintln!("calibrate: field: {}", field.describe());
+    }
     print!("{}", calibration_report(run.stills, &run.calibration));
     Ok(Outcome::Success)
 }

@@ -166,6 +166,9 @@ pub fn run(args: &Args) -> Result<Outcome> {
         },
     );
     write_table_with(table, &args.output, &args.text.options())?;
+    if reference_field.site.is_some() {
+        eprintln!("clearance: field: {}", reference_field.describe());
+    }
     eprint!("{}", clearance_summary(&results, units));
     if args.ref_hole == 0.0 && args.offset_hole == 0.0 {
         eprintln!("clearance: hole diameters 0 (give --ref-hole and --offset-hole, inches)");

@@ -132,6 +132,9 @@ pub fn run(args: &Args) -> Result<Outcome> {
     if let Some(w) = radians {
         eprintln!("{w}");
     }
+    if reference.site.is_some() && uncertainty.is_some() {
+        eprintln!("trajectory: field: {}", reference.describe());
+    }
     eprintln!("trajectory: {summary}");
     Ok(Outcome::Success)
 }
