@@ -4,10 +4,10 @@
 
 use std::path::Path;
 
-use anyhow::{Result, anyhow, bail};
+use anyhow::{Result, bail};
 use boresight_formats::{SurveyColumns, read_survey};
-use boresight_pipeline::Units;
-use boresight_survey::{Stations, SurveyError, TieIn, Trajectory};
+use boresight_pipeline::{SurveyOptions, Units, survey_trajectory};
+use boresight_survey::{TieIn, Trajectory};
 
 use crate::args::SurveyArgs;
 
@@ -50,36 +50,16 @@ pub fn compute(
     tie_in: &TieIn,
     args: &SurveyArgs,
 ) -> Result<Trajectory> {
-    let take = std::mem::take;
-    let stations = Stations::from_degrees(
-        take(&mut survey.md),
-        take(&mut survey.inc),
-        take(&mut survey.azi),
-    )?
-    .in_units(args.units.into());
-    let mut t = Trajectory::compute(stations, tie_in, args.method.into())
-        .map_err(|e| survey_error(e, survey, source))?;
-    t.set_vs_azimuth(args.vs_azimuth.map(f64::to_radians));
-    Ok(t)
+    let options = SurveyOptions {
+        tie_in: *tie_in,
+        units: args.units.into(),
+        method: args.method.into(),
+        vs_azimuth: args.vs_azimuth.map(f64::to_radians),
+    };
+    Ok(survey_trajectory(survey, source, &options)?)
 }
 
-/// The tie-in at the survey's own first row, when the file lists its position there (its
-/// slot, or a sidetrack's kick-off): that row's MD and direction, the position listed.
+/// The tie-in at the survey's own first row, when the file lists its position there.
 pub fn slot_tie_in(survey: &SurveyColumns) -> Option<TieIn> {
-    let [tvd, north, east] = survey.slot?;
-    Some(TieIn {
-        md: *survey.md.first()?,
-        inc: survey.inc.first()?.to_radians(),
-        azi: survey.azi.first()?.to_radians(),
-        tvd,
-        north,
-        east,
-    })
-}
-
-fn survey_error(e: SurveyError, survey: &SurveyColumns, source: &str) -> anyhow::Error {
-    match e.row() {
-        Some(r) => anyhow!("{source}: {}: {e}", survey.place_of_row(r)),
-        None => anyhow!("{source}: {e}"),
-    }
+    boresight_pipeline::slot_tie_in(survey)
 }

@@ -63,6 +63,16 @@ pub enum PipelineError {
         /// The station at fault.
         source: SurveyError,
     },
+    /// A survey file's stations could not make a trajectory.
+    #[error("{source_name}: {}{source}", place.as_ref().map_or(String::new(), |p| format!("{p}: ")))]
+    SurveyFile {
+        /// The file.
+        source_name: String,
+        /// The line or record of the station at fault, when one is.
+        place: Option<String>,
+        /// What is wrong with it.
+        source: SurveyError,
+    },
     /// The multi-station analysis could not determine its terms.
     #[error("{}: multi-station analysis: {source}", path.display())]
     Msa {

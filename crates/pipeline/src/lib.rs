@@ -49,6 +49,7 @@ mod process;
 mod run_median;
 mod setup;
 mod solve;
+mod survey_file;
 mod uncertainty;
 mod window;
 
@@ -74,6 +75,7 @@ pub use process::{
 };
 pub use run_median::RunMedian;
 pub use setup::{FieldValue, FieldValues, ReferenceField, SetupError, Site, UncertaintyOptions};
+pub use survey_file::{SurveyOptions, slot_tie_in, survey_trajectory};
 pub use solve::{QcSummary, SolvedReading, solve_readings, summarize};
 pub use uncertainty::{
     PositionUncertainty, SourceShare, UncertaintySettings, position_uncertainty,
