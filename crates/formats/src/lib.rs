@@ -80,7 +80,9 @@ pub use las::write_las;
 pub use output::{write_table, write_table_with};
 pub use read::{read_table, table_from_bytes};
 pub use readings::{read_station_readings, station_readings};
-pub use survey::{HeaderField, RowSource, SurveyColumns, read_survey, survey_from_bytes};
+pub use survey::{
+    HeaderField, RowSource, SurveyColumns, read_survey, survey_from_bytes, survey_from_table,
+};
 pub use table::{Table, TableFormat, Values};
 pub use witsml::{witsml_table, write_witsml};
 

@@ -301,6 +301,13 @@ pub fn survey_from_bytes(path: &Path, bytes: Vec<u8>) -> Result<SurveyColumns> {
     }
 }
 
+/// The survey held in a table already read (a caller's Arrow table, say): its md, inc and
+/// azi columns by the same aliases as a file's, its metadata's `units`, its first row's
+/// position. `name` names it in errors.
+pub fn survey_from_table(name: &Path, table: Table) -> Result<SurveyColumns> {
+    from_table(name, table)
+}
+
 fn survey_format(path: &Path) -> Result<TableFormat> {
     TableFormat::from_path(path).map_err(|_| {
         FormatError::invalid(

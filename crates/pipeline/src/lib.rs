@@ -75,8 +75,8 @@ pub use process::{
 };
 pub use run_median::RunMedian;
 pub use setup::{FieldValue, FieldValues, ReferenceField, SetupError, Site, UncertaintyOptions};
-pub use survey_file::{SurveyOptions, slot_tie_in, survey_trajectory};
 pub use solve::{QcSummary, SolvedReading, solve_readings, summarize};
+pub use survey_file::{SurveyOptions, slot_tie_in, survey_trajectory};
 pub use uncertainty::{
     PositionUncertainty, SourceShare, UncertaintySettings, position_uncertainty,
     position_uncertainty_at, uncertainty_at_points,

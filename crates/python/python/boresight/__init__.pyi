@@ -1,0 +1,78 @@
+"""Type stubs of boresight (the functions are implemented in Rust, boresight._boresight)."""
+
+import os
+from typing import Any, Sequence
+
+import pyarrow as pa
+
+__version__: str
+
+class BoresightError(Exception): ...
+class InputError(BoresightError): ...
+class ModelError(BoresightError): ...
+class SetupError(BoresightError): ...
+
+_Path = str | os.PathLike[str]
+
+def process_log(
+    path: _Path,
+    *,
+    calibration: _Path | None = None,
+    declination: float | None = None,
+    grid_convergence: float | None = None,
+    site: Sequence[float] | None = None,
+    date: str | None = None,
+    ref_gravity: float | None = None,
+    ref_b_total: float | None = None,
+    ref_dip: float | None = None,
+    accel_unit: str = "g",
+    stations: float | None = None,
+    units: str = "m",
+    method: str = "minimum-curvature",
+    tie_in: Sequence[float] | None = None,
+    vs_azimuth: float | None = None,
+    msa: bool = False,
+    error_model: str | None = None,
+    latitude: float | None = None,
+    sigma: float | None = None,
+    skip_corrupt: bool = False,
+) -> pa.Table:
+    """A raw probe log (MCAP or CSV) through the whole pipeline: stations, angles, QC,
+    trajectory (and its covariance with ``error_model``). ``stations``: None for the stops,
+    else the bin length in metres of a moving log. Angles in degrees; ``site`` is
+    (latitude, longitude[, altitude_m]) with ``date`` YYYY-MM-DD for the World Magnetic
+    Model."""
+
+def trajectory(
+    survey: _Path | Any,
+    *,
+    units: str = "m",
+    method: str = "minimum-curvature",
+    tie_in: Sequence[float] | None = None,
+    vs_azimuth: float | None = None,
+    error_model: str | None = None,
+    declination: float | None = None,
+    grid_convergence: float | None = None,
+    site: Sequence[float] | None = None,
+    date: str | None = None,
+    ref_gravity: float | None = None,
+    ref_b_total: float | None = None,
+    ref_dip: float | None = None,
+    latitude: float | None = None,
+    sigma: float | None = None,
+) -> pa.Table:
+    """A station list (a file, or any Arrow table with md, inc, azi in degrees) to its
+    trajectory by minimum curvature, with the ISCWSA covariance columns when
+    ``error_model`` names a model (an OWSG id or short name, ``iscwsa-mwd-rev4``, or a
+    model file)."""
+
+def read_table(path: _Path) -> pa.Table:
+    """A table file (CSV, JSON, WITSML, LAS; Parquet by pyarrow) as a pyarrow.Table."""
+
+def write_table(
+    table: Any, path: _Path, *, precision: int | None = None, units_row: bool = False
+) -> None:
+    """Any Arrow table written by extension (CSV, JSON, WITSML, LAS; Parquet by pyarrow)."""
+
+def models() -> list[dict[str, str]]:
+    """The bundled error models: id, short_name, tool_type, long_name, revision."""

@@ -1,0 +1,206 @@
+//! `boresight` from Python (docs/guide/python.md): the pipeline's entry points behind a
+//! Python API, Arrow in and out through pyo3-arrow's PyCapsule interface, the GIL released
+//! while the engine works, each failure a Python exception of its kind (`errors`). This
+//! crate only wires arguments; the work is the libraries'.
+
+/// The engine's allocations through mimalloc, as in the command line (py-polars does the
+/// same with its allocator): a log read and solved allocates large columns one after
+/// another, and the system allocator hands them back to the kernel between steps
+/// (measured: `process_log` 11% slower than the command line without it).
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
+mod arrow;
+mod errors;
+mod process;
+mod settings;
+mod survey_table;
+mod tables;
+
+use std::ffi::CString;
+use std::path::PathBuf;
+
+use pyo3::exceptions::PyUserWarning;
+use pyo3::prelude::*;
+use pyo3_arrow::PyTable;
+
+use crate::process::ProcessArgs;
+use crate::settings::FieldArgs;
+use crate::survey_table::{SurveyInput, TrajectoryArgs};
+
+/// A Python `UserWarning` with `text`: what a run assumed, said as the command line says
+/// it on stderr.
+fn warn(py: Python<'_>, text: &str) -> PyResult<()> {
+    let message =
+        CString::new(text.replace('\0', " ")).map_err(|e| errors::argument(e.to_string()))?;
+    PyErr::warn(py, &py.get_type::<PyUserWarning>(), &message, 2)
+}
+
+/// Raw probe log (MCAP or CSV) -> stations -> angles -> QC -> trajectory, as a
+/// `pyarrow.Table` with `boresight process`'s columns and metadata.
+#[pyfunction]
+#[pyo3(signature = (
+    path, *, calibration=None, declination=None, grid_convergence=None, site=None, date=None,
+    ref_gravity=None, ref_b_total=None, ref_dip=None, accel_unit="g", stations=None,
+    units="m", method="minimum-curvature", tie_in=None, vs_azimuth=None, msa=false,
+    error_model=None, latitude=None, sigma=None, skip_corrupt=false
+))]
+#[allow(clippy::too_many_arguments)] // ok: Python keyword arguments, one per option
+fn process_log(
+    py: Python<'_>,
+    path: PathBuf,
+    calibration: Option<PathBuf>,
+    declination: Option<f64>,
+    grid_convergence: Option<f64>,
+    site: Option<Vec<f64>>,
+    date: Option<String>,
+    ref_gravity: Option<f64>,
+    ref_b_total: Option<f64>,
+    ref_dip: Option<f64>,
+    accel_unit: &str,
+    stations: Option<f64>,
+    units: &str,
+    method: &str,
+    tie_in: Option<Vec<f64>>,
+    vs_azimuth: Option<f64>,
+    msa: bool,
+    error_model: Option<String>,
+    latitude: Option<f64>,
+    sigma: Option<f64>,
+    skip_corrupt: bool,
+) -> PyResult<Py<PyAny>> {
+    let args = ProcessArgs {
+        path,
+        calibration,
+        field: FieldArgs {
+            ref_gravity,
+            ref_b_total,
+            ref_dip,
+            declination,
+            grid_convergence,
+            site,
+            date,
+        },
+        accel_unit: accel_unit.to_string(),
+        stations,
+        units: units.to_string(),
+        method: method.to_string(),
+        tie_in,
+        vs_azimuth,
+        msa,
+        error_model,
+        latitude,
+        sigma,
+        skip_corrupt,
+    };
+    Ok(process::run(py, &args)?.into_pyarrow(py)?.unbind())
+}
+
+/// A station list (a file, or an Arrow table with md, inc, azi) -> trajectory, with the
+/// covariance columns when `error_model` names a model.
+#[pyfunction]
+#[pyo3(signature = (
+    survey, *, units="m", method="minimum-curvature", tie_in=None, vs_azimuth=None,
+    error_model=None, declination=None, grid_convergence=None, site=None, date=None,
+    ref_gravity=None, ref_b_total=None, ref_dip=None, latitude=None, sigma=None
+))]
+#[allow(clippy::too_many_arguments)] // ok: Python keyword arguments, one per option
+fn trajectory(
+    py: Python<'_>,
+    survey: &Bound<'_, PyAny>,
+    units: &str,
+    method: &str,
+    tie_in: Option<Vec<f64>>,
+    vs_azimuth: Option<f64>,
+    error_model: Option<String>,
+    declination: Option<f64>,
+    grid_convergence: Option<f64>,
+    site: Option<Vec<f64>>,
+    date: Option<String>,
+    ref_gravity: Option<f64>,
+    ref_b_total: Option<f64>,
+    ref_dip: Option<f64>,
+    latitude: Option<f64>,
+    sigma: Option<f64>,
+) -> PyResult<Py<PyAny>> {
+    let input = match survey.extract::<PathBuf>() {
+        Ok(p) => SurveyInput::Path(p.display().to_string()),
+        Err(_) => SurveyInput::Table(survey.extract::<PyTable>()?),
+    };
+    let args = TrajectoryArgs {
+        units: units.to_string(),
+        method: method.to_string(),
+        tie_in,
+        vs_azimuth,
+        error_model,
+        field: FieldArgs {
+            ref_gravity,
+            ref_b_total,
+            ref_dip,
+            declination,
+            grid_convergence,
+            site,
+            date,
+        },
+        latitude,
+        sigma,
+    };
+    Ok(survey_table::run(py, input, &args)?
+        .into_pyarrow(py)?
+        .unbind())
+}
+
+/// A table file (CSV, JSON, WITSML, LAS) as a `pyarrow.Table`.
+#[pyfunction]
+fn read_table(py: Python<'_>, path: PathBuf) -> PyResult<Py<PyAny>> {
+    let path = path.display().to_string();
+    Ok(tables::read(py, &path)?.into_pyarrow(py)?.unbind())
+}
+
+/// An Arrow table written as CSV, JSON, WITSML or LAS (by extension), whole or not at all.
+#[pyfunction]
+#[pyo3(signature = (table, path, *, precision=None, units_row=false))]
+fn write_table(
+    py: Python<'_>,
+    table: PyTable,
+    path: PathBuf,
+    precision: Option<usize>,
+    units_row: bool,
+) -> PyResult<()> {
+    tables::write(py, table, &path.display().to_string(), precision, units_row)
+}
+
+/// The bundled error models: a list of dicts (id, short_name, tool_type, long_name,
+/// revision).
+#[pyfunction]
+fn models(py: Python<'_>) -> PyResult<Vec<Py<PyAny>>> {
+    boresight_pipeline::bundled_models()
+        .into_iter()
+        .map(|m| {
+            let d = pyo3::types::PyDict::new(py);
+            d.set_item("id", m.id)?;
+            d.set_item("short_name", m.short_name)?;
+            d.set_item("tool_type", m.tool_type)?;
+            d.set_item("long_name", m.long_name)?;
+            d.set_item("revision", m.revision)?;
+            Ok(d.into_any().unbind())
+        })
+        .collect()
+}
+
+/// The extension module.
+#[pymodule]
+fn _boresight(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add_function(wrap_pyfunction!(process_log, m)?)?;
+    m.add_function(wrap_pyfunction!(trajectory, m)?)?;
+    m.add_function(wrap_pyfunction!(read_table, m)?)?;
+    m.add_function(wrap_pyfunction!(write_table, m)?)?;
+    m.add_function(wrap_pyfunction!(models, m)?)?;
+    m.add("BoresightError", py.get_type::<errors::BoresightError>())?;
+    m.add("InputError", py.get_type::<errors::InputError>())?;
+    m.add("ModelError", py.get_type::<errors::ModelError>())?;
+    m.add("SetupError", py.get_type::<errors::SetupError>())?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

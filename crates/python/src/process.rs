@@ -1,0 +1,107 @@
+//! `boresight.process_log`: a raw probe log through the whole pipeline, as `boresight
+//! process` runs it, the table `process_output` shapes; what the run assumed raised as
+//! Python warnings.
+
+use std::path::PathBuf;
+
+use boresight_pipeline::{
+    Log, PipelineError, ReadOptions, Settings, StationMode, load_probe, process_log,
+};
+use boresight_render::process_output;
+use boresight_solver::{ProbeModel, SolveModel, Solver};
+use pyo3::prelude::*;
+use pyo3_arrow::PyTable;
+
+use crate::arrow::to_arrow;
+use crate::settings::{self, FieldArgs};
+use crate::{errors, warn};
+
+/// The arguments of `process_log`, gathered.
+pub struct ProcessArgs {
+    pub path: PathBuf,
+    pub calibration: Option<PathBuf>,
+    pub field: FieldArgs,
+    pub accel_unit: String,
+    pub stations: Option<f64>,
+    pub units: String,
+    pub method: String,
+    pub tie_in: Option<Vec<f64>>,
+    pub vs_azimuth: Option<f64>,
+    pub msa: bool,
+    pub error_model: Option<String>,
+    pub latitude: Option<f64>,
+    pub sigma: Option<f64>,
+    pub skip_corrupt: bool,
+}
+
+/// The pipeline's settings from the arguments.
+fn settings(a: &ProcessArgs) -> PyResult<Settings> {
+    let probe = match &a.calibration {
+        Some(p) => load_probe(p).map_err(errors::pipeline)?,
+        None => ProbeModel::ideal(),
+    };
+    let reference = a.field.resolve()?;
+    let solver = Solver::new(probe, SolveModel::Exact, reference.north())
+        .map_err(|e| errors::input(e.to_string()))?;
+    let accel_to_g = match a.accel_unit.as_str() {
+        "g" => 1.0,
+        "mps2" => 1.0 / boresight_pipeline::STANDARD_GRAVITY,
+        other => {
+            return Err(errors::argument(format!(
+                "accel_unit '{other}': 'g' or 'mps2'"
+            )));
+        }
+    };
+    let mode = match a.stations {
+        None => StationMode::Stops,
+        Some(bin) if bin.is_finite() && bin > 0.0 => StationMode::Every(bin),
+        Some(bin) => {
+            return Err(errors::argument(format!(
+                "stations={bin}: a bin length in metres above 0, or None for the stops"
+            )));
+        }
+    };
+    let mut s = Settings::new(solver);
+    s.reference = reference;
+    s.calibration = a.calibration.clone();
+    s.limits = settings::qc_limits(&reference, None, None, None);
+    s.read = ReadOptions {
+        accel_to_g,
+        skip_corrupt: a.skip_corrupt,
+        ..ReadOptions::default()
+    };
+    s.mode = mode;
+    s.tie_in = settings::tie_in(a.tie_in.clone())?.unwrap_or_default();
+    s.vs_azimuth = a.vs_azimuth.map(f64::to_radians);
+    s.units = settings::units(&a.units)?;
+    s.method = settings::method(&a.method)?;
+    s.msa = a.msa;
+    s.uncertainty =
+        settings::uncertainty(a.error_model.as_deref(), &reference, a.latitude, a.sigma)?;
+    Ok(s)
+}
+
+/// Runs the pipeline on one log with the GIL released.
+pub fn run(py: Python<'_>, a: &ProcessArgs) -> PyResult<PyTable> {
+    let settings = settings(a)?;
+    let path = a.path.clone();
+    let (table, warnings) = py
+        .detach(|| {
+            let log = Log::open(&path)?;
+            let p = process_log(&log, &settings, &mut |_| {})?;
+            let mut warnings: Vec<String> = settings
+                .assumptions()
+                .iter()
+                .map(|a| a.to_string())
+                .collect();
+            warnings.extend(p.assumptions(&settings).iter().map(|a| a.to_string()));
+            warnings.extend(p.report.truncation_warning());
+            warnings.extend(p.report.warnings.iter().cloned());
+            Ok::<_, PipelineError>((process_output(&p, &settings, &path), warnings))
+        })
+        .map_err(errors::pipeline)?;
+    for w in warnings {
+        warn(py, &format!("{}: {w}", a.path.display()))?;
+    }
+    to_arrow(table)
+}
