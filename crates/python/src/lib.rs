@@ -10,9 +10,11 @@
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
+mod approaches;
 mod arrow;
 mod errors;
 mod process;
+mod readings;
 mod settings;
 mod survey_table;
 mod tables;
@@ -123,10 +125,7 @@ fn trajectory(
     latitude: Option<f64>,
     sigma: Option<f64>,
 ) -> PyResult<Py<PyAny>> {
-    let input = match survey.extract::<PathBuf>() {
-        Ok(p) => SurveyInput::Path(p.display().to_string()),
-        Err(_) => SurveyInput::Table(survey.extract::<PyTable>()?),
-    };
+    let input = SurveyInput::extract(survey)?;
     let args = TrajectoryArgs {
         units: units.to_string(),
         method: method.to_string(),
@@ -148,6 +147,135 @@ fn trajectory(
     Ok(survey_table::run(py, input, &args)?
         .into_pyarrow(py)?
         .unbind())
+}
+
+/// Closest approach and ISCWSA separation factor of `offsets` (a dict of name to file or
+/// Arrow table) against `reference`, one row per reference station per offset.
+#[pyfunction]
+#[pyo3(signature = (
+    reference, offsets, *, error_model, units="m", method="minimum-curvature",
+    declination=None, grid_convergence=None, site=None, date=None, ref_gravity=None,
+    ref_b_total=None, ref_dip=None, latitude=None, k=None, sigma_pa=None,
+    surface_margin=None, ref_hole=None, offset_hole=None
+))]
+#[allow(clippy::too_many_arguments)] // ok: Python keyword arguments, one per option
+fn clearance(
+    py: Python<'_>,
+    reference: &Bound<'_, PyAny>,
+    offsets: &Bound<'_, pyo3::types::PyDict>,
+    error_model: String,
+    units: &str,
+    method: &str,
+    declination: Option<f64>,
+    grid_convergence: Option<f64>,
+    site: Option<Vec<f64>>,
+    date: Option<String>,
+    ref_gravity: Option<f64>,
+    ref_b_total: Option<f64>,
+    ref_dip: Option<f64>,
+    latitude: Option<f64>,
+    k: Option<f64>,
+    sigma_pa: Option<f64>,
+    surface_margin: Option<f64>,
+    ref_hole: Option<f64>,
+    offset_hole: Option<f64>,
+) -> PyResult<Py<PyAny>> {
+    let offsets = offsets
+        .iter()
+        .map(|(name, well)| Ok((name.extract::<String>()?, SurveyInput::extract(&well)?)))
+        .collect::<PyResult<Vec<_>>>()?;
+    let d = boresight_pipeline::ClearanceSettings::default();
+    let args = approaches::ClearanceArgs {
+        units: units.to_string(),
+        method: method.to_string(),
+        error_model,
+        field: FieldArgs {
+            ref_gravity,
+            ref_b_total,
+            ref_dip,
+            declination,
+            grid_convergence,
+            site,
+            date,
+        },
+        latitude,
+        rule: boresight_pipeline::ClearanceSettings {
+            k: k.unwrap_or(d.k),
+            sigma_pa_m: sigma_pa.unwrap_or(d.sigma_pa_m),
+            surface_margin_m: surface_margin.unwrap_or(d.surface_margin_m),
+            ref_hole_in: ref_hole.unwrap_or(d.ref_hole_in),
+            offset_hole_in: offset_hole.unwrap_or(d.offset_hole_in),
+        },
+    };
+    let input = SurveyInput::extract(reference)?;
+    Ok(approaches::run(py, input, offsets, &args)?
+        .into_pyarrow(py)?
+        .unbind())
+}
+
+/// Station readings already averaged (md, gx, gy, gz, bx, by, bz[, temp_c]; a CSV file)
+/// to angles and QC, one row per reading.
+#[pyfunction]
+#[pyo3(signature = (
+    path, *, calibration=None, declination=None, grid_convergence=None, site=None, date=None,
+    ref_gravity=None, ref_b_total=None, ref_dip=None, accel_unit="g", msa=false
+))]
+#[allow(clippy::too_many_arguments)] // ok: Python keyword arguments, one per option
+fn solve(
+    py: Python<'_>,
+    path: PathBuf,
+    calibration: Option<PathBuf>,
+    declination: Option<f64>,
+    grid_convergence: Option<f64>,
+    site: Option<Vec<f64>>,
+    date: Option<String>,
+    ref_gravity: Option<f64>,
+    ref_b_total: Option<f64>,
+    ref_dip: Option<f64>,
+    accel_unit: &str,
+    msa: bool,
+) -> PyResult<Py<PyAny>> {
+    let field = FieldArgs {
+        ref_gravity,
+        ref_b_total,
+        ref_dip,
+        declination,
+        grid_convergence,
+        site,
+        date,
+    };
+    let table = readings::solve(py, &path, calibration, &field, accel_unit, msa)?;
+    Ok(table.into_pyarrow(py)?.unbind())
+}
+
+/// A stand run (many still orientations, no depth) to the probe's calibration: the
+/// calibration file's text (TOML, for `calibration=`) and the fit's report (residuals
+/// before and after, each parameter with its standard error).
+#[pyfunction]
+#[pyo3(signature = (
+    path, *, ref_b_total=None, ref_dip=None, ref_gravity=None, site=None, date=None,
+    accel_unit="g"
+))]
+#[allow(clippy::too_many_arguments)] // ok: Python keyword arguments, one per option
+fn calibrate(
+    py: Python<'_>,
+    path: PathBuf,
+    ref_b_total: Option<f64>,
+    ref_dip: Option<f64>,
+    ref_gravity: Option<f64>,
+    site: Option<Vec<f64>>,
+    date: Option<String>,
+    accel_unit: &str,
+) -> PyResult<(String, String)> {
+    let field = FieldArgs {
+        ref_gravity,
+        ref_b_total,
+        ref_dip,
+        site,
+        date,
+        ..FieldArgs::default()
+    };
+    readings::calibrate(py, &path, &field, accel_unit)
 }
 
 /// A table file (CSV, JSON, WITSML, LAS) as a `pyarrow.Table`.
@@ -194,6 +322,9 @@ fn _boresight(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_function(wrap_pyfunction!(process_log, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory, m)?)?;
+    m.add_function(wrap_pyfunction!(clearance, m)?)?;
+    m.add_function(wrap_pyfunction!(solve, m)?)?;
+    m.add_function(wrap_pyfunction!(calibrate, m)?)?;
     m.add_function(wrap_pyfunction!(read_table, m)?)?;
     m.add_function(wrap_pyfunction!(write_table, m)?)?;
     m.add_function(wrap_pyfunction!(models, m)?)?;

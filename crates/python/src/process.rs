@@ -43,15 +43,7 @@ fn settings(a: &ProcessArgs) -> PyResult<Settings> {
     let reference = a.field.resolve()?;
     let solver = Solver::new(probe, SolveModel::Exact, reference.north())
         .map_err(|e| errors::input(e.to_string()))?;
-    let accel_to_g = match a.accel_unit.as_str() {
-        "g" => 1.0,
-        "mps2" => 1.0 / boresight_pipeline::STANDARD_GRAVITY,
-        other => {
-            return Err(errors::argument(format!(
-                "accel_unit '{other}': 'g' or 'mps2'"
-            )));
-        }
-    };
+    let accel_to_g = crate::readings::accel_to_g(&a.accel_unit)?;
     let mode = match a.stations {
         None => StationMode::Stops,
         Some(bin) if bin.is_finite() && bin > 0.0 => StationMode::Every(bin),

@@ -9,6 +9,7 @@ use boresight_pipeline::{
     PipelineError, SurveyOptions, position_uncertainty, slot_tie_in, survey_trajectory,
 };
 use boresight_render::{Rows, trajectory_output};
+use boresight_survey::Trajectory;
 use pyo3::prelude::*;
 use pyo3_arrow::PyTable;
 
@@ -37,7 +38,7 @@ pub struct TrajectoryArgs {
 }
 
 /// Reads the survey, its declared length unit converted to `units`.
-fn survey(
+pub fn survey(
     input: SurveyInput,
     units: boresight_pipeline::Units,
 ) -> PyResult<(SurveyColumns, String)> {
@@ -57,6 +58,33 @@ fn survey(
     }
     s.convert_to(units);
     Ok((s, source))
+}
+
+impl SurveyInput {
+    /// A path (str or `os.PathLike`) or any Arrow table.
+    pub fn extract(value: &Bound<'_, PyAny>) -> PyResult<Self> {
+        match value.extract::<std::path::PathBuf>() {
+            Ok(p) => Ok(SurveyInput::Path(p.display().to_string())),
+            Err(_) => Ok(SurveyInput::Table(value.extract::<PyTable>()?)),
+        }
+    }
+}
+
+/// A well's trajectory: tied in at its slot when it lists one, else at `tie_in`.
+pub fn well(
+    input: SurveyInput,
+    units: boresight_pipeline::Units,
+    method: boresight_survey::Method,
+) -> PyResult<(Trajectory, String)> {
+    let (mut s, source) = survey(input, units)?;
+    let options = SurveyOptions {
+        tie_in: slot_tie_in(&s).unwrap_or_default(),
+        units,
+        method,
+        vs_azimuth: None,
+    };
+    let t = survey_trajectory(&mut s, &source, &options).map_err(errors::pipeline)?;
+    Ok((t, source))
 }
 
 /// The trajectory table, the work done with the GIL released.

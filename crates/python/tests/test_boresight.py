@@ -73,6 +73,50 @@ def test_trajectory_with_an_error_model_gives_the_command_lines_covariance(cli, 
     assert meta["error_model"].endswith("A001Mc")
 
 
+def test_solve_and_calibrate_give_the_command_lines_results(cli, tmp_path):
+    readings = str(FIXTURES / "solve" / "stations.csv")
+    out = tmp_path / "s.csv"
+    run_cli(cli, "solve", readings, "--calibration", PROBE, "--declination", "0", "-o", str(out))
+    table = boresight.solve(readings, calibration=PROBE, declination=0.0)
+    expected = pacsv.read_csv(out)
+    assert table.column_names == expected.column_names
+    same_numbers(table, expected, [c for c in table.column_names if c not in ("qc", "temp")])
+    # A stand run from the simulator, calibrated both ways: the same file.
+    stand = tmp_path / "stand.csv"
+    run_cli(cli, "simulate", "--stand", "24", "--calibration", PROBE, "-o", str(stand))
+    fitted = tmp_path / "fitted.toml"
+    run_cli(cli, "calibrate", str(stand), "--ref-b-total", "50000", "--ref-dip", "65",
+            "-o", str(fitted))
+    text, report = boresight.calibrate(stand, ref_b_total=50000, ref_dip=65)
+    assert text == fitted.read_text()
+    assert "residuals" in report and "after" in report
+    with pytest.raises(boresight.SetupError, match="total field"):
+        boresight.calibrate(stand)
+
+
+def test_clearance_gives_the_command_lines_separation_factors(cli, tmp_path):
+    ref = str(FIXTURES / "clearance" / "reference_well.csv")
+    offsets = {name: str(FIXTURES / "clearance" / f"{name}_well.csv")
+               for name in ["offset_01", "offset_02"]}
+    out = tmp_path / "c.csv"
+    run_cli(cli, "clearance", ref, "--offset", offsets["offset_01"], "--offset",
+            offsets["offset_02"], "--error-model", "iscwsa-mwd-rev4", "--ref-b-total", "50000",
+            "--ref-dip", "65", "--declination", "3", "-o", str(out))
+    expected = pacsv.read_csv(out)
+    table = boresight.clearance(ref, offsets, error_model="iscwsa-mwd-rev4",
+                                ref_b_total=50000, ref_dip=65, declination=3)
+    assert table.column_names == expected.column_names
+    assert table.column("offset").to_pylist() == [
+        n.replace("_well", "") for n in expected.column("offset").to_pylist()
+    ]
+    same_numbers(table, expected, [c for c in table.column_names if c != "offset"])
+    # The offsets as Arrow tables: the same numbers.
+    as_tables = {n: boresight.read_table(p) for n, p in offsets.items()}
+    again = boresight.clearance(ref, as_tables, error_model="iscwsa-mwd-rev4",
+                                ref_b_total=50000, ref_dip=65, declination=3)
+    same_numbers(again, table, ["sf", "cc_dist"])
+
+
 @pytest.mark.parametrize("make", ["pyarrow", "polars", "pandas"])
 def test_a_survey_table_goes_in_from_any_arrow_producer(make):
     md, inc, azi = [0.0, 100.0, 200.0, 300.0], [0.0, 5.0, 10.0, 15.0], [0.0, 45.0, 45.0, 50.0]

@@ -44,7 +44,7 @@ pub use clearance::{
 pub use inspect::{inspect_json, inspect_text};
 pub use metadata::{reference_metadata, solver_metadata};
 pub use msa::{msa_metadata, msa_report};
-pub use output::{Rows, process_output, trajectory_output};
+pub use output::{Rows, process_output, solve_output, trajectory_output};
 pub use process::{process_table, solve_table, stations_table};
 pub use trajectory::{
     RowKinds, station_rows, trajectory_metadata, trajectory_summary, trajectory_table,

@@ -5,14 +5,37 @@
 use std::path::Path;
 
 use boresight_formats::Table;
-use boresight_pipeline::{Covariance, Processed, Settings, StationMode, UncertaintySettings};
+use boresight_pipeline::{
+    Covariance, Processed, Settings, SolvedReading, StationMode, UncertaintySettings,
+};
+use boresight_solver::Solver;
+use boresight_solver::msa::MsaFit;
 use boresight_survey::{Point, TieIn, Trajectory};
 
 use crate::metadata::{reference_metadata, solver_metadata};
 use crate::msa::msa_metadata;
-use crate::process::process_table;
+use crate::process::{process_table, solve_table};
 use crate::trajectory::{RowKinds, station_rows, trajectory_metadata, trajectory_table};
 use crate::uncertainty::{covariance_columns, uncertainty_columns, uncertainty_metadata};
+
+/// `solve`'s table: one row per reading, and as metadata the tool, the input, the solve's
+/// settings (model, declination, calibration file) and the MSA fit when there was one.
+pub fn solve_output(
+    solved: &[SolvedReading],
+    fit: Option<&MsaFit>,
+    solver: &Solver,
+    calibration: Option<&Path>,
+    input: &Path,
+) -> Table {
+    let mut table = solve_table(solved);
+    table.metadata = vec![
+        ("tool".into(), boresight_formats::tool()),
+        ("input".into(), input.display().to_string()),
+    ];
+    table.metadata.extend(solver_metadata(solver, calibration));
+    table.metadata.extend(msa_metadata(fit));
+    table
+}
 
 /// `process`'s table of one log: the trajectory with what each station measured, the
 /// covariance columns when the settings named an error model, and the run's settings as

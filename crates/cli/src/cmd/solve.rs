@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 use boresight_formats::{read_station_readings, write_table_with};
 use boresight_pipeline::{PipelineError, run_assumptions, solve_readings, station_assumptions};
-use boresight_render::{msa_metadata, msa_report, solve_table, solver_metadata};
+use boresight_render::{msa_report, solve_output};
 use boresight_solver::Solver;
 
 use crate::Outcome;
@@ -54,15 +54,13 @@ pub fn run(args: &Args) -> Result<Outcome> {
                 source,
             }
         })?;
-    let mut table = solve_table(&solved);
-    table.metadata = vec![
-        ("tool".into(), boresight_formats::tool()),
-        ("input".into(), args.raw.display().to_string()),
-    ];
-    table
-        .metadata
-        .extend(solver_metadata(&solver, args.sensor.calibration.as_deref()));
-    table.metadata.extend(msa_metadata(fit.as_ref()));
+    let table = solve_output(
+        &solved,
+        fit.as_ref(),
+        &solver,
+        args.sensor.calibration.as_deref(),
+        &args.raw,
+    );
     if let Some(fit) = &fit {
         let mds: Vec<f64> = readings.iter().map(|r| r.md).collect();
         eprint!("{}", msa_report(fit, &mds, None));

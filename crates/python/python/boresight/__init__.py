@@ -29,8 +29,11 @@ from ._boresight import (
     ModelError,
     SetupError,
     __version__,
+    calibrate,
+    clearance,
     models,
     process_log,
+    solve,
     trajectory,
 )
 
@@ -40,9 +43,12 @@ __all__ = [
     "ModelError",
     "SetupError",
     "__version__",
+    "calibrate",
+    "clearance",
     "models",
     "process_log",
     "read_table",
+    "solve",
     "trajectory",
     "write_table",
 ]

@@ -66,6 +66,60 @@ def trajectory(
     ``error_model`` names a model (an OWSG id or short name, ``iscwsa-mwd-rev4``, or a
     model file)."""
 
+def clearance(
+    reference: _Path | Any,
+    offsets: dict[str, _Path | Any],
+    *,
+    error_model: str,
+    units: str = "m",
+    method: str = "minimum-curvature",
+    declination: float | None = None,
+    grid_convergence: float | None = None,
+    site: Sequence[float] | None = None,
+    date: str | None = None,
+    ref_gravity: float | None = None,
+    ref_b_total: float | None = None,
+    ref_dip: float | None = None,
+    latitude: float | None = None,
+    k: float | None = None,
+    sigma_pa: float | None = None,
+    surface_margin: float | None = None,
+    ref_hole: float | None = None,
+    offset_hole: float | None = None,
+) -> pa.Table:
+    """Closest approach and ISCWSA separation factor of each offset (name -> file or Arrow
+    table) against the reference, one row per reference station per offset; the rule's
+    k, sigma_pa (m), surface_margin (m) and hole diameters (inches) as in the command."""
+
+def solve(
+    path: _Path,
+    *,
+    calibration: _Path | None = None,
+    declination: float | None = None,
+    grid_convergence: float | None = None,
+    site: Sequence[float] | None = None,
+    date: str | None = None,
+    ref_gravity: float | None = None,
+    ref_b_total: float | None = None,
+    ref_dip: float | None = None,
+    accel_unit: str = "g",
+    msa: bool = False,
+) -> pa.Table:
+    """Averaged station readings (md, gx..bz[, temp_c]) to angles and QC, one row each."""
+
+def calibrate(
+    path: _Path,
+    *,
+    ref_b_total: float | None = None,
+    ref_dip: float | None = None,
+    ref_gravity: float | None = None,
+    site: Sequence[float] | None = None,
+    date: str | None = None,
+    accel_unit: str = "g",
+) -> tuple[str, str]:
+    """A stand run to the probe's calibration: (the calibration file's TOML text, the
+    fit's report)."""
+
 def read_table(path: _Path) -> pa.Table:
     """A table file (CSV, JSON, WITSML, LAS; Parquet by pyarrow) as a pyarrow.Table."""
 
