@@ -1,11 +1,13 @@
 """The Python package against the command line on the same work, and the error model
 against welleng in the same Python process (docs/benchmarks.md#the-python-package).
 
-    python scripts/bench/python_speed.py BORESIGHT_BIN LOG [STATIONS] [ROUNDS]
+    python scripts/bench/python_speed.py BORESIGHT_BIN LOG [STATIONS] [ROUNDS] [CLEARANCE_SET]
 
 Interleaved rounds (the machine is shared): each round runs the CLI, then the Python call,
 on the same input; the figures are each side's median and range. STATIONS (default 100000)
 is the size of the synthetic survey for the error model; welleng runs once on it.
+CLEARANCE_SET (default /tmp/clr) is a folder from scripts/bench/make_clearance_set.py: its
+reference against its offsets, and a stand run simulated there for `calibrate`.
 """
 
 import math
@@ -43,8 +45,36 @@ def report(name, cli, py):
           f"Python {m_py:.3f} s ({min(py):.3f}-{max(py):.3f}), Python/CLI {m_py / m_cli:.3f}")
 
 
-def main(bin_path: str, log: str, stations: int = 100_000, rounds: int = 5) -> None:
+def main(bin_path: str, log: str, stations: int = 100_000, rounds: int = 5,
+         clearance_set: str = "/tmp/clr") -> None:
     tmp = Path(tempfile.mkdtemp())
+    clr = Path(clearance_set)
+    if clr.is_dir():
+        ref = clr / "reference.csv"
+        offsets = sorted(p for p in clr.glob("offset_*.csv"))
+        args = ["--error-model", "A001Mc", "--ref-b-total", "50000", "--ref-dip", "72",
+                "--declination", "-4"]
+        cli, py = [], []
+        for _ in range(rounds):
+            cli.append(timed(lambda: subprocess.run(
+                [bin_path, "clearance", str(ref), *sum((["--offset", str(o)] for o in offsets), []),
+                 *args, "-o", str(tmp / "c.parquet")], check=True, capture_output=True)))
+            py.append(timed(lambda: boresight.write_table(boresight.clearance(
+                str(ref), {o.stem: str(o) for o in offsets}, error_model="A001Mc",
+                ref_b_total=50000, ref_dip=72, declination=-4), tmp / "d.parquet")))
+        report(f"clearance, {len(offsets)} offsets (to Parquet)", cli, py)
+        stand = tmp / "stand.mcap"
+        subprocess.run([bin_path, "simulate", "--stand", "72", "--calibration",
+                        str(Path(__file__).parents[2] / "fixtures" / "solve" / "probe.toml"),
+                        "-o", str(stand)], check=True, capture_output=True)
+        cli, py = [], []
+        for _ in range(rounds):
+            cli.append(timed(lambda: subprocess.run(
+                [bin_path, "calibrate", str(stand), "--ref-b-total", "50000", "--ref-dip", "65",
+                 "-o", str(tmp / "p.toml")], check=True, capture_output=True)))
+            py.append(timed(lambda: (tmp / "q.toml").write_text(boresight.calibrate(
+                stand, ref_b_total=50000, ref_dip=65)[0])))
+        report("calibrate, a 72-orientation stand run", cli, py)
     cli, py = [], []
     for _ in range(rounds):
         cli.append(timed(lambda: subprocess.run(
@@ -84,4 +114,6 @@ def main(bin_path: str, log: str, stations: int = 100_000, rounds: int = 5) -> N
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2], *(int(a) for a in sys.argv[3:]))
+    extra = sys.argv[3:]
+    numbers = [int(a) for a in extra[:2]]
+    main(sys.argv[1], sys.argv[2], *numbers, *extra[2:3])

@@ -39,13 +39,15 @@ fn warn(py: Python<'_>, text: &str) -> PyResult<()> {
 }
 
 /// Raw probe log (MCAP or CSV) -> stations -> angles -> QC -> trajectory, as a
-/// `pyarrow.Table` with `boresight process`'s columns and metadata.
+/// `pyarrow.Table` with `boresight process`'s columns and metadata. `progress`, when
+/// given, is called with the fraction read (0 to 1) as the read goes on; an exception it
+/// raises is raised once the run ends, and it is not called again.
 #[pyfunction]
 #[pyo3(signature = (
     path, *, calibration=None, declination=None, grid_convergence=None, site=None, date=None,
     ref_gravity=None, ref_b_total=None, ref_dip=None, accel_unit="g", stations=None,
     units="m", method="minimum-curvature", tie_in=None, vs_azimuth=None, msa=false,
-    error_model=None, latitude=None, sigma=None, skip_corrupt=false
+    error_model=None, latitude=None, sigma=None, skip_corrupt=false, progress=None
 ))]
 #[allow(clippy::too_many_arguments)] // ok: Python keyword arguments, one per option
 fn process_log(
@@ -70,6 +72,7 @@ fn process_log(
     latitude: Option<f64>,
     sigma: Option<f64>,
     skip_corrupt: bool,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<Py<PyAny>> {
     let args = ProcessArgs {
         path,
@@ -94,6 +97,7 @@ fn process_log(
         latitude,
         sigma,
         skip_corrupt,
+        progress,
     };
     Ok(process::run(py, &args)?.into_pyarrow(py)?.unbind())
 }

@@ -5,7 +5,8 @@
 use std::path::PathBuf;
 
 use boresight_pipeline::{
-    Log, PipelineError, ReadOptions, Settings, StationMode, load_probe, process_log,
+    Log, PipelineError, ReadOptions, ReadProgress, Settings, StationMode, load_probe,
+    process_log,
 };
 use boresight_render::process_output;
 use boresight_solver::{ProbeModel, SolveModel, Solver};
@@ -32,6 +33,9 @@ pub struct ProcessArgs {
     pub latitude: Option<f64>,
     pub sigma: Option<f64>,
     pub skip_corrupt: bool,
+    /// Called with the fraction of the log read (0..1) every 65 536 samples, when the log
+    /// says its time span.
+    pub progress: Option<Py<PyAny>>,
 }
 
 /// The pipeline's settings from the arguments.
@@ -73,14 +77,26 @@ fn settings(a: &ProcessArgs) -> PyResult<Settings> {
     Ok(s)
 }
 
-/// Runs the pipeline on one log with the GIL released.
+/// Runs the pipeline on one log with the GIL released (taken back only to call
+/// `progress`).
 pub fn run(py: Python<'_>, a: &ProcessArgs) -> PyResult<PyTable> {
     let settings = settings(a)?;
     let path = a.path.clone();
+    let mut failed: Option<PyErr> = None;
     let (table, warnings) = py
         .detach(|| {
             let log = Log::open(&path)?;
-            let p = process_log(&log, &settings, &mut |_| {})?;
+            let span = log.time_span().filter(|(start, end)| end > start);
+            let mut tick = |r: ReadProgress| {
+                if let (Some(callback), Some((start, end)), None) = (&a.progress, span, &failed) {
+                    let done = (r.t_ns - start) as f64 / (end - start) as f64;
+                    let fraction = done.clamp(0.0, 1.0);
+                    if let Err(e) = Python::attach(|py| callback.call1(py, (fraction,))) {
+                        failed = Some(e);
+                    }
+                }
+            };
+            let p = process_log(&log, &settings, &mut tick)?;
             let mut warnings: Vec<String> = settings
                 .assumptions()
                 .iter()
@@ -92,6 +108,9 @@ pub fn run(py: Python<'_>, a: &ProcessArgs) -> PyResult<PyTable> {
             Ok::<_, PipelineError>((process_output(&p, &settings, &path), warnings))
         })
         .map_err(errors::pipeline)?;
+    if let Some(e) = failed {
+        return Err(e);
+    }
     for w in warnings {
         warn(py, &format!("{}: {w}", a.path.display()))?;
     }

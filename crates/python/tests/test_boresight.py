@@ -49,6 +49,20 @@ def test_process_log_gives_the_command_lines_numbers(cli, tmp_path):
     assert meta["ref_b_total_nt"] == "50000"
 
 
+@pytest.mark.filterwarnings("ignore::UserWarning")
+def test_progress_is_reported_as_a_fraction_read(tmp_path):
+    # A log of more than 65 536 samples, so that the read reports along the way.
+    log = tmp_path / "long.csv"
+    rows = ["time_s,gx,gy,gz,bx,by,bz,md_m"]
+    rows += [f"{k * 0.01:.2f},0,0,1,20000,0,45000,{100 + (k // 2000) * 10}"
+             for k in range(150_000)]
+    log.write_text("\n".join(rows) + "\n")
+    seen = []
+    boresight.process_log(str(log), declination=0.0, progress=seen.append)
+    assert len(seen) == 2 and all(0.0 < f <= 1.0 for f in seen), seen
+    assert seen == sorted(seen)
+
+
 def test_what_a_run_assumes_is_a_warning():
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")

@@ -1,7 +1,7 @@
 """Type stubs of boresight (the functions are implemented in Rust, boresight._boresight)."""
 
 import os
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 import pyarrow as pa
 
@@ -36,12 +36,13 @@ def process_log(
     latitude: float | None = None,
     sigma: float | None = None,
     skip_corrupt: bool = False,
+    progress: Callable[[float], object] | None = None,
 ) -> pa.Table:
     """A raw probe log (MCAP or CSV) through the whole pipeline: stations, angles, QC,
     trajectory (and its covariance with ``error_model``). ``stations``: None for the stops,
     else the bin length in metres of a moving log. Angles in degrees; ``site`` is
     (latitude, longitude[, altitude_m]) with ``date`` YYYY-MM-DD for the World Magnetic
-    Model."""
+    Model. ``progress`` is called with the fraction of the log read (0 to 1)."""
 
 def trajectory(
     survey: _Path | Any,
