@@ -5,8 +5,7 @@
 use std::path::PathBuf;
 
 use boresight_pipeline::{
-    Log, PipelineError, ReadOptions, ReadProgress, Settings, StationMode, load_probe,
-    process_log,
+    Log, PipelineError, ReadOptions, ReadProgress, Settings, StationMode, load_probe, process_log,
 };
 use boresight_render::process_output;
 use boresight_solver::{ProbeModel, SolveModel, Solver};
