@@ -58,8 +58,3 @@ pub fn compute(
     };
     Ok(survey_trajectory(survey, source, &options)?)
 }
-
-/// The tie-in at the survey's own first row, when the file lists its position there.
-pub fn slot_tie_in(survey: &SurveyColumns) -> Option<TieIn> {
-    boresight_pipeline::slot_tie_in(survey)
-}

@@ -199,9 +199,10 @@ fn stated_unit(name: &str) -> Option<Stated> {
 
 /// The unit a word names (a header's bracket, a units row's cell), any case.
 fn unit_word(word: &str) -> Option<Stated> {
+    if let Some(units) = Units::from_symbol(word) {
+        return Some(Stated::Length(units));
+    }
     match word.trim().to_ascii_lowercase().as_str() {
-        "m" | "meter" | "meters" | "metre" | "metres" => Some(Stated::Length(Units::M)),
-        "ft" | "feet" | "foot" => Some(Stated::Length(Units::Ft)),
         "deg" | "degree" | "degrees" | "°" | "dega" => Some(Stated::Degrees),
         "rad" | "radian" | "radians" => Some(Stated::Radians),
         _ => None,

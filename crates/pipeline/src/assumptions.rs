@@ -8,7 +8,7 @@ use boresight_solver::QcLimits;
 use boresight_types::STANDARD_GRAVITY;
 
 use crate::process::{Processed, Settings};
-use crate::run_median::RunMedian;
+use crate::run_median::{RunMedian, median};
 
 /// One assumption of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,12 +41,7 @@ impl Assumption {
 /// [`STANDARD_GRAVITY`] or near its inverse says the readings were taken in the other unit
 /// (every station then fails the gravity check, which would say nothing of why).
 pub fn gravity_scale(g_totals: impl Iterator<Item = f64>) -> Option<Assumption> {
-    let mut v: Vec<f64> = g_totals.filter(|g| g.is_finite()).collect();
-    if v.is_empty() {
-        return None;
-    }
-    v.sort_by(f64::total_cmp);
-    let median_g = v[v.len() / 2];
+    let (median_g, _) = median(g_totals)?;
     let near = |x: f64, tol: f64| (median_g / x - 1.0).abs() < tol;
     (near(STANDARD_GRAVITY, 0.05) || near(1.0 / STANDARD_GRAVITY, 0.05))
         .then_some(Assumption::GravityScale { median_g })

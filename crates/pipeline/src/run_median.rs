@@ -55,7 +55,7 @@ pub fn with_run_median<'a>(
 }
 
 /// The median of the finite values and how many there were; `None` when there are none.
-fn median(values: impl Iterator<Item = f64>) -> Option<(f64, usize)> {
+pub(crate) fn median(values: impl Iterator<Item = f64>) -> Option<(f64, usize)> {
     let mut v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
     if v.is_empty() {
         return None;

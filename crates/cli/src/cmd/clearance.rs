@@ -74,7 +74,8 @@ fn well(path: &Path, units: Units, args: &SurveyArgs) -> Result<Trajectory> {
 /// The trajectory of a survey read from `path`.
 fn well_of(path: &Path, mut survey: SurveyColumns, args: &SurveyArgs) -> Result<Trajectory> {
     let source = path.display().to_string();
-    let tie_in = survey_input::slot_tie_in(&survey).unwrap_or(args.tie_in.unwrap_or_default());
+    let tie_in =
+        boresight_pipeline::slot_tie_in(&survey).unwrap_or(args.tie_in.unwrap_or_default());
     let radians = survey_input::radians_warning(&survey, &source);
     let t = survey_input::compute(&mut survey, &source, &tie_in, args)?;
     if let Some(w) = radians {

@@ -58,7 +58,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let tie_in = args
         .survey_args
         .tie_in
-        .or_else(|| survey_input::slot_tie_in(&survey))
+        .or_else(|| boresight_pipeline::slot_tie_in(&survey))
         .unwrap_or_default();
     let stations = survey.md.len();
     let radians = survey_input::radians_warning(&survey, &source);
