@@ -96,6 +96,9 @@ pub enum Var {
     Station(StationVar),
     /// A value of the run (field, gravity, latitude).
     Run(RunVar),
+    /// Column `i` of [`ErrorModel::given`]: a value the caller worked out for each station
+    /// (the probe's own terms, docs/model.md#the-probes-own-uncertainty).
+    Given(usize),
 }
 
 /// The three weights of a term (docs/model.md#position-uncertainty: ∂D, ∂I, ∂A per unit error) and, for a term
@@ -163,6 +166,11 @@ pub struct ErrorModel {
     /// The model is of ISCWSA Rev 5 or later, whose surveys from the surface carry the
     /// slot allowance (Definition §4.7.1.1): from its `framework`.
     pub surface_allowance: bool,
+    /// Values given per station, one column per [`Var::Given`] index, each as long as the
+    /// survey it is evaluated on: the weights of terms worked out for one survey (the
+    /// probe's own). Empty for a library model. At a point between stations a column is
+    /// interpolated linearly in MD.
+    pub given: Vec<Vec<f64>>,
 }
 
 /// What the content hash recomputed from a file (its RFC 8785 canonical JSON) said of the
@@ -199,7 +207,78 @@ impl HashCheck {
 /// Library capabilities the engine evaluates (a term's `requires`).
 const SUPPORTED_CAPABILITIES: &[&str] = &["xcl_position_direct"];
 
+impl Term {
+    /// Whether the term's weights are given per station ([`Term::given`]) rather than by
+    /// the library's formulas.
+    pub fn is_given(&self) -> bool {
+        let mut leaves = Vec::new();
+        self.weights.inclination.leaves(&mut leaves);
+        self.weights.azimuth.leaves(&mut leaves);
+        leaves.iter().any(|v| matches!(v, Var::Given(_)))
+    }
+
+    /// A term whose weights are given per station (columns of [`ErrorModel::given`]):
+    /// `columns` holds the inclination and azimuth weights' columns and the north, east and
+    /// vertical ones of the direction's change (∂t), which replace them at vertical
+    /// stations. No depth part. `magnitude` multiplies the weights (1σ, in their unit).
+    pub fn given(
+        name: String,
+        description: String,
+        propagation: Propagation,
+        magnitude: f64,
+        columns: [usize; 5],
+    ) -> Term {
+        let leaf = |c: usize| Expr::Leaf(Var::Given(c));
+        Term {
+            formulas: [
+                "0".into(),
+                format!("given[{}]", columns[0]),
+                format!("given[{}]", columns[1]),
+            ],
+            name,
+            description,
+            propagation,
+            magnitude,
+            magnitude_as_given: magnitude,
+            unit: "-".into(),
+            weights: Weights {
+                depth: Expr::Num(0.0),
+                inclination: leaf(columns[0]),
+                azimuth: leaf(columns[1]),
+                singular: Some([leaf(columns[2]), leaf(columns[3]), leaf(columns[4])]),
+            },
+            position_direct: false,
+        }
+    }
+}
+
 impl ErrorModel {
+    /// A model built by the caller for one survey (the probe's own,
+    /// docs/model.md#the-probes-own-uncertainty): its terms and the per-station columns
+    /// their [`Var::Given`] weights read. Evaluated as a Rev 5 model would be, without the
+    /// slot allowance (a probe's own terms say nothing of the slot).
+    pub fn from_terms(
+        id: &str,
+        long_name: &str,
+        terms: Vec<Term>,
+        given: Vec<Vec<f64>>,
+    ) -> ErrorModel {
+        ErrorModel {
+            id: id.to_string(),
+            short_name: id.to_string(),
+            long_name: long_name.to_string(),
+            revision: String::new(),
+            declared_hash: None,
+            file_sha256: String::new(),
+            hash_check: HashCheck::NotDeclared,
+            library: "boresight:own".to_string(),
+            origin: "computed".to_string(),
+            terms,
+            surface_allowance: false,
+            given,
+        }
+    }
+
     /// A model bundled with the tool, by id (`A001Mc`, `generic_iscwsa:A001Mc`) or short
     /// name (`MWD+SRGM`, any case), or `iscwsa-mwd-rev4`.
     pub fn bundled(name: &str) -> Result<Self, ModelError> {
@@ -363,6 +442,7 @@ impl ErrorModel {
             terms,
             surface_allowance: framework_revision(&model.metadata.framework)
                 .is_some_and(|r| r >= 5.0),
+            given: Vec::new(),
         })
     }
 

@@ -92,6 +92,9 @@ pub fn propagate_with(
             return Err(UncertaintyError::PointOutside { md: v.md });
         }
     }
+    if model.given.iter().any(|c| c.len() != n) {
+        return Err(UncertaintyError::Lengths);
+    }
     let bound = bind(model, field)?;
     let surface_allowance = field
         .first_station_allowance
@@ -113,8 +116,9 @@ pub fn propagate_with(
     let mut order: Vec<usize> = (0..points.len()).collect();
     order.sort_by_key(|&i| points[i].interval);
     let sorted: Vec<Virtual> = order.iter().map(|&i| points[i]).collect();
-    let mut point_weights = BlockWeights::new(bound.len());
-    fill_virtual_columns(&mut point_weights.cols, survey, field, &sorted);
+    let given = &model.given;
+    let mut point_weights = BlockWeights::new(bound.len(), given.len());
+    fill_virtual_columns(&mut point_weights.cols, survey, field, given, &sorted);
     point_weights.weights(&bound, &used, sorted.len());
     let mut walk = Walk {
         model,
@@ -128,9 +132,9 @@ pub fn propagate_with(
         next_point: 0,
         at_points: vec![Covariance::default(); sorted.len()],
     };
-    let mut here = BlockWeights::new(bound.len());
-    let mut next = BlockWeights::new(bound.len());
-    here.evaluate(&bound, &used, survey, field, 0, BLOCK.min(n));
+    let mut here = BlockWeights::new(bound.len(), given.len());
+    let mut next = BlockWeights::new(bound.len(), given.len());
+    here.evaluate(&bound, given, &used, survey, field, 0, BLOCK.min(n));
     let mut start = 0;
     while start < n {
         let end = (start + BLOCK).min(n);
@@ -139,7 +143,15 @@ pub fn propagate_with(
             || walk.block(&here, start, rows, &mut per_source),
             || {
                 if end < n {
-                    next.evaluate(&bound, &used, survey, field, end, (end + BLOCK).min(n));
+                    next.evaluate(
+                        &bound,
+                        given,
+                        &used,
+                        survey,
+                        field,
+                        end,
+                        (end + BLOCK).min(n),
+                    );
                 }
             },
         );
@@ -544,6 +556,7 @@ fn b_name(model: &ErrorModel, t: usize) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Term;
     use nalgebra::{Matrix3, Vector3};
 
     #[test]
@@ -559,5 +572,72 @@ mod tests {
         let (major, minor, azi) = cov.horizontal_ellipse(2.0);
         assert!((major - 6.0).abs() < 1e-12 && (minor - 2.0).abs() < 1e-12);
         assert!((azi - a).abs() < 1e-12);
+    }
+
+    /// A term whose weights are given per station propagates exactly as the library term
+    /// whose formulas give those values (XYM1: ∂I = |sin I| σ), vertical stations included
+    /// (where the given direction change replaces the angle weights).
+    #[test]
+    fn given_weights_propagate_as_the_formulas_they_tabulate() {
+        let mut library = ErrorModel::find("A001Mc").expect("bundled"); // ok: test
+        library
+            .terms
+            .retain(|t| t.name == "XYM1" || t.name == "DRFR");
+        let xym1 = library
+            .terms
+            .iter()
+            .find(|t| t.name == "XYM1")
+            .expect("term"); // ok: test
+        let md = [0.0, 100.0, 200.0, 300.0, 400.0, 500.0];
+        let d = f64::to_radians;
+        let inc = [0.0, 0.0, d(5.0), d(20.0), d(40.0), d(41.0)];
+        let azi = [0.0, 0.0, d(30.0), d(35.0), d(40.0), d(42.0)];
+        let tvd = [0.0, 100.0, 199.9, 298.0, 390.0, 470.0];
+        let survey = Survey {
+            md: &md,
+            inc: &inc,
+            azi: &azi,
+            tvd: &tvd,
+        };
+        let field = Field::new(9.80665, 50_000.0, d(65.0));
+        // Columns: ∂I, ∂A, then ∂t (north, east, vertical) = ∂I ∂t/∂I.
+        let mut given = vec![Vec::new(); 5];
+        for k in 0..md.len() {
+            let (_, dt_di, _) = direction(inc[k], azi[k]);
+            let wi = inc[k].sin().abs();
+            given[0].push(wi);
+            given[1].push(0.0);
+            for (c, x) in dt_di.iter().enumerate() {
+                given[2 + c].push(wi * x);
+            }
+        }
+        let own = Term::given(
+            "XYM1".into(),
+            String::new(),
+            xym1.propagation,
+            xym1.magnitude,
+            [0, 1, 2, 3, 4],
+        );
+        let drfr = library
+            .terms
+            .iter()
+            .find(|t| t.name == "DRFR")
+            .cloned()
+            .expect("term"); // ok: test
+        let tabulated = ErrorModel::from_terms("own", "test", vec![drfr, own], given);
+        let want = propagate(&library, &field, &survey, None).expect("propagates"); // ok: test
+        let got = propagate(&tabulated, &field, &survey, None).expect("propagates"); // ok: test
+        for (w, g) in want.iter().zip(&got) {
+            for (a, b) in w.nev_terms().iter().zip(g.nev_terms()) {
+                assert!((a - b).abs() <= 1e-15 * a.abs().max(1e-6), "{a} vs {b}");
+            }
+        }
+        // A column of the wrong length is refused.
+        let mut short = tabulated.clone();
+        short.given[3].pop();
+        assert!(matches!(
+            propagate(&short, &field, &survey, None),
+            Err(UncertaintyError::Lengths)
+        ));
     }
 }

@@ -35,6 +35,9 @@ pub(crate) const ALL_COLUMNS: usize = COLUMNS * 4;
 
 /// The column holding `f` of station column `c`.
 fn derived(c: usize, f: Fun1) -> Option<usize> {
+    if c >= COLUMNS {
+        return None; // a given column: no derived columns kept
+    }
     let k = match f {
         Fun1::Sin => 0,
         Fun1::Cos => 1,
@@ -72,6 +75,7 @@ impl Node {
                         }
                     },
                 }),
+                Var::Given(i) => Expr::Leaf(ALL_COLUMNS + i),
                 Var::Station(s) => Expr::Leaf(match s {
                     // Inc, with vertical stations moved to POSITION_DIRECT_VERTICAL_INC.
                     StationVar::Inc if near_vertical => INC_NEAR_VERTICAL,
@@ -109,7 +113,11 @@ impl Node {
     pub(crate) fn columns(&self, used: &mut [bool; ALL_COLUMNS]) {
         match self {
             Node::Num(_) => {}
-            Node::Col(c) => used[*c] = true,
+            Node::Col(c) => {
+                if let Some(u) = used.get_mut(*c) {
+                    *u = true;
+                }
+            }
             Node::Call1(_, a) => a.columns(used),
             Node::Call2(_, a, b) => {
                 a.columns(used);
@@ -205,9 +213,10 @@ pub(crate) struct BlockWeights {
 }
 
 impl BlockWeights {
-    pub(crate) fn new(terms: usize) -> Self {
+    /// Room for `terms` terms' weights and `given` given columns.
+    pub(crate) fn new(terms: usize, given: usize) -> Self {
         Self {
-            cols: (0..ALL_COLUMNS)
+            cols: (0..ALL_COLUMNS + given)
                 .map(|_| Vec::with_capacity(BLOCK))
                 .collect(),
             w: (0..terms)
@@ -217,9 +226,11 @@ impl BlockWeights {
         }
     }
 
+    #[allow(clippy::too_many_arguments)] // the block, and what it is evaluated from
     pub(crate) fn evaluate(
         &mut self,
         bound: &[Bound],
+        given: &[Vec<f64>],
         used: &[bool; ALL_COLUMNS],
         survey: &Survey<'_>,
         field: &Field,
@@ -227,6 +238,10 @@ impl BlockWeights {
         end: usize,
     ) {
         fill_columns(&mut self.cols, survey, field, start, end);
+        for (col, given) in self.cols[ALL_COLUMNS..].iter_mut().zip(given) {
+            col.clear();
+            col.extend_from_slice(&given[start..end]);
+        }
         self.weights(bound, used, end - start);
     }
 
@@ -356,10 +371,25 @@ pub(crate) fn fill_virtual_columns(
     cols: &mut [Vec<f64>],
     s: &Survey<'_>,
     field: &Field,
+    given: &[Vec<f64>],
     points: &[Virtual],
 ) {
     for c in cols.iter_mut().take(COLUMNS) {
         c.clear();
+    }
+    // Given columns at a point: linear in MD between the interval's stations.
+    for (col, given) in cols[ALL_COLUMNS..].iter_mut().zip(given) {
+        col.clear();
+        col.extend(points.iter().map(|v| {
+            let k = v.interval;
+            let span = s.md[k + 1] - s.md[k];
+            let f = if span > 0.0 {
+                (v.md - s.md[k]) / span
+            } else {
+                0.0
+            };
+            given[k] + f * (given[k + 1] - given[k])
+        }));
     }
     for v in points {
         let k = v.interval;
