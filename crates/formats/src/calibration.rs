@@ -5,7 +5,9 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use boresight_types::calibration::{CalibrationSpec, Mounting, MountingAngles, TriadSpec};
+use boresight_types::calibration::{
+    CalibrationSpec, CalibrationUncertainty, Mounting, MountingAngles, TriadSpec,
+};
 use serde::Deserialize;
 
 use crate::error::{FormatError, Result};
@@ -15,6 +17,90 @@ use crate::error::{FormatError, Result};
 struct FileLayout {
     magnetometer: Option<TriadSection>,
     accelerometer: Option<TriadSection>,
+    uncertainty: Option<UncertaintySection>,
+}
+
+/// The `[uncertainty]` section: the stand fit's parameter covariance
+/// (docs/reference/formats.md#calibration-file).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct UncertaintySection {
+    parameters: Vec<String>,
+    values: Vec<f64>,
+    covariance: Vec<Vec<f64>>,
+    stills: usize,
+    gravity_rms: f64,
+    field_rms: f64,
+    dip_rms: f64,
+}
+
+impl UncertaintySection {
+    /// The section checked (as many values and covariance rows as parameters, finite, the
+    /// covariance symmetric with a non-negative diagonal) as plain values; dip to radians.
+    fn into_plain(self, origin: &Path) -> Result<CalibrationUncertainty> {
+        let bad = |what: String| FormatError::invalid(origin, format!("[uncertainty]: {what}"));
+        let n = self.parameters.len();
+        if n == 0 || n > CalibrationUncertainty::MAX_PARAMETERS {
+            return Err(bad(format!(
+                "parameters names {n}; a fit has 1 to {}",
+                CalibrationUncertainty::MAX_PARAMETERS
+            )));
+        }
+        if self.values.len() != n {
+            return Err(bad(format!(
+                "values has {} entries for {n} parameters",
+                self.values.len()
+            )));
+        }
+        if self.covariance.len() != n {
+            return Err(bad(format!(
+                "covariance has {} rows for {n} parameters",
+                self.covariance.len()
+            )));
+        }
+        for (i, row) in self.covariance.iter().enumerate() {
+            if row.len() != n {
+                return Err(bad(format!(
+                    "covariance row {} has {} entries for {n} parameters",
+                    i + 1,
+                    row.len()
+                )));
+            }
+        }
+        for (i, name) in self.parameters.iter().enumerate() {
+            if self.parameters[..i].contains(name) {
+                return Err(bad(format!("parameter {name} is named twice")));
+            }
+            let value = self.values[i];
+            if !value.is_finite() {
+                return Err(bad(format!("the value of {name} is {value}")));
+            }
+            let variance = self.covariance[i][i];
+            if !variance.is_finite() || variance < 0.0 {
+                return Err(bad(format!("the variance of {name} is {variance}")));
+            }
+            for (j, other) in self.parameters.iter().enumerate().take(i) {
+                let (a, b) = (self.covariance[i][j], self.covariance[j][i]);
+                let scale = (variance * self.covariance[j][j]).sqrt();
+                if !a.is_finite() || (a - b).abs() > 1e-9 * scale.max(f64::MIN_POSITIVE) {
+                    return Err(bad(format!(
+                        "the covariance of {name} and {other} is {a} one way and {b} the other"
+                    )));
+                }
+            }
+        }
+        let residual_rms = [self.gravity_rms, self.field_rms, self.dip_rms.to_radians()];
+        if let Some(r) = residual_rms.iter().find(|r| !r.is_finite() || **r < 0.0) {
+            return Err(bad(format!("a residual is {r}")));
+        }
+        Ok(CalibrationUncertainty {
+            parameters: self.parameters,
+            values: self.values,
+            covariance: self.covariance,
+            stills: self.stills,
+            residual_rms,
+        })
+    }
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -82,6 +168,10 @@ pub fn calibration_from_toml(text: &str, origin: &Path) -> Result<CalibrationSpe
     Ok(CalibrationSpec {
         magnetometer: layout.magnetometer.unwrap_or_default().into_spec(),
         accelerometer: layout.accelerometer.unwrap_or_default().into_spec(),
+        uncertainty: layout
+            .uncertainty
+            .map(|u| u.into_plain(origin))
+            .transpose()?,
     })
 }
 
@@ -127,7 +217,42 @@ pub fn calibration_toml(spec: &CalibrationSpec) -> String {
         let [sx, sy, sz] = triad.scale;
         let _ = writeln!(out, "scale = [{sx:?}, {sy:?}, {sz:?}]");
     }
+    if let Some(u) = &spec.uncertainty {
+        write_uncertainty(&mut out, u);
+    }
     out
+}
+
+/// The `[uncertainty]` section, every number in the form that reads back to the same f64.
+fn write_uncertainty(out: &mut String, u: &CalibrationUncertainty) {
+    let _ = writeln!(
+        out,
+        "\n# How well the stand run determined the model (docs/model.md#the-probes-own-uncertainty):\n\
+         # the parameters of the inverse maps g = T (raw - bias), m = M (raw - bias) in g and nT,\n\
+         # their values and covariance, scaled by the stand's residual scatter.\n[uncertainty]"
+    );
+    let list = |values: &mut dyn Iterator<Item = String>| values.collect::<Vec<_>>().join(", ");
+    let names = list(&mut u.parameters.iter().map(|p| format!("{p:?}")));
+    let _ = writeln!(out, "parameters = [{names}]");
+    let _ = writeln!(
+        out,
+        "values = [{}]",
+        list(&mut u.values.iter().map(|v| format!("{v:?}")))
+    );
+    let _ = writeln!(out, "covariance = [");
+    for row in &u.covariance {
+        let _ = writeln!(
+            out,
+            "    [{}],",
+            list(&mut row.iter().map(|v| format!("{v:?}")))
+        );
+    }
+    let _ = writeln!(out, "]");
+    let [g, b, dip] = u.residual_rms;
+    let _ = writeln!(out, "stills = {}", u.stills);
+    let _ = writeln!(out, "gravity_rms = {g:?} # g");
+    let _ = writeln!(out, "field_rms = {b:?} # nT");
+    let _ = writeln!(out, "dip_rms = {:?} # degrees", dip.to_degrees());
 }
 
 /// toml's messages span several lines (a snippet of the file); keep the first line and the
@@ -229,5 +354,69 @@ scale = [1.001, 0.999, 1.0005]
         let e = error_of("[magnetometer\n");
         assert!(e.starts_with("probe.toml: "), "{e}");
         assert!(!e.contains('\n'), "one line: {e}");
+    }
+
+    fn with_uncertainty() -> CalibrationSpec {
+        let mut spec = calibration_from_toml(EXAMPLE, origin()).expect("valid"); // ok: test
+        spec.uncertainty = Some(CalibrationUncertainty {
+            parameters: vec!["accelerometer.T00".into(), "magnetometer.bias_z".into()],
+            values: vec![1.0 / 1.001, 40.000000000000014],
+            covariance: vec![vec![1e-10 / 3.0, -2.5e-9], vec![-2.5e-9, 0.7]],
+            stills: 72,
+            residual_rms: [1.2e-5, 4.9, 1.1e-4],
+        });
+        spec
+    }
+
+    #[test]
+    fn the_uncertainty_section_reads_back_exactly() {
+        let spec = with_uncertainty();
+        let text = calibration_toml(&spec);
+        assert!(text.contains("[uncertainty]"), "{text}");
+        let back = calibration_from_toml(&text, origin()).expect("reads back"); // ok: test
+        let a = spec.uncertainty.expect("set"); // ok: test
+        let b = back.uncertainty.expect("read"); // ok: test
+        assert_eq!(a.parameters, b.parameters);
+        assert_eq!(a.values, b.values);
+        assert_eq!(a.covariance, b.covariance);
+        assert_eq!(a.stills, b.stills);
+        assert_eq!(a.residual_rms[..2], b.residual_rms[..2]);
+        // The dip is written in degrees: back within a rounding of the conversion.
+        assert!((a.residual_rms[2] - b.residual_rms[2]).abs() < 1e-18);
+        // A file without the section still reads, and has none.
+        let plain = calibration_from_toml(EXAMPLE, origin()).expect("valid"); // ok: test
+        assert_eq!(plain.uncertainty, None);
+    }
+
+    #[test]
+    fn a_damaged_uncertainty_section_is_refused_naming_what() {
+        let text = calibration_toml(&with_uncertainty());
+        for (from, to, says) in [
+            (
+                "[-2.5e-9, 0.7]",
+                "[-2.5e-9]",
+                "covariance row 2 has 1 entries",
+            ),
+            ("[-2.5e-9, 0.7]", "[-2.6e-9, 0.7]", "one way"),
+            (
+                "[-2.5e-9, 0.7]",
+                "[-2.5e-9, -0.7]",
+                "variance of magnetometer.bias_z",
+            ),
+            ("values = [", "values = [1.0, ", "values has 3 entries"),
+            (
+                "\"magnetometer.bias_z\"",
+                "\"accelerometer.T00\"",
+                "named twice",
+            ),
+        ] {
+            let bad = text.replacen(from, to, 1);
+            assert_ne!(bad, text, "{from}");
+            let e = error_of(&bad);
+            assert!(
+                e.starts_with("probe.toml: [uncertainty]: ") && e.contains(says),
+                "{e}"
+            );
+        }
     }
 }

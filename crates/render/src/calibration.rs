@@ -7,15 +7,17 @@ use boresight_pipeline::CalibrationRun;
 use boresight_solver::calibrate::{Calibration, Reference, Residuals};
 
 /// The calibration file's text: a comment naming the stand run and the reference, then the
-/// model in the `axes` form.
+/// model in the `axes` form and the fit's covariance (`[uncertainty]`).
 pub fn calibration_file(source: &str, run: &CalibrationRun, reference: &Reference) -> String {
+    let mut spec = run.calibration.model.to_spec();
+    spec.uncertainty = run.calibration.uncertainty.clone();
     format!(
         "# boresight calibrate {source} ({} stills; reference G {} g, B {} nT, dip {}°)\n{}",
         run.stills,
         reference.gravity,
         reference.b_total,
         reference.dip.to_degrees(),
-        boresight_formats::calibration_toml(&run.calibration.model.to_spec())
+        boresight_formats::calibration_toml(&spec)
     )
 }
 

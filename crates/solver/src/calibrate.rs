@@ -13,6 +13,8 @@
 use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, Vector3};
 use thiserror::Error;
 
+use boresight_types::calibration::CalibrationUncertainty;
+
 use crate::{ModelError, ProbeModel, TriadModel};
 
 /// One still of the stand: the averaged raw readings (g, nT).
@@ -92,6 +94,9 @@ pub struct Calibration {
     pub correlations: Vec<(String, String, f64)>,
     /// Parameters the orientations leave undetermined, and other doubts.
     pub warnings: Vec<String>,
+    /// The covariance of all the parameters together, when the stills determine them all
+    /// (docs/model.md#the-probes-own-uncertainty).
+    pub uncertainty: Option<CalibrationUncertainty>,
 }
 
 /// Residuals of a model over the stills.
@@ -123,6 +128,8 @@ struct Fit {
     x: DVector<f64>,
     /// Covariance of the parameters (σ² (JᵀJ)⁻¹), when JᵀJ is invertible.
     cov: Option<DMatrix<f64>>,
+    /// σ², the residuals' variance: RSS / (m − n).
+    sigma2: f64,
     /// Condition number of JᵀJ (scaled).
     condition: f64,
 }
@@ -205,7 +212,12 @@ fn finish(f: &dyn Fn(&DVector<f64>) -> DVector<f64>, x: DVector<f64>, r: &DVecto
         .try_inverse()
         .filter(|_| condition < 1e14)
         .map(|inv| DMatrix::from_fn(n, n, |i, k| inv[(i, k)] * d[i] * d[k] * sigma2));
-    Fit { x, cov, condition }
+    Fit {
+        x,
+        cov,
+        sigma2,
+        condition,
+    }
 }
 
 /// Algebraic ellipsoid fit: centre c and an upper-triangular U with |U (x − c)| = radius.
@@ -360,16 +372,7 @@ pub fn calibrate(stills: &[Still], reference: &Reference) -> Result<Calibration,
     let m0 = rotation.matrix() * um;
     let mut x0: Vec<f64> = m0.transpose().iter().copied().collect(); // row major
     x0.extend_from_slice(cm.as_slice());
-    let f_mag = |p: &DVector<f64>| {
-        let (m, c) = mag_from(p);
-        let mut out = Vec::with_capacity(2 * mag.len());
-        for (raw, g) in mag.iter().zip(&g_hat) {
-            let v = m * (raw - c);
-            out.push(v.norm() / reference.b_total - 1.0);
-            out.push(g.dot(&v) / reference.b_total - sin_dip);
-        }
-        DVector::from_vec(out)
-    };
+    let f_mag = |p: &DVector<f64>| mag_residuals(&mag, &g_hat, p, reference);
     let fit_m = least_squares(&f_mag, DVector::from_vec(x0));
     let (mm, cmag) = mag_from(&fit_m.x);
     let model = ProbeModel {
@@ -377,6 +380,7 @@ pub fn calibrate(stills: &[Still], reference: &Reference) -> Result<Calibration,
         magnetometer: triad_from_inverse("magnetometer", &mm, &cmag)?,
     };
     let after = residuals(&model, stills, reference);
+    let joint = joint_covariance(&fit_a, &fit_m, &accel, &mag, reference);
     // Standard errors, correlations, and what the orientations leave undetermined.
     let mut parameters = Vec::new();
     let mut correlations = Vec::new();
@@ -396,7 +400,14 @@ pub fn calibrate(stills: &[Still], reference: &Reference) -> Result<Calibration,
         ),
         ("magnetometer", &fit_m, mag_names),
     ] {
-        match &fit.cov {
+        // The standard errors of the joint covariance where there is one (the fluxgates'
+        // include what the accelerometer's errors do to the gravity they are fitted against).
+        let offset = if triad == "magnetometer" { 9 } else { 0 };
+        let own = joint.as_ref().map(|j| {
+            let n = names.len();
+            j.view((offset, offset), (n, n)).into_owned()
+        });
+        match own.as_ref().or(fit.cov.as_ref()) {
             Some(cov) => {
                 for (k, name) in names.iter().enumerate() {
                     let se = cov[(k, k)].max(0.0).sqrt();
@@ -426,6 +437,19 @@ pub fn calibrate(stills: &[Still], reference: &Reference) -> Result<Calibration,
         }
     }
     correlations.sort_by(|a, b| b.2.abs().total_cmp(&a.2.abs()));
+    let uncertainty = joint.map(|cov| CalibrationUncertainty {
+        parameters: parameters.iter().map(|p| p.name.clone()).collect(),
+        values: parameters.iter().map(|p| p.value).collect(),
+        covariance: (0..cov.nrows())
+            .map(|i| {
+                (0..cov.ncols())
+                    .map(|j| 0.5 * (cov[(i, j)] + cov[(j, i)]))
+                    .collect()
+            })
+            .collect(),
+        stills: stills.len(),
+        residual_rms: [after.gravity.0, after.field.0, after.dip.0],
+    });
     Ok(Calibration {
         model,
         before,
@@ -433,7 +457,119 @@ pub fn calibrate(stills: &[Still], reference: &Reference) -> Result<Calibration,
         parameters,
         correlations,
         warnings,
+        uncertainty,
     })
+}
+
+/// The unit gravity directions of the stills under accelerometer parameters `p`.
+fn gravity_directions(accel: &[Vector3<f64>], p: &DVector<f64>) -> Vec<Vector3<f64>> {
+    let (t, b) = accel_from(p);
+    accel.iter().map(|a| (t * (a - b)).normalize()).collect()
+}
+
+/// The fluxgate fit's residuals: |m|/B − 1 and g·m/B − sin ν at every still.
+fn mag_residuals(
+    mag: &[Vector3<f64>],
+    g_hat: &[Vector3<f64>],
+    p: &DVector<f64>,
+    reference: &Reference,
+) -> DVector<f64> {
+    let (m, c) = mag_from(p);
+    let sin_dip = reference.dip.sin();
+    let mut out = Vec::with_capacity(2 * mag.len());
+    for (raw, g) in mag.iter().zip(g_hat) {
+        let v = m * (raw - c);
+        out.push(v.norm() / reference.b_total - 1.0);
+        out.push(g.dot(&v) / reference.b_total - sin_dip);
+    }
+    DVector::from_vec(out)
+}
+
+/// The covariance of the 21 parameters together (accelerometer's 9, then the fluxgates'
+/// 12), by the delta method over the two stages of the fit: the fluxgates are fitted
+/// against the gravity the accelerometer fit gives, so their estimate moves with it by
+/// `D = −(J_mᵀ J_m)⁻¹ J_mᵀ ∂r_m/∂p_a` (the implicit function theorem at the solution),
+/// and `Σ = [[Σ_a, Σ_a Dᵀ], [D Σ_a, Σ_m + D Σ_a Dᵀ]]`. Each stage's own covariance is
+/// the [`sandwich`] of its residuals (docs/model.md#the-probes-own-uncertainty): the
+/// stand's own scatter, not a datasheet figure. `None` when a stage is undetermined.
+fn joint_covariance(
+    fit_a: &Fit,
+    fit_m: &Fit,
+    accel: &[Vector3<f64>],
+    mag: &[Vector3<f64>],
+    reference: &Reference,
+) -> Option<DMatrix<f64>> {
+    // Both stages must be determined: their (JᵀJ)⁻¹ are the classical covariances over σ².
+    let (ca, cm) = (fit_a.cov.as_ref()?, fit_m.cov.as_ref()?);
+    if fit_a.sigma2 <= 0.0 || fit_m.sigma2 <= 0.0 {
+        return None;
+    }
+    let (ia, im) = (ca / fit_a.sigma2, cm / fit_m.sigma2);
+    let f_acc = |p: &DVector<f64>| {
+        let (t, b) = accel_from(p);
+        DVector::from_iterator(
+            accel.len(),
+            accel
+                .iter()
+                .map(|a| (t * (a - b)).norm() - reference.gravity),
+        )
+    };
+    let ra = f_acc(&fit_a.x);
+    let ja = jacobian(&f_acc, &fit_a.x, ra.len());
+    let sa = sandwich(&ia, &ja, &ra, 1);
+    let g_hat = gravity_directions(accel, &fit_a.x);
+    let f_m = |p: &DVector<f64>| mag_residuals(mag, &g_hat, p, reference);
+    let rm = f_m(&fit_m.x);
+    let jm = jacobian(&f_m, &fit_m.x, rm.len());
+    let sm = sandwich(&im, &jm, &rm, 2);
+    let f_coupled =
+        |pa: &DVector<f64>| mag_residuals(mag, &gravity_directions(accel, pa), &fit_m.x, reference);
+    let jc = jacobian(&f_coupled, &fit_a.x, rm.len());
+    let d = -(im * jm.transpose() * jc);
+    let (na, nm) = (sa.nrows(), sm.nrows());
+    let cross = &d * &sa;
+    let mut joint = DMatrix::zeros(na + nm, na + nm);
+    joint.view_mut((0, 0), (na, na)).copy_from(&sa);
+    joint.view_mut((na, 0), (nm, na)).copy_from(&cross);
+    joint
+        .view_mut((0, na), (na, nm))
+        .copy_from(&cross.transpose());
+    joint
+        .view_mut((na, na), (nm, nm))
+        .copy_from(&(sm + &cross * d.transpose()));
+    joint.iter().all(|v| v.is_finite()).then_some(joint)
+}
+
+/// The covariance of a least-squares estimate from its own residuals, still by still (the
+/// cluster-robust, leverage-corrected "CR3" form, a jackknife):
+/// `(JᵀJ)⁻¹ (Σ_s J_sᵀ ũ_s ũ_sᵀ J_s) (JᵀJ)⁻¹` with `ũ_s = (I − H_ss)⁻¹ r_s`, s running over
+/// the stills (`per_still` consecutive residuals each) and `H_ss = J_s (JᵀJ)⁻¹ J_sᵀ` the
+/// still's leverage. It assumes no common scatter for residuals of different kinds (the
+/// fluxgates' |m| and dip residuals differ), keeps the correlation of one still's
+/// residuals (they share its noise), and undoes the shrinking of the residuals of stills
+/// the fit leans on. A Monte Carlo of stand runs (docs/guide/own-uncertainty.md) chose it:
+/// one σ² for all residuals put the fluxgate parameters' scatter 10-45 % above their
+/// standard errors; this form, within the sampling error.
+fn sandwich(
+    normal_inverse: &DMatrix<f64>,
+    j: &DMatrix<f64>,
+    r: &DVector<f64>,
+    per_still: usize,
+) -> DMatrix<f64> {
+    let (m, n) = (j.nrows(), j.ncols());
+    let mut meat = DMatrix::zeros(n, n);
+    for start in (0..m).step_by(per_still) {
+        let rows = per_still.min(m - start);
+        let js = j.rows(start, rows);
+        // The still's leverage: its residuals are smaller than its noise by (I − H_ss).
+        let h = js * normal_inverse * js.transpose();
+        let lift = (DMatrix::identity(rows, rows) - h)
+            .try_inverse()
+            .unwrap_or_else(|| DMatrix::identity(rows, rows));
+        let score = js.transpose() * (lift * r.rows(start, rows));
+        meat += &score * score.transpose();
+    }
+    normal_inverse * meat * normal_inverse
 }
 
 /// Rotation vectors to start the dip fit from: identity and quarter and half turns about

@@ -42,6 +42,7 @@ impl ProbeModel {
         CalibrationSpec {
             magnetometer: spec(&self.magnetometer, true),
             accelerometer: spec(&self.accelerometer, false),
+            uncertainty: None,
         }
     }
 }
@@ -89,6 +90,7 @@ mod tests {
                 scale: [1.001, 0.999, 1.0005],
                 ..TriadSpec::default()
             },
+            uncertainty: None,
         }
     }
 

@@ -45,6 +45,7 @@ pub mod msa;
 mod north;
 mod qc;
 pub mod rotation;
+pub mod sensitivity;
 mod sensor;
 mod solve;
 

@@ -76,6 +76,21 @@ impl MsaCorrection {
         (m + m.component_mul(&self.scale)) - self.bias
     }
 
+    /// The correction with one term moved by `delta` (its unit: nT, or dimensionless for
+    /// scales): what the probe's own uncertainty differentiates
+    /// (docs/model.md#the-probes-own-uncertainty).
+    pub fn moved(&self, term: MsaTerm, delta: f64) -> Self {
+        let mut c = *self;
+        match term {
+            MsaTerm::AxialBias => c.bias.z += delta,
+            MsaTerm::BiasX => c.bias.x += delta,
+            MsaTerm::BiasY => c.bias.y += delta,
+            MsaTerm::ScaleX => c.scale.x += delta,
+            MsaTerm::ScaleY => c.scale.y += delta,
+        }
+        c
+    }
+
     fn from_parameters(terms: &[MsaTerm], p: &DVector<f64>) -> Self {
         let mut c = Self::default();
         for (term, v) in terms.iter().zip(p.iter()) {
@@ -276,6 +291,36 @@ fn station_rows(
         rows[1][k] = d_dip.dot(&dm) / set.tol_dip;
     }
     ([rb / set.tol_b_total, rd / set.tol_dip], rows, rb, rd)
+}
+
+/// The terms' covariance from the stations' own residuals, station by station (the
+/// cluster-robust, leverage-corrected form the calibration's covariance uses too,
+/// docs/model.md#the-probes-own-uncertainty): a B and a dip residual of a station share
+/// its noise, and their scatter is not the tolerances' ratio that weights the fit.
+/// `inverse`: (JᵀJ)⁻¹ of the weighted fit. `None` when it cannot be formed.
+fn station_covariance(
+    stations: &[MsaStation],
+    used: &[usize],
+    c: &MsaCorrection,
+    terms: &[MsaTerm],
+    set: &MsaSettings,
+    inverse: &DMatrix<f64>,
+) -> Option<DMatrix<f64>> {
+    let n = terms.len();
+    let mut meat = DMatrix::<f64>::zeros(n, n);
+    for &i in used {
+        let (r, rows, _, _) = station_rows(&stations[i], c, terms, set);
+        let j = DMatrix::from_fn(2, n, |row, k| rows[row][k]);
+        let h = &j * inverse * j.transpose();
+        let lift = (DMatrix::<f64>::identity(2, 2) - h).try_inverse()?;
+        let score = j.transpose() * (lift * DVector::from_row_slice(&r));
+        meat += &score * score.transpose();
+    }
+    let covariance = inverse * meat * inverse;
+    covariance
+        .iter()
+        .all(|v| v.is_finite())
+        .then_some(covariance)
 }
 
 fn rms(values: impl Iterator<Item = f64>) -> f64 {
@@ -516,17 +561,22 @@ pub fn fit(stations: &[MsaStation], set: &MsaSettings) -> Result<MsaFit, MsaErro
         });
         outliers.truncate(max_outliers.saturating_sub(already));
         if outliers.is_empty() || round == 3 || used.len() - outliers.len() < set.min_stations {
-            let n_obs = 2 * used.len();
-            let dof = n_obs.saturating_sub(terms.len()).max(1);
-            let variance_factor = ss / dof as f64;
             let n = terms.len();
-            let std_errors: Vec<f64> = (0..n)
-                .map(|k| (inverse[(k, k)] * variance_factor).sqrt())
-                .collect();
+            let covariance =
+                station_covariance(stations, &used, &correction, &terms, set, &inverse)
+                    .unwrap_or_else(|| {
+                        let dof = (2 * used.len()).saturating_sub(n).max(1);
+                        &inverse * (ss / dof as f64)
+                    });
+            let std_errors: Vec<f64> = (0..n).map(|k| covariance[(k, k)].max(0.0).sqrt()).collect();
             let correlations = (0..n * n)
                 .map(|ab| {
                     let (a, b) = (ab / n, ab % n);
-                    inverse[(a, b)] / (inverse[(a, a)] * inverse[(b, b)]).sqrt()
+                    let scale = std_errors[a] * std_errors[b];
+                    match scale > 0.0 {
+                        true => covariance[(a, b)] / scale,
+                        false => f64::from(u8::from(a == b)),
+                    }
                 })
                 .collect();
             let after = residuals(stations, &used, &correction, set);

@@ -9,6 +9,31 @@ pub struct CalibrationSpec {
     pub magnetometer: TriadSpec,
     /// The accelerometers.
     pub accelerometer: TriadSpec,
+    /// How well the stand run determined the model, when the file says
+    /// (docs/model.md#the-probes-own-uncertainty): files written before it was kept have none.
+    pub uncertainty: Option<CalibrationUncertainty>,
+}
+
+/// The fit's parameter covariance (the calibration file's `[uncertainty]` section): the
+/// parameters of the inverse maps `g = T (raw − bias)` and `m = M (raw − bias)` (g and nT),
+/// their values at the solution and their covariance, and the stand run it came from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CalibrationUncertainty {
+    /// `accelerometer.T01`, `magnetometer.bias_z`, ...: `T`/`M` entries by row and column.
+    pub parameters: Vec<String>,
+    /// The parameters' values at the solution.
+    pub values: Vec<f64>,
+    /// Their covariance, row by row (units of the parameters squared).
+    pub covariance: Vec<Vec<f64>>,
+    /// Stills the fit used.
+    pub stills: usize,
+    /// RMS residuals left by the fit: |g| − G (g), |m| − B (nT), dip (radians).
+    pub residual_rms: [f64; 3],
+}
+
+impl CalibrationUncertainty {
+    /// The most parameters a section may name (both triads' full maps and biases: 24).
+    pub const MAX_PARAMETERS: usize = 24;
 }
 
 /// One triad: `raw = scale ⊙ (axes · true) + bias` (docs/model.md#sensor-model-and-calibration).
