@@ -10,6 +10,7 @@ mod first_hour;
 mod fuzz_regressions;
 mod las;
 mod msa;
+mod own_uncertainty;
 mod plot;
 mod process;
 mod solve;

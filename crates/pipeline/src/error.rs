@@ -84,6 +84,9 @@ pub enum PipelineError {
     /// The error model could not be evaluated on the survey.
     #[error("error model: {0}")]
     Uncertainty(boresight_uncertainty::UncertaintyError),
+    /// The probe's own uncertainty could not be set up or built.
+    #[error("error model: {0}")]
+    OwnUncertainty(#[from] crate::own_uncertainty::OwnUncertaintyError),
     /// The error model could not be evaluated on a log's stations.
     #[error("{}: error model: {source}", path.display())]
     LogUncertainty {

@@ -44,6 +44,7 @@ mod calibrate;
 mod clearance;
 mod error;
 mod inspect;
+mod own_uncertainty;
 mod probe;
 mod process;
 mod run_median;
@@ -68,7 +69,10 @@ pub use calibrate::{CalibrationRun, calibrate_log};
 pub use clearance::{ClearanceRow, ClearanceSettings, OffsetClearance, OffsetWell, clearance};
 pub use error::PipelineError;
 pub use inspect::{Inspection, SampleSpan, inspect_log};
-pub use probe::load_probe;
+pub use own_uncertainty::{
+    OwnModel, OwnTerms, OwnUncertainty, OwnUncertaintyError, is_sensor_term, own_model, probe_terms,
+};
+pub use probe::{load_calibration, load_probe};
 pub use process::{
     Processed, ReadProgress, Settings, SolvedStation, StationMode, Surveyed, detect_stations,
     find_stations, process_log, solve_and_survey,

@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use boresight_solver::ProbeModel;
+use boresight_types::calibration::CalibrationUncertainty;
 
 use crate::PipelineError;
 
@@ -14,4 +15,17 @@ pub fn load_probe(path: &Path) -> Result<ProbeModel, PipelineError> {
         path: path.to_path_buf(),
         source,
     })
+}
+
+/// [`load_probe`], and the file's `[uncertainty]` section when it has one (what the probe's
+/// own uncertainty is built from, docs/model.md#the-probes-own-uncertainty).
+pub fn load_calibration(
+    path: &Path,
+) -> Result<(ProbeModel, Option<CalibrationUncertainty>), PipelineError> {
+    let spec = boresight_formats::read_calibration(path)?;
+    let probe = ProbeModel::from_spec(&spec).map_err(|source| PipelineError::Probe {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    Ok((probe, spec.uncertainty))
 }

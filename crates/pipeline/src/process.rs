@@ -297,6 +297,34 @@ pub fn solve_and_survey(
     })
 }
 
+/// The position uncertainty of a surveyed run: the settings' model, or one built for the
+/// run's stations (the probe's own terms).
+fn run_uncertainty(
+    surveyed: &Surveyed,
+    u: &UncertaintySettings,
+    settings: &Settings,
+) -> Result<PositionUncertainty, PipelineError> {
+    let tie_in_rows = surveyed.trajectory.len() - surveyed.stations.len();
+    match u.for_run(
+        &settings.solver,
+        &surveyed.stations,
+        tie_in_rows,
+        surveyed.msa.as_ref(),
+    )? {
+        None => position_uncertainty(&surveyed.trajectory, u),
+        Some(own) => {
+            let run = UncertaintySettings {
+                model: own.model.clone(),
+                own: None,
+                ..u.clone()
+            };
+            let mut result = position_uncertainty(&surveyed.trajectory, &run)?;
+            result.own = Some(own);
+            Ok(result)
+        }
+    }
+}
+
 /// One log through the whole pipeline, the error model too when the settings name one.
 pub fn process_log(
     log: &Log,
@@ -313,7 +341,7 @@ pub fn process_log(
     })?;
     let uncertainty = match &settings.uncertainty {
         Some(u) => Some(
-            position_uncertainty(&surveyed.trajectory, u).map_err(|e| match e {
+            run_uncertainty(&surveyed, u, settings).map_err(|e| match e {
                 PipelineError::Uncertainty(source) => PipelineError::LogUncertainty {
                     path: log.path().to_path_buf(),
                     source: Box::new(source),

@@ -7,6 +7,7 @@ use boresight_types::STANDARD_GRAVITY;
 use boresight_uncertainty::{Covariance, ErrorModel, Field, RunVar, Virtual};
 
 use crate::PipelineError;
+use crate::own_uncertainty::{OwnModel, OwnUncertainty};
 use crate::setup::{ReferenceField, SetupError, UncertaintyOptions};
 
 /// What to evaluate: the model, the reference field it is evaluated in, whether to keep
@@ -22,9 +23,48 @@ pub struct UncertaintySettings {
     pub per_source: bool,
     /// The horizontal ellipse is reported at this many σ.
     pub ellipse_sigma: f64,
+    /// The probe's own terms, built for each run's stations (alone, or replacing the
+    /// model's sensor terms): docs/model.md#the-probes-own-uncertainty.
+    pub own: Option<OwnUncertainty>,
 }
 
 impl UncertaintySettings {
+    /// The probe's own terms alone (`calibration` as the model's name): a model of no
+    /// library terms, to which each run's are added.
+    pub fn own_alone(
+        own: OwnUncertainty,
+        reference: &ReferenceField,
+        options: &UncertaintyOptions,
+    ) -> Result<Self, SetupError> {
+        let empty =
+            ErrorModel::from_terms("calibration", "the probe's own", Vec::new(), Vec::new());
+        let mut settings = Self::new(empty, reference, options)?;
+        settings.own = Some(own);
+        Ok(settings)
+    }
+
+    /// The model the settings evaluate on one run: theirs, or with the probe's own terms
+    /// built for that run's stations.
+    pub fn for_run(
+        &self,
+        solver: &boresight_solver::Solver,
+        stations: &[crate::SolvedStation],
+        tie_in_rows: usize,
+        msa: Option<&boresight_solver::msa::MsaFit>,
+    ) -> Result<Option<OwnModel>, PipelineError> {
+        match &self.own {
+            None => Ok(None),
+            Some(own) => Ok(Some(crate::own_model(
+                own,
+                &self.model,
+                solver,
+                stations,
+                tie_in_rows,
+                msa,
+            )?)),
+        }
+    }
+
     /// A model and the field it is evaluated in, refused when the model's formulas use a
     /// reference value the run does not have (the magnetic field, a declination).
     pub fn new(
@@ -63,6 +103,7 @@ impl UncertaintySettings {
             field,
             per_source: options.per_source,
             ellipse_sigma: options.ellipse_sigma,
+            own: None,
         })
     }
 }
@@ -86,6 +127,9 @@ pub struct PositionUncertainty {
     pub covariances: Vec<Covariance>,
     /// Every source's share at every row, when asked for.
     pub sources: Vec<SourceShare>,
+    /// The model evaluated when it was built for this run (the probe's own terms); `None`:
+    /// the settings' model.
+    pub own: Option<OwnModel>,
 }
 
 /// Evaluates the model along the trajectory's rows (the tie-in first: its position is
@@ -156,6 +200,7 @@ pub fn position_uncertainty_at(
         PositionUncertainty {
             covariances,
             sources,
+            own: None,
         },
         at_points,
     ))

@@ -39,7 +39,9 @@ fn warn(py: Python<'_>, text: &str) -> PyResult<()> {
 }
 
 /// Raw probe log (MCAP or CSV) -> stations -> angles -> QC -> trajectory, as a
-/// `pyarrow.Table` with `boresight process`'s columns and metadata. `progress`, when
+/// `pyarrow.Table` with `boresight process`'s columns and metadata. `error_model=
+/// "calibration"` propagates the probe's own terms, `calibration_errors=True` puts them in
+/// place of the named model's sensor terms (docs/guide/own-uncertainty.md). `progress`, when
 /// given, is called with the fraction read (0 to 1) as the read goes on; an exception it
 /// raises is raised once the run ends, and it is not called again.
 #[pyfunction]
@@ -47,7 +49,8 @@ fn warn(py: Python<'_>, text: &str) -> PyResult<()> {
     path, *, calibration=None, declination=None, grid_convergence=None, site=None, date=None,
     ref_gravity=None, ref_b_total=None, ref_dip=None, accel_unit="g", stations=None,
     units="m", method="minimum-curvature", tie_in=None, vs_azimuth=None, msa=false,
-    error_model=None, latitude=None, sigma=None, skip_corrupt=false, progress=None
+    error_model=None, calibration_errors=false, latitude=None, sigma=None, skip_corrupt=false,
+    progress=None
 ))]
 #[allow(clippy::too_many_arguments)] // ok: Python keyword arguments, one per option
 fn process_log(
@@ -69,6 +72,7 @@ fn process_log(
     vs_azimuth: Option<f64>,
     msa: bool,
     error_model: Option<String>,
+    calibration_errors: bool,
     latitude: Option<f64>,
     sigma: Option<f64>,
     skip_corrupt: bool,
@@ -94,6 +98,7 @@ fn process_log(
         vs_azimuth,
         msa,
         error_model,
+        calibration_errors,
         latitude,
         sigma,
         skip_corrupt,

@@ -5,7 +5,8 @@
 use std::path::PathBuf;
 
 use boresight_pipeline::{
-    Log, PipelineError, ReadOptions, ReadProgress, Settings, StationMode, load_probe, process_log,
+    Log, OwnTerms, PipelineError, ReadOptions, ReadProgress, ReferenceField, Settings, StationMode,
+    UncertaintySettings, load_probe, probe_terms, process_log,
 };
 use boresight_render::process_output;
 use boresight_solver::{ProbeModel, SolveModel, Solver};
@@ -29,6 +30,8 @@ pub struct ProcessArgs {
     pub vs_azimuth: Option<f64>,
     pub msa: bool,
     pub error_model: Option<String>,
+    /// The probe's own terms in place of the model's sensor terms.
+    pub calibration_errors: bool,
     pub latitude: Option<f64>,
     pub sigma: Option<f64>,
     pub skip_corrupt: bool,
@@ -71,8 +74,49 @@ fn settings(a: &ProcessArgs) -> PyResult<Settings> {
     s.units = settings::units(&a.units)?;
     s.method = settings::method(&a.method)?;
     s.msa = a.msa;
-    s.uncertainty =
-        settings::uncertainty(a.error_model.as_deref(), &reference, a.latitude, a.sigma)?;
+    s.uncertainty = uncertainty(a, &reference)?;
+    Ok(s)
+}
+
+/// The error model: named, the probe's own (`"calibration"`), or named with the probe's
+/// own sensor terms (`calibration_errors`), set up by the pipeline as the command's is.
+fn uncertainty(
+    a: &ProcessArgs,
+    reference: &ReferenceField,
+) -> PyResult<Option<UncertaintySettings>> {
+    let own = a
+        .error_model
+        .as_deref()
+        .is_some_and(|n| n.eq_ignore_ascii_case(settings::OWN_MODEL));
+    if !own && !a.calibration_errors {
+        return settings::uncertainty(a.error_model.as_deref(), reference, a.latitude, a.sigma);
+    }
+    if own && a.calibration_errors {
+        return Err(errors::argument(
+            "calibration_errors replaces a named model's sensor terms: error_model='calibration' is the probe's own terms already",
+        ));
+    }
+    if a.error_model.is_none() {
+        return Err(errors::argument(
+            "calibration_errors needs an error_model whose sensor terms it replaces",
+        ));
+    }
+    let terms = if own {
+        OwnTerms::Alone
+    } else {
+        OwnTerms::ReplacingSensorTerms
+    };
+    let own_terms = probe_terms(a.calibration.as_deref(), terms).map_err(errors::pipeline)?;
+    if own {
+        let options = settings::options(a.latitude, a.sigma);
+        return UncertaintySettings::own_alone(own_terms, reference, &options)
+            .map(Some)
+            .map_err(errors::setup);
+    }
+    let mut s = settings::uncertainty(a.error_model.as_deref(), reference, a.latitude, a.sigma)?;
+    if let Some(s) = s.as_mut() {
+        s.own = Some(own_terms);
+    }
     Ok(s)
 }
 

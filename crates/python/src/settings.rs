@@ -142,13 +142,25 @@ pub fn uncertainty(
     let Some(name) = name else {
         return Ok(None);
     };
+    if name.eq_ignore_ascii_case(OWN_MODEL) {
+        return Err(errors::argument(
+            "error_model='calibration' is the probe's own uncertainty, built from a log's stations and its calibration: give it to process_log",
+        ));
+    }
     let model = ErrorModel::find(name).map_err(errors::model)?;
-    let options = UncertaintyOptions {
+    UncertaintySettings::new(model, reference, &options(latitude, sigma))
+        .map(Some)
+        .map_err(errors::setup)
+}
+
+/// The name of the probe's own terms (`process_log(error_model="calibration")`).
+pub const OWN_MODEL: &str = "calibration";
+
+/// The evaluation's options: latitude (degrees) and the ellipse's σ.
+pub fn options(latitude: Option<f64>, sigma: Option<f64>) -> UncertaintyOptions {
+    UncertaintyOptions {
         latitude_deg: latitude,
         ellipse_sigma: sigma.unwrap_or(UncertaintyOptions::default().ellipse_sigma),
         ..UncertaintyOptions::default()
-    };
-    UncertaintySettings::new(model, reference, &options)
-        .map(Some)
-        .map_err(errors::setup)
+    }
 }

@@ -108,6 +108,31 @@ def test_solve_and_calibrate_give_the_command_lines_results(cli, tmp_path):
         boresight.calibrate(stand)
 
 
+def test_the_probes_own_uncertainty_gives_the_command_lines_covariance(cli, tmp_path):
+    stand = tmp_path / "stand.csv"
+    run_cli(cli, "simulate", "--stand", "72", "--stop-seconds", "6", "--rate", "20",
+            "--calibration", PROBE, "-o", str(stand))
+    fitted = tmp_path / "fitted.toml"
+    fitted.write_text(boresight.calibrate(stand, ref_b_total=50000, ref_dip=65)[0])
+    assert "[uncertainty]" in fitted.read_text()
+    for extra, model in [([], "calibration"), (["--calibration-errors"], "A001Mc")]:
+        out = tmp_path / "own.csv"
+        run_cli(cli, "process", DEMO, "--calibration", str(fitted), "--declination", "3.5",
+                "--ref-b-total", "50000", "--ref-dip", "65", "--error-model", model, *extra,
+                "-o", str(out))
+        table = boresight.process_log(DEMO, calibration=fitted, error_model=model,
+                                      calibration_errors=bool(extra), **FIELD)
+        same_numbers(table, pacsv.read_csv(out), ["nn", "ee", "vv", "sigma_h", "sigma_l"])
+        meta = {k.decode(): v.decode() for k, v in table.schema.metadata.items()}
+        assert "CAL01" in meta["error_model_own_sources"]
+        assert ("ABZ" in meta["error_model_replaced"]) == bool(extra)
+    # A calibration without the section says why, and so does a model that needs stations.
+    with pytest.raises(boresight.BoresightError, match=r"no \[uncertainty\] section"):
+        boresight.process_log(DEMO, calibration=PROBE, error_model="calibration", **FIELD)
+    with pytest.raises(ValueError, match="process_log"):
+        boresight.trajectory(ISCWSA1, error_model="calibration")
+
+
 def test_clearance_gives_the_command_lines_separation_factors(cli, tmp_path):
     ref = str(FIXTURES / "clearance" / "reference_well.csv")
     offsets = {name: str(FIXTURES / "clearance" / f"{name}_well.csv")

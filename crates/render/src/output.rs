@@ -69,10 +69,32 @@ pub fn process_output(p: &Processed, settings: &Settings, input: &Path) -> Table
     if let (Some(u), Some(covariance)) = (&settings.uncertainty, &p.uncertainty) {
         let columns = uncertainty_columns(&p.trajectory, covariance, u.ellipse_sigma);
         table.columns.extend(columns.columns);
-        m.extend(uncertainty_metadata(&u.model, &u.field, u.ellipse_sigma));
+        let model = covariance.own.as_ref().map_or(&u.model, |o| &o.model);
+        m.extend(uncertainty_metadata(model, &u.field, u.ellipse_sigma));
+        if let Some(own) = &covariance.own {
+            m.extend(own_metadata(own, model));
+        }
     }
     table.metadata = m;
     table
+}
+
+/// What the probe's own terms were (docs/reference/columns.md#metadata): the terms of the
+/// base model they replaced, and the sources added.
+fn own_metadata(
+    own: &boresight_pipeline::OwnModel,
+    model: &boresight_pipeline::ErrorModel,
+) -> Vec<(String, String)> {
+    let added: Vec<&str> = model
+        .terms
+        .iter()
+        .filter(|t| t.is_given())
+        .map(|t| t.name.as_str())
+        .collect();
+    vec![
+        ("error_model_replaced".into(), own.replaced.join(",")),
+        ("error_model_own_sources".into(), added.join(",")),
+    ]
 }
 
 /// Which rows `trajectory` writes.

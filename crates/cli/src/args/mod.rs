@@ -6,7 +6,7 @@ mod parse;
 
 use std::path::PathBuf;
 
-use anyhow::{Result, anyhow};
+use anyhow::{Result, anyhow, bail};
 use boresight_formats::{HeaderField, TextOptions};
 use boresight_pipeline::{
     ErrorModel, FieldValue, FieldValues, ReadOptions, ReferenceField, SetupError, StationConfig,
@@ -400,8 +400,9 @@ impl FieldArgs {
 #[derive(Debug, Clone, clap::Args)]
 pub struct ErrorModelArgs {
     /// ISCWSA error model: a bundled OWSG tool code by id or short name (A001Mc, MWD+SRGM,
-    /// ...), iscwsa-mwd-rev4, or a model file in the ISCWSA JSON format. Adds the
-    /// covariance columns nn..la, sigma_h/l/a and the horizontal ellipse.
+    /// ...), iscwsa-mwd-rev4, or a model file in the ISCWSA JSON format; for process also
+    /// `calibration`, the probe's own terms (its calibration's covariance and its stations'
+    /// noise). Adds the covariance columns nn..la, sigma_h/l/a and the horizontal ellipse.
     #[arg(long, value_name = "NAME|FILE.json")]
     pub error_model: Option<String>,
     /// The ellipse columns at K σ.
@@ -438,14 +439,37 @@ pub enum AllowanceArg {
 }
 
 impl ErrorModelArgs {
+    /// The name of the probe's own terms (docs/guide/own-uncertainty.md): `process` builds
+    /// them from a log's stations.
+    pub const OWN: &'static str = "calibration";
+
+    /// Whether the model named is the probe's own.
+    pub fn is_own(&self) -> bool {
+        self.error_model
+            .as_deref()
+            .is_some_and(|n| n.eq_ignore_ascii_case(Self::OWN))
+    }
+
     /// The model and its field, when one was asked for; refused, naming the options that
     /// would give it, when the model's formulas need a reference the run does not have.
     pub fn settings(&self, reference: &ReferenceField) -> Result<Option<UncertaintySettings>> {
         let Some(name) = &self.error_model else {
             return Ok(None);
         };
+        if self.is_own() {
+            bail!(
+                "--error-model calibration is the probe's own uncertainty, built from a log's stations and its calibration: use it with process"
+            );
+        }
         let model = ErrorModel::find_with(name, self.accept_modified_model)?;
-        let options = UncertaintyOptions {
+        UncertaintySettings::new(model, reference, &self.options())
+            .map(Some)
+            .map_err(|e| setup_error(e, Some(name)))
+    }
+
+    /// The evaluation's options.
+    pub fn options(&self) -> UncertaintyOptions {
+        UncertaintyOptions {
             gravity_mps2: self.gravity_mps2,
             latitude_deg: self.latitude,
             first_station_allowance: match self.first_station_allowance {
@@ -455,10 +479,7 @@ impl ErrorModelArgs {
             },
             per_source: self.error_sources.is_some(),
             ellipse_sigma: self.sigma,
-        };
-        UncertaintySettings::new(model, reference, &options)
-            .map(Some)
-            .map_err(|e| setup_error(e, Some(name)))
+        }
     }
 }
 

@@ -8,7 +8,10 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Result, anyhow, bail};
 use boresight_formats::{TableFormat, write_bytes, write_table_with};
-use boresight_pipeline::{Log, Processed, ReadProgress, Settings, process_log, summarize};
+use boresight_pipeline::{
+    Log, OwnTerms, Processed, ReadProgress, Settings, UncertaintySettings, probe_terms,
+    process_log, summarize,
+};
 use boresight_render::{
     error_sources_table, msa_report, process_output, stations_table, trajectory_summary,
 };
@@ -86,6 +89,11 @@ pub struct Args {
     pub msa: bool,
     #[command(flatten)]
     pub error_model: ErrorModelArgs,
+    /// With --error-model BASE: replace BASE's accelerometer and magnetometer terms
+    /// (biases, scale factors, misalignments) by the probe's own, from the --calibration
+    /// file's [uncertainty] section and the stations' noise.
+    #[arg(long, requires = "error_model", requires = "calibration")]
+    pub calibration_errors: bool,
 }
 
 /// The pipeline's settings from the options, the run's set-up resolved once (degrees to
@@ -108,8 +116,47 @@ fn settings(args: &Args) -> Result<Settings> {
         units: args.survey.units.into(),
         method: args.survey.method.into(),
         msa: args.msa,
-        uncertainty: args.error_model.settings(&reference)?,
+        uncertainty: uncertainty(args, &reference)?,
     })
+}
+
+/// The error model: a named one, the probe's own (`--error-model calibration`), or a named
+/// one with its sensor terms replaced by the probe's (`--calibration-errors`).
+fn uncertainty(
+    args: &Args,
+    reference: &boresight_pipeline::ReferenceField,
+) -> Result<Option<UncertaintySettings>> {
+    let own = args.error_model.is_own();
+    if !own && !args.calibration_errors {
+        return args.error_model.settings(reference);
+    }
+    if own && args.calibration_errors {
+        bail!(
+            "--calibration-errors replaces a base model's sensor terms: --error-model calibration is the probe's own terms already"
+        );
+    }
+    if args.sensor.calibration.is_none() {
+        bail!(
+            "--error-model calibration and --calibration-errors need the probe's --calibration file (its [uncertainty] section)"
+        );
+    }
+    let terms = if own {
+        OwnTerms::Alone
+    } else {
+        OwnTerms::ReplacingSensorTerms
+    };
+    let own_terms = probe_terms(args.sensor.calibration.as_deref(), terms)?;
+    if own {
+        let settings =
+            UncertaintySettings::own_alone(own_terms, reference, &args.error_model.options())
+                .map_err(|e| crate::args::setup_error(e, Some("calibration")))?;
+        return Ok(Some(settings));
+    }
+    let mut settings = args.error_model.settings(reference)?;
+    if let Some(s) = settings.as_mut() {
+        s.own = Some(own_terms);
+    }
+    Ok(settings)
 }
 
 /// The summary line of a processed log.
@@ -292,7 +339,8 @@ pub fn run(args: &Args) -> Result<Outcome> {
             let mut taken = vec![out.as_path()];
             taken.extend(stations_target.as_deref());
             let target = side_file(sources, name, several, "sources", &taken);
-            let sources = error_sources_table(&p.trajectory, covariance, &u.model);
+            let model = covariance.own.as_ref().map_or(&u.model, |o| &o.model);
+            let sources = error_sources_table(&p.trajectory, covariance, model);
             if let Err(e) = write_table_with(sources, &target, &args.text.options()) {
                 if !several {
                     return Err(e.into());

@@ -33,13 +33,16 @@ def process_log(
     vs_azimuth: float | None = None,
     msa: bool = False,
     error_model: str | None = None,
+    calibration_errors: bool = False,
     latitude: float | None = None,
     sigma: float | None = None,
     skip_corrupt: bool = False,
     progress: Callable[[float], object] | None = None,
 ) -> pa.Table:
     """A raw probe log (MCAP or CSV) through the whole pipeline: stations, angles, QC,
-    trajectory (and its covariance with ``error_model``). ``stations``: None for the stops,
+    trajectory (and its covariance with ``error_model``; ``"calibration"``: the probe's own
+    terms, from the calibration file's covariance and the stations' noise;
+    ``calibration_errors=True``: the named model with its sensor terms replaced by those). ``stations``: None for the stops,
     else the bin length in metres of a moving log. Angles in degrees; ``site`` is
     (latitude, longitude[, altitude_m]) with ``date`` YYYY-MM-DD for the World Magnetic
     Model. ``progress`` is called with the fraction of the log read (0 to 1)."""
