@@ -26,6 +26,7 @@ use boresight_types::angle::wrap_pi;
 use boresight_types::calibration::CalibrationUncertainty;
 use boresight_uncertainty::{ErrorModel, Propagation, Term};
 use nalgebra::{DMatrix, SymmetricEigen};
+use rayon::prelude::*;
 
 use crate::process::SolvedStation;
 
@@ -210,8 +211,9 @@ pub fn own_model(
         .iter()
         .map(|s| wrap_pi(s.solution.azimuth - s.solution.angles.azimuth_mag))
         .collect();
+    // Stations are independent: their rates are worked out in parallel (rayon).
     let rates: Vec<Vec<AngleRates>> = stations
-        .iter()
+        .par_iter()
         .zip(&offsets)
         .map(|(s, &off)| parameter_rates(&maps, &own.parameters, &s.raw.accel, &s.raw.mag, off))
         .collect();
@@ -265,7 +267,7 @@ pub fn own_model(
     }
     // The stations' noise: six raw axes for stills, the floor for sample-by-sample windows.
     let readings: Vec<[AngleRates; 6]> = stations
-        .iter()
+        .par_iter()
         .zip(&offsets)
         .map(|(s, &off)| reading_rates(&maps, &s.raw.accel, &s.raw.mag, off))
         .collect();
