@@ -313,19 +313,10 @@ pub fn own_model(
                     .floor
                     .map_or(0.0, |f| if which == 0 { f.inclination } else { f.azimuth });
                 let floor = if floor.is_finite() { floor } else { 0.0 };
-                let (si, ci, sa, ca) = (i.sin(), i.cos(), a.sin(), a.cos());
                 let r = if which == 0 {
-                    AngleRates {
-                        inclination: 1.0,
-                        azimuth: 0.0,
-                        direction: nalgebra::Vector3::new(ci * ca, ci * sa, -si),
-                    }
+                    AngleRates::of_angles(1.0, 0.0, i, a)
                 } else {
-                    AngleRates {
-                        inclination: 0.0,
-                        azimuth: 1.0,
-                        direction: nalgebra::Vector3::new(-si * sa, si * ca, 0.0),
-                    }
+                    AngleRates::of_angles(0.0, 1.0, i, a)
                 };
                 c.push(&r, floor);
             }

@@ -16,6 +16,7 @@ use boresight_survey::{Method, Station, Stations, TieIn, Trajectory};
 use boresight_types::{Sample, Units};
 
 use crate::PipelineError;
+use crate::own_uncertainty::OwnModel;
 use crate::run_median::{RunMedian, with_run_median};
 use crate::setup::ReferenceField;
 use crate::uncertainty::{PositionUncertainty, UncertaintySettings, position_uncertainty};
@@ -312,14 +313,19 @@ fn run_uncertainty(
         surveyed.msa.as_ref(),
     )? {
         None => position_uncertainty(&surveyed.trajectory, u),
-        Some(own) => {
+        Some(OwnModel { model, replaced }) => {
+            // The run's model moves into its settings and back: its given columns (five
+            // per source per station) are not copied.
             let run = UncertaintySettings {
-                model: own.model.clone(),
+                model,
                 own: None,
                 ..u.clone()
             };
             let mut result = position_uncertainty(&surveyed.trajectory, &run)?;
-            result.own = Some(own);
+            result.own = Some(OwnModel {
+                model: run.model,
+                replaced,
+            });
             Ok(result)
         }
     }

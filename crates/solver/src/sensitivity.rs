@@ -151,6 +151,21 @@ pub struct AngleRates {
     pub direction: Vector3<f64>,
 }
 
+impl AngleRates {
+    /// The rates of a change `d_inc`, `d_azi` of the angles at a station of inclination
+    /// `inc` and azimuth `azi` (the survey's): the direction's change through ∂t/∂I and ∂t/∂A.
+    pub fn of_angles(d_inc: f64, d_azi: f64, inc: f64, azi: f64) -> Self {
+        let (si, ci) = inc.sin_cos();
+        let (sa, ca) = azi.sin_cos();
+        AngleRates {
+            inclination: d_inc,
+            azimuth: d_azi,
+            direction: Vector3::new(ci * ca, ci * sa, -si) * d_inc
+                + Vector3::new(-si * sa, si * ca, 0.0) * d_azi,
+        }
+    }
+}
+
 /// Central difference of the solution between two sets of maps and readings.
 fn rates(
     plus: (f64, f64, Vector3<f64>),
@@ -285,9 +300,7 @@ mod tests {
             assert!(mbz.inclination.abs() < 1e-12, "{mbz:?}");
             assert!((mbz.azimuth - want_mbz_azi).abs() < 1e-12, "{mbz:?}");
             // The direction's change is the angles' through ∂t/∂I and ∂t/∂A.
-            let (si, ci, sa, ca) = (i.sin(), i.cos(), a.sin(), a.cos());
-            let dt = Vector3::new(ci * ca, ci * sa, -si) * abz.inclination
-                + Vector3::new(-si * sa, si * ca, 0.0) * abz.azimuth;
+            let dt = AngleRates::of_angles(abz.inclination, abz.azimuth, i, a).direction;
             assert!((dt - abz.direction).norm() < 1e-8, "{dt:?} {abz:?}");
         }
     }
