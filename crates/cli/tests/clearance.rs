@@ -64,6 +64,7 @@ fn every_shared_offset_agrees_with_the_standard_set() {
     let col = |name: &str| got.col(name);
     let (ref_md, sf, cc) = (col("ref_md"), col("sf"), col("cc_dist"));
     let (ref_pcr, off_pcr, off_md) = (col("ref_pcr"), col("offset_pcr"), col("offset_md"));
+    let point = got.text("ref_point");
     // Rows where our offset PCR (the covariance at the closest point, as at a survey
     // station there) differs from the workbook's by more than 0.01 m: measured 0.026, 0.012
     // and 0.007 beyond the 2-decimal print. Listed, not hidden: the SF there still agrees.
@@ -77,7 +78,7 @@ fn every_shared_offset_agrees_with_the_standard_set() {
     for o in OFFSETS {
         let want = expected(o);
         let rows: Vec<usize> = (0..names.len())
-            .filter(|&i| names[i] == format!("offset_{o}_well"))
+            .filter(|&i| names[i] == format!("offset_{o}_well") && point[i] == "station")
             .collect();
         assert_eq!(
             rows.len(),
@@ -126,6 +127,36 @@ fn every_shared_offset_agrees_with_the_standard_set() {
         }
     }
     assert_eq!(checked, 669);
+    // The minima between stations: each strictly between two reference stations of its
+    // offset, and below the SF at both.
+    let mut between = 0;
+    for i in (0..names.len()).filter(|&i| point[i] == "between") {
+        let stations: Vec<usize> = (0..names.len())
+            .filter(|&j| names[j] == names[i] && point[j] == "station")
+            .collect();
+        let above = stations.iter().rev().find(|&&j| ref_md[j] < ref_md[i]);
+        let below = stations.iter().find(|&&j| ref_md[j] > ref_md[i]);
+        let at = format!("{} between at {}", names[i], ref_md[i]);
+        assert!(
+            above.is_some() && below.is_some(),
+            "{at}: not between two stations"
+        );
+        for j in above.into_iter().chain(below) {
+            assert!(
+                sf[i] < sf[*j],
+                "{at}: sf {} not below {} at {}",
+                sf[i],
+                sf[*j],
+                ref_md[*j]
+            );
+        }
+        between += 1;
+    }
+    assert!(
+        between > 0,
+        "no minimum between stations in the standard set"
+    );
+    eprintln!("standard set: {between} minima between stations");
     eprintln!("standard set: {checked} rows, worst |ΔSF| {worst_sf:.4} where SF < 10");
     // The sidetrack is found and compared from its kick-off, where the wells coincide.
     assert!(
@@ -227,4 +258,65 @@ fn a_sidetrack_under_a_rev5_model() {
     assert_eq!(md[0], 900.0);
     assert!(sf[0] < 0.0 && pcr[0] == 0.0 && pcr[1] > 0.0);
     assert!(sf.iter().all(|v| v.is_finite()));
+}
+
+/// A well that crosses the reference between two of its stations 30 m apart, 0.5 m from
+/// it: the stations see 15 m; the minimum between them is found, at the crossing.
+#[test]
+fn a_crossing_between_stations_is_found() {
+    let dir = tempfile::tempdir().expect("tempdir"); // ok: test
+    let reference = dir.path().join("vertical.csv");
+    let mut text = String::from("md,inc,azi\n");
+    for k in 0..=40 {
+        text.push_str(&format!("{},0,0\n", 30 * k));
+    }
+    std::fs::write(&reference, text).expect("write"); // ok: test
+    // Horizontal, heading north, 0.5 m east of the reference, at TVD 495 (between the
+    // reference's stations at 480 and 510 m).
+    let crossing = dir.path().join("crossing.csv");
+    let mut text = String::from("md,inc,azi,tvd,north,east\n0,90,0,495,-100,0.5\n");
+    for k in 1..=7 {
+        text.push_str(&format!("{},90,0,,,\n", 30 * k));
+    }
+    std::fs::write(&crossing, text).expect("write"); // ok: test
+    let out = boresight()
+        .arg("clearance")
+        .arg(&reference)
+        .arg("--offset")
+        .arg(&crossing)
+        .args([
+            "--error-model",
+            "A001Mc",
+            "--ref-b-total",
+            "50000",
+            "--ref-dip",
+            "65",
+        ])
+        .args(["--declination", "0", "-o", "-"])
+        .output()
+        .expect("runs"); // ok: test
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let t = Csv::parse(&String::from_utf8_lossy(&out.stdout));
+    let (md, sf, cc, point) = (
+        t.col("ref_md"),
+        t.col("sf"),
+        t.col("cc_dist"),
+        t.text("ref_point"),
+    );
+    let between: Vec<usize> = (0..md.len()).filter(|&i| point[i] == "between").collect();
+    assert_eq!(between.len(), 1, "one minimum between stations");
+    let b = between[0];
+    assert!((md[b] - 495.0).abs() < 0.05, "at the crossing: {}", md[b]);
+    assert!((cc[b] - 0.5).abs() < 1e-3, "0.5 m apart there: {}", cc[b]);
+    let at_stations = (0..md.len())
+        .filter(|&i| point[i] == "station")
+        .map(|i| sf[i])
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        sf[b] < 0.1 && at_stations > 1.0,
+        "SF {} between, {at_stations} at the stations",
+        sf[b]
+    );
+    assert!(stderr.contains("between stations"), "{stderr}");
 }

@@ -11,6 +11,7 @@ use boresight_uncertainty::clearance::{
 use boresight_uncertainty::{TieOn, Virtual};
 use rayon::prelude::*;
 
+use crate::clearance_between::{Offset, Reference, minima_between};
 use crate::{PipelineError, UncertaintySettings, position_uncertainty, position_uncertainty_at};
 
 /// The separation factor's terms as people give them, whatever the wells' unit: k, the
@@ -68,7 +69,7 @@ pub struct OffsetWell {
 }
 
 /// The clearance of one offset: a row per reference station (below the kick-off, for a
-/// sidetrack of the reference).
+/// sidetrack of the reference), and a row at each minimum of the SF between stations.
 #[derive(Debug, Clone)]
 pub struct OffsetClearance {
     /// The offset's name.
@@ -76,7 +77,7 @@ pub struct OffsetClearance {
     /// A sidetrack of the reference: the MD where it leaves it. Both wells' uncertainty is
     /// taken as zero there, and reference stations above it are not compared.
     pub kick_off: Option<f64>,
-    /// One per reference station compared.
+    /// One per reference station compared, and the minima between them, in MD order.
     pub rows: Vec<ClearanceRow>,
 }
 
@@ -102,6 +103,9 @@ pub struct ClearanceRow {
     pub ref_east: f64,
     /// The closest approach of the offset to it, and the separation factor there.
     pub approach: Approach,
+    /// A point between reference stations (the SF's minimum there), not a station: its
+    /// MD and position are on the reference's arc, its covariance as at a station there.
+    pub between: bool,
 }
 
 /// An offset whose first station lies on the reference at the same MD, within this
@@ -267,9 +271,33 @@ pub fn clearance(
                         ref_north: r_well.north[c.ref_row],
                         ref_east: r_well.east[c.ref_row],
                         approach: approach(&r_well, c, &cov, rule),
+                        between: false,
                     }
                 })
-                .collect();
+                .collect::<Vec<_>>();
+            // The minima between reference stations, in MD order among the stations'.
+            let r_settings = match kick_off {
+                Some(_) => with_tie(TieOn::Station),
+                None => uncertainty.clone(),
+            };
+            let extra = minima_between(
+                &rows,
+                &Reference {
+                    trajectory: r_traj,
+                    settings: &r_settings,
+                },
+                &Offset {
+                    trajectory: o,
+                    well: &o_geometry_well,
+                    index: &index,
+                    settings: &offset_settings,
+                    covariances: &o_unc.covariances,
+                },
+                rule,
+            )?;
+            let mut rows = rows;
+            rows.extend(extra);
+            rows.sort_by(|a, b| a.ref_md.total_cmp(&b.ref_md));
             Ok(OffsetClearance {
                 name: offset.name.clone(),
                 kick_off,

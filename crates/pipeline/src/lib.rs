@@ -42,6 +42,7 @@
 mod assumptions;
 mod calibrate;
 mod clearance;
+mod clearance_between;
 mod error;
 mod inspect;
 mod own_uncertainty;

@@ -9,7 +9,8 @@ use crate::uncertainty::uncertainty_metadata;
 use boresight_types::Units;
 
 /// The clearance table (docs/reference/columns.md#clearance): one row per reference station per
-/// offset; bearing in degrees.
+/// offset and one at each minimum of the SF between stations (`ref_point` says which);
+/// bearing in degrees.
 pub fn clearance_table(results: &[OffsetClearance]) -> Table {
     let rows = || {
         results
@@ -35,6 +36,14 @@ pub fn clearance_table(results: &[OffsetClearance]) -> Table {
     t.push("ref_pcr", col(&|r| r.approach.ref_pcr));
     t.push("offset_pcr", col(&|r| r.approach.offset_pcr));
     t.push("sf", col(&|r| r.approach.sf));
+    t.push(
+        "ref_point",
+        Values::Str(
+            rows()
+                .map(|(_, r)| if r.between { "between" } else { "station" }.to_string())
+                .collect(),
+        ),
+    );
     t
 }
 
@@ -46,8 +55,13 @@ pub fn clearance_summary(results: &[OffsetClearance], units: Units) -> String {
         let _ = match o.minimum() {
             Some(r) => write!(
                 out,
-                "clearance: {}: minimum SF {:.2} at reference MD {:.2} {u} (offset MD {:.2} {u}, {:.2} {u} centre to centre)",
-                o.name, r.approach.sf, r.ref_md, r.approach.offset_md, r.approach.distance
+                "clearance: {}: minimum SF {:.2} at reference MD {:.2} {u}{} (offset MD {:.2} {u}, {:.2} {u} centre to centre)",
+                o.name,
+                r.approach.sf,
+                r.ref_md,
+                if r.between { ", between stations" } else { "" },
+                r.approach.offset_md,
+                r.approach.distance
             ),
             None => write!(out, "clearance: {}: no stations to compare", o.name),
         };

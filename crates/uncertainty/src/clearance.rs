@@ -396,7 +396,18 @@ pub fn closest(
     offset: &Well<'_>,
     index: &OffsetIndex,
 ) -> Option<Closest> {
-    let p = reference.point(row);
+    closest_to(reference.point(row), row, offset, index)
+}
+
+/// The closest approach of the offset to any point `p` (north, east, TVD) of the
+/// reference, `ref_row` the reference row it is reported with (for a point between
+/// stations, the station above it).
+pub fn closest_to(
+    p: [f64; 3],
+    ref_row: usize,
+    offset: &Well<'_>,
+    index: &OffsetIndex,
+) -> Option<Closest> {
     let (k, s, x, distance) = index.closest(p)?;
     let arc = &index.arcs[k];
     let length = offset.md[k + 1] - offset.md[k];
@@ -411,7 +422,7 @@ pub fn closest(
         azi += std::f64::consts::TAU;
     }
     Some(Closest {
-        ref_row: row,
+        ref_row,
         interval: k,
         along: s,
         length,
@@ -435,7 +446,24 @@ pub fn approach(
     offset_covariance: &Covariance,
     rule: &SeparationRule,
 ) -> Approach {
-    let p = reference.point(c.ref_row);
+    approach_at(
+        reference.point(c.ref_row),
+        &reference.covariance[c.ref_row],
+        c,
+        offset_covariance,
+        rule,
+    )
+}
+
+/// [`approach`] from any point `p` of the reference with its covariance there (a point
+/// between stations: docs/model.md#clearance).
+pub fn approach_at(
+    p: [f64; 3],
+    reference_covariance: &Covariance,
+    c: &Closest,
+    offset_covariance: &Covariance,
+    rule: &SeparationRule,
+) -> Approach {
     let d = sub(c.point, p);
     let u = if c.distance > 0.0 {
         [d[0] / c.distance, d[1] / c.distance, d[2] / c.distance]
@@ -449,7 +477,7 @@ pub fn approach(
     if d[0] == 0.0 && d[1] == 0.0 {
         bearing = 0.0;
     }
-    let ref_pcr = along(&reference.covariance[c.ref_row], u).max(0.0).sqrt();
+    let ref_pcr = along(reference_covariance, u).max(0.0).sqrt();
     let offset_pcr = along(offset_covariance, u).max(0.0).sqrt();
     Approach {
         ref_row: c.ref_row,
