@@ -55,6 +55,8 @@ enum Command {
     Check(cmd::check::Args),
     /// Anti-collision: closest approach and ISCWSA separation factor against offset wells.
     Clearance(Box<cmd::clearance::Args>),
+    /// Anti-collision against a whole field: every well within a radius, an alarm report.
+    Scan(Box<cmd::scan::Args>),
     /// The bundled ISCWSA error models: ids and short names for --error-model.
     Models(cmd::models::Args),
     /// A shell completion script on stdout (bash, zsh, fish, elvish, powershell).
@@ -98,6 +100,7 @@ fn main() -> ExitCode {
         Command::Check(a) => cmd::check::run(a),
         Command::Plot(a) => cmd::plot::run(a),
         Command::Clearance(a) => cmd::clearance::run(a),
+        Command::Scan(a) => cmd::scan::run(a),
         Command::Models(a) => cmd::models::run(a),
         Command::Completions(a) => cmd::shell::completions(a, Cli::command()),
         Command::Man(a) => cmd::shell::man(a, Cli::command()),

@@ -230,6 +230,32 @@ const PALETTE: [RGBColor; 6] = [
     RGBColor(23, 190, 207),
 ];
 
+/// Trace `k`'s colour: the palette's six, then hues a golden angle apart (at the palette's
+/// saturation and lightness), so that no two wells of a plot share one however many there
+/// are (a field's scan draws dozens).
+fn colour(k: usize) -> RGBColor {
+    if let Some(c) = PALETTE.get(k) {
+        return *c;
+    }
+    let hue = ((k - PALETTE.len()) as f64 * 137.507_764).rem_euclid(360.0);
+    // HSL to RGB, saturation 0.65, lightness 0.42 (dark enough on white).
+    let (s, l) = (0.65, 0.42);
+    let c = (1.0 - (2.0 * l - 1.0_f64).abs()) * s;
+    let h = hue / 60.0;
+    let x = c * (1.0 - (h.rem_euclid(2.0) - 1.0).abs());
+    let (r, g, b) = match h as u32 {
+        0 => (c, x, 0.0),
+        1 => (x, c, 0.0),
+        2 => (0.0, c, x),
+        3 => (0.0, x, c),
+        4 => (x, 0.0, c),
+        _ => (c, 0.0, x),
+    };
+    let m = l - c / 2.0;
+    let byte = |v: f64| ((v + m) * 255.0).round().clamp(0.0, 255.0) as u8;
+    RGBColor(byte(r), byte(g), byte(b))
+}
+
 fn span(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for v in values.filter(|v| v.is_finite()) {
@@ -290,7 +316,7 @@ fn plan_view(area: &DrawingArea<SVGBackend<'_>, Shift>, traces: &[Trace], u: &st
         .y_desc(format!("North ({u})"))
         .draw()?;
     for (k, t) in traces.iter().enumerate() {
-        let color = PALETTE[k % PALETTE.len()];
+        let color = colour(k);
         chart
             .draw_series(LineSeries::new(
                 t.east.iter().copied().zip(t.north.iter().copied()),
@@ -303,7 +329,7 @@ fn plan_view(area: &DrawingArea<SVGBackend<'_>, Shift>, traces: &[Trace], u: &st
     }
     let mut labelled = false;
     for (k, t) in traces.iter().enumerate() {
-        let color = PALETTE[k % PALETTE.len()];
+        let color = colour(k);
         let step = t.ellipses.len().div_ceil(MAX_ELLIPSES).max(1);
         // The last ellipse (at TD) always, the others evenly spaced.
         let last = t.ellipses.len().checked_sub(1);
@@ -367,7 +393,7 @@ fn section_view(
         .y_desc(format!("TVD ({u})"))
         .draw()?;
     for (k, t) in traces.iter().enumerate() {
-        let color = PALETTE[k % PALETTE.len()];
+        let color = colour(k);
         chart.draw_series(LineSeries::new(
             t.vsec.iter().copied().zip(t.tvd.iter().copied()),
             color.stroke_width(2),
@@ -424,7 +450,7 @@ fn qc_panel(
     }
     let mut any_flagged = false;
     for (k, t) in traces.iter().enumerate() {
-        let color = PALETTE[k % PALETTE.len()];
+        let color = colour(k);
         let v = values(t);
         chart.draw_series(v.iter().map(|p| Circle::new(*p, 2, color.filled())))?;
         let failed = |md: f64| {
@@ -504,7 +530,7 @@ fn sf_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, series: &[SfSeries], u: &
         .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], grey.stroke_width(1)));
     for (k, s) in series.iter().enumerate() {
         // Offset k is trace k + 1 (the reference is the first trace).
-        let color = PALETTE[(k + 1) % PALETTE.len()];
+        let color = colour(k + 1);
         chart
             .draw_series(LineSeries::new(
                 s.points.iter().map(|&(m, f)| (m, f.clamp(bottom, top))),
@@ -597,6 +623,17 @@ pub fn render(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_trace_of_a_plot_has_a_colour_of_its_own() {
+        let colours: Vec<RGBColor> = (0..60).map(colour).collect();
+        for (i, a) in colours.iter().enumerate() {
+            for b in &colours[i + 1..] {
+                assert_ne!(a, b, "trace {i} shares its colour");
+            }
+        }
+        assert_eq!(colour(0), PALETTE[0]);
+    }
 
     #[test]
     fn the_plan_view_holds_the_ellipse_at_td() {

@@ -13,6 +13,7 @@ mod msa;
 mod own_uncertainty;
 mod plot;
 mod process;
+mod scan;
 mod solve;
 mod trajectory;
 mod uncertainty;

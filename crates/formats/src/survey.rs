@@ -318,7 +318,7 @@ fn survey_format(path: &Path) -> Result<TableFormat> {
     })
 }
 
-fn from_table(path: &Path, table: Table) -> Result<SurveyColumns> {
+pub(crate) fn from_table(path: &Path, table: Table) -> Result<SurveyColumns> {
     let names: Vec<String> = table.columns.iter().map(|(n, _)| n.clone()).collect();
     let idx = find_columns(path, &names)?;
     let column = |k: usize| -> Result<Vec<f64>> {

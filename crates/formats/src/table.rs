@@ -159,6 +159,25 @@ impl Table {
             .map(|(_, v)| v.as_str())
     }
 
+    /// The rows `rows` of every column (and of the extra columns), in that order, with the
+    /// same metadata: one well of a table of wells.
+    pub fn select_rows(&self, rows: &[usize]) -> Table {
+        let pick = |(name, values): &(String, Values)| {
+            let values = match values {
+                Values::F64(v) => Values::F64(rows.iter().map(|&i| v[i]).collect()),
+                Values::OptF64(v) => Values::OptF64(rows.iter().map(|&i| v[i]).collect()),
+                Values::U32(v) => Values::U32(rows.iter().map(|&i| v[i]).collect()),
+                Values::Str(v) => Values::Str(rows.iter().map(|&i| v[i].clone()).collect()),
+            };
+            (name.clone(), values)
+        };
+        Table {
+            columns: self.columns.iter().map(pick).collect(),
+            metadata: self.metadata.clone(),
+            extra: self.extra.iter().map(pick).collect(),
+        }
+    }
+
     /// The column named `name`, in any case.
     pub fn column(&self, name: &str) -> Option<&Values> {
         self.columns

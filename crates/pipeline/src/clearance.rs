@@ -178,6 +178,17 @@ pub fn clearance(
     uncertainty: &UncertaintySettings,
     rule: &SeparationRule,
 ) -> Result<Vec<OffsetClearance>, PipelineError> {
+    let offsets: Vec<&OffsetWell> = offsets.iter().collect();
+    clearance_of(reference, &offsets, uncertainty, rule)
+}
+
+/// [`clearance`] of offsets held elsewhere (a field's candidates).
+pub(crate) fn clearance_of(
+    reference: &Trajectory,
+    offsets: &[&OffsetWell],
+    uncertainty: &UncertaintySettings,
+    rule: &SeparationRule,
+) -> Result<Vec<OffsetClearance>, PipelineError> {
     for o in offsets {
         if o.trajectory.units() != reference.units() {
             return Err(PipelineError::MixedUnits {

@@ -13,7 +13,8 @@
 //! [`process_log`] runs the whole of it on a probe log (the error model too, when the
 //! settings name one), [`solve_readings`] solves station readings already averaged,
 //! [`position_uncertainty`] evaluates an ISCWSA error model along a trajectory,
-//! [`clearance`] compares a reference well with offset wells, [`calibrate_log`] fits a
+//! [`clearance`] compares a reference well with offset wells, [`scan`] with every well of a
+//! field near it, [`calibrate_log`] fits a
 //! sensor model to a stand run, and [`inspect_log`] says what a log holds. The
 //! `boresight` binary is a thin wrapper of these, with `boresight-render` shaping the
 //! results into tables; any program can call them the same way. Nothing here knows a
@@ -44,11 +45,13 @@ mod calibrate;
 mod clearance;
 mod clearance_between;
 mod error;
+mod field_index;
 mod inspect;
 mod own_uncertainty;
 mod probe;
 mod process;
 mod run_median;
+mod scan;
 mod setup;
 mod solve;
 mod survey_file;
@@ -69,6 +72,7 @@ pub use boresight_uncertainty::{
 pub use calibrate::{CalibrationRun, calibrate_log};
 pub use clearance::{ClearanceRow, ClearanceSettings, OffsetClearance, OffsetWell, clearance};
 pub use error::PipelineError;
+pub use field_index::FieldIndex;
 pub use inspect::{Inspection, SampleSpan, inspect_log};
 pub use own_uncertainty::{
     OwnModel, OwnTerms, OwnUncertainty, OwnUncertaintyError, is_sensor_term, own_model, probe_terms,
@@ -79,6 +83,9 @@ pub use process::{
     find_stations, process_log, solve_and_survey,
 };
 pub use run_median::RunMedian;
+pub use scan::{
+    AlarmRule, DEFAULT_RADIUS_M, FieldScan, ScanSettings, Status, WellAlarm, alarms, scan,
+};
 pub use setup::{FieldValue, FieldValues, ReferenceField, SetupError, Site, UncertaintyOptions};
 pub use solve::{QcSummary, SolvedReading, solve_readings, summarize};
 pub use survey_file::{SurveyOptions, slot_tie_in, survey_trajectory};

@@ -9,15 +9,16 @@ use std::path::PathBuf;
 use anyhow::{Result, anyhow, bail};
 use boresight_formats::{HeaderField, TextOptions};
 use boresight_pipeline::{
-    ErrorModel, FieldValue, FieldValues, ReadOptions, ReferenceField, SetupError, StationConfig,
-    StationMode, UncertaintyOptions, UncertaintySettings, Units, load_probe,
+    ClearanceSettings, ErrorModel, FieldValue, FieldValues, ReadOptions, ReferenceField,
+    SetupError, StationConfig, StationMode, UncertaintyOptions, UncertaintySettings, Units,
+    load_probe,
 };
 use boresight_solver::{ProbeModel, QcLimits, SolveModel};
 use boresight_survey::{Method, TieIn};
 use clap::ValueEnum;
 
 use parse::{SiteArg, parse_date, parse_site, parse_station_mode, parse_tie_in};
-pub use parse::{finite, non_negative, positive};
+pub use parse::{finite, non_negative, parse_alarm_rule, positive};
 
 /// Depth and position unit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
@@ -479,6 +480,46 @@ impl ErrorModelArgs {
             },
             per_source: self.error_sources.is_some(),
             ellipse_sigma: self.sigma,
+        }
+    }
+}
+
+/// The separation factor's terms (docs/guide/clearance.md): `clearance` and `scan`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SeparationArgs {
+    /// Hole diameter of the reference well, inches.
+    #[arg(long, value_name = "IN", value_parser = non_negative, default_value_t = ClearanceSettings::default().ref_hole_in)]
+    pub ref_hole: f64,
+    /// Hole diameter of the offset wells, inches.
+    #[arg(long, value_name = "IN", value_parser = non_negative, default_value_t = ClearanceSettings::default().offset_hole_in)]
+    pub offset_hole: f64,
+    /// The separation factor's scaling factor k.
+    #[arg(long, value_name = "K", value_parser = positive, default_value_t = ClearanceSettings::default().k)]
+    pub k: f64,
+    /// Project-ahead uncertainty σ_pa, m.
+    #[arg(long, value_name = "M", value_parser = non_negative, default_value_t = ClearanceSettings::default().sigma_pa_m)]
+    pub sigma_pa: f64,
+    /// Surface margin S_m, m.
+    #[arg(long, value_name = "M", value_parser = non_negative, default_value_t = ClearanceSettings::default().surface_margin_m)]
+    pub surface_margin: f64,
+}
+
+impl SeparationArgs {
+    /// The terms as the pipeline takes them.
+    pub fn settings(&self) -> ClearanceSettings {
+        ClearanceSettings {
+            k: self.k,
+            sigma_pa_m: self.sigma_pa,
+            surface_margin_m: self.surface_margin,
+            ref_hole_in: self.ref_hole,
+            offset_hole_in: self.offset_hole,
+        }
+    }
+
+    /// The note for a run without hole diameters.
+    pub fn hole_note(&self, command: &str) {
+        if self.ref_hole == 0.0 && self.offset_hole == 0.0 {
+            eprintln!("{command}: hole diameters 0 (give --ref-hole and --offset-hole, inches)");
         }
     }
 }

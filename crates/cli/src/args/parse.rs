@@ -4,6 +4,30 @@
 use boresight_pipeline::{Site, StationMode};
 use boresight_survey::TieIn;
 
+/// `--rule stop=1.0,review=1.5`: the alarm rule's limits, either or both named (the other
+/// keeps its default), review at least stop.
+pub fn parse_alarm_rule(text: &str) -> Result<boresight_pipeline::AlarmRule, String> {
+    let mut rule = boresight_pipeline::AlarmRule::default();
+    for part in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+        let (key, value) = part
+            .split_once('=')
+            .ok_or_else(|| format!("'{part}': expected stop=SF or review=SF"))?;
+        let v = positive(value)?;
+        match key.trim().to_ascii_lowercase().as_str() {
+            "stop" => rule.stop = v,
+            "review" => rule.review = v,
+            other => return Err(format!("'{other}': the rule's limits are stop and review")),
+        }
+    }
+    if rule.review < rule.stop {
+        return Err(format!(
+            "review ({}) below stop ({}): the review limit is at least the stop limit",
+            rule.review, rule.stop
+        ));
+    }
+    Ok(rule)
+}
+
 /// A finite number.
 pub fn finite(text: &str) -> Result<f64, String> {
     match text.trim().parse::<f64>() {
@@ -110,6 +134,24 @@ pub fn parse_tie_in(text: &str) -> Result<TieIn, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn alarm_rules_parse() {
+        let r = parse_alarm_rule("stop=1.0,review=1.5").expect("the default");
+        assert_eq!((r.stop, r.review), (1.0, 1.5));
+        let r = parse_alarm_rule("review=2").expect("review alone");
+        assert_eq!((r.stop, r.review), (1.0, 2.0));
+        for bad in [
+            "stop=2",
+            "stop",
+            "halt=1",
+            "stop=-1",
+            "stop=nan",
+            "review=0.5",
+        ] {
+            assert!(parse_alarm_rule(bad).is_err(), "{bad}");
+        }
+    }
 
     #[test]
     fn sites_and_dates_parse() {

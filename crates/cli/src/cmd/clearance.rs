@@ -5,12 +5,12 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Result, bail};
 use boresight_formats::{SurveyColumns, TableFormat, write_bytes, write_table_with};
-use boresight_pipeline::{ClearanceSettings, OffsetWell, Units, clearance};
+use boresight_pipeline::{OffsetWell, Units, clearance};
 use boresight_render::{ClearanceRun, clearance_output, clearance_summary};
 use boresight_survey::Trajectory;
 
 use crate::args::{
-    ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, TextArgs, finite, non_negative, positive,
+    ErrorModelArgs, FieldArgs, NorthArgs, SeparationArgs, SurveyArgs, TextArgs, finite,
     unique_stems,
 };
 use crate::plot::{Bands, SfSeries, Trace, render};
@@ -37,21 +37,8 @@ pub struct Args {
     pub field: FieldArgs,
     #[command(flatten)]
     pub north: NorthArgs,
-    /// Hole diameter of the reference well, inches.
-    #[arg(long, value_name = "IN", value_parser = non_negative, default_value_t = ClearanceSettings::default().ref_hole_in)]
-    pub ref_hole: f64,
-    /// Hole diameter of the offset wells, inches.
-    #[arg(long, value_name = "IN", value_parser = non_negative, default_value_t = ClearanceSettings::default().offset_hole_in)]
-    pub offset_hole: f64,
-    /// The separation factor's scaling factor k.
-    #[arg(long, value_name = "K", value_parser = positive, default_value_t = ClearanceSettings::default().k)]
-    pub k: f64,
-    /// Project-ahead uncertainty σ_pa, m.
-    #[arg(long, value_name = "M", value_parser = non_negative, default_value_t = ClearanceSettings::default().sigma_pa_m)]
-    pub sigma_pa: f64,
-    /// Surface margin S_m, m.
-    #[arg(long, value_name = "M", value_parser = non_negative, default_value_t = ClearanceSettings::default().surface_margin_m)]
-    pub surface_margin: f64,
+    #[command(flatten)]
+    pub separation: SeparationArgs,
     /// Report every offset whose separation factor falls below S (exit 3 with --strict).
     #[arg(long, value_name = "S", value_parser = finite, allow_hyphen_values = true)]
     pub min_sf: Option<f64>,
@@ -72,7 +59,11 @@ fn well(path: &Path, units: Units, args: &SurveyArgs) -> Result<Trajectory> {
 }
 
 /// The trajectory of a survey read from `path`.
-fn well_of(path: &Path, mut survey: SurveyColumns, args: &SurveyArgs) -> Result<Trajectory> {
+pub(crate) fn well_of(
+    path: &Path,
+    mut survey: SurveyColumns,
+    args: &SurveyArgs,
+) -> Result<Trajectory> {
     let source = path.display().to_string();
     let tie_in =
         boresight_pipeline::slot_tie_in(&survey).unwrap_or(args.tie_in.unwrap_or_default());
@@ -132,13 +123,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
             })
         })
         .collect::<Result<Vec<_>>>()?;
-    let settings = ClearanceSettings {
-        k: args.k,
-        sigma_pa_m: args.sigma_pa,
-        surface_margin_m: args.surface_margin,
-        ref_hole_in: args.ref_hole,
-        offset_hole_in: args.offset_hole,
-    };
+    let settings = args.separation.settings();
     let results = clearance(&reference, &offsets, &uncertainty, &settings.rule(units))?;
     if let Some(path) = &args.plot {
         let mut traces = vec![Trace::from_trajectory(&names[0], &reference)];
@@ -171,9 +156,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         eprintln!("clearance: field: {}", reference_field.describe());
     }
     eprint!("{}", clearance_summary(&results, units));
-    if args.ref_hole == 0.0 && args.offset_hole == 0.0 {
-        eprintln!("clearance: hole diameters 0 (give --ref-hole and --offset-hole, inches)");
-    }
+    args.separation.hole_note("clearance");
     let below: Vec<&str> = match args.min_sf {
         Some(limit) => results
             .iter()

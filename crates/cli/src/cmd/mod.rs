@@ -8,6 +8,7 @@ pub mod inspect;
 pub mod models;
 pub mod plot;
 pub mod process;
+pub mod scan;
 pub mod shell;
 pub mod simulate;
 pub mod solve;

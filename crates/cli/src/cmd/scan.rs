@@ -1,0 +1,286 @@
+//! `boresight scan REF --field PATH... --error-model M -o OUT`: anti-collision of a
+//! reference well against every well of a field near it (docs/guide/clearance.md#the-field-scan,
+//! docs/model.md#field-scans).
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Result, bail};
+use boresight_formats::{FieldSurvey, TableFormat, read_field, write_table_with};
+use boresight_pipeline::{
+    AlarmRule, DEFAULT_RADIUS_M, OffsetWell, Status, Units, alarms, scan, slot_tie_in,
+};
+use boresight_render::{ClearanceRun, ScanRun, scan_output, scan_report, scan_summary_table};
+use rayon::prelude::*;
+
+use crate::args::{
+    ErrorModelArgs, FieldArgs, NorthArgs, SeparationArgs, SurveyArgs, TextArgs, parse_alarm_rule,
+    positive, stem,
+};
+use crate::{Outcome, survey_input};
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The reference well: a survey (CSV, Parquet, JSON, WITSML or LAS 2.0), tied in as for
+    /// clearance.
+    #[arg(value_name = "REF")]
+    pub reference: PathBuf,
+    /// The field: a folder of surveys (its sub-folders too, a pad per folder), a survey file,
+    /// or a table of wells (Parquet, JSON or CSV with a `well` column); repeat for several.
+    #[arg(long = "field", value_name = "PATH", required = true)]
+    pub fields: Vec<PathBuf>,
+    /// Output: clearance's rows for every well within the radius (.csv, .json, .parquet; -
+    /// for CSV on standard output).
+    #[arg(short, long, value_name = "OUT")]
+    pub output: PathBuf,
+    /// The alarm report: one row per well within the radius (well, min_sf, ref_md,
+    /// offset_md, cc_dist, status, ref_point).
+    #[arg(long, value_name = "FILE")]
+    pub summary: Option<PathBuf>,
+    /// Scan radius, m: wells whose centre line comes no nearer the reference's are left out.
+    #[arg(long, value_name = "M", value_parser = positive, default_value_t = DEFAULT_RADIUS_M)]
+    pub radius: f64,
+    /// The alarm rule: a well's status is stop below the first SF, review below the second.
+    #[arg(long, value_name = "stop=SF,review=SF", value_parser = parse_alarm_rule, default_value = "stop=1.0,review=1.5")]
+    pub rule: AlarmRule,
+    /// Go on without the field's survey files that cannot be read (each named on stderr);
+    /// without it such a file is an error, since a well left out is a well not checked.
+    #[arg(long)]
+    pub skip_unreadable: bool,
+    /// Exit with status 3 when a well's status is stop.
+    #[arg(long)]
+    pub strict: bool,
+    #[command(flatten)]
+    pub survey: SurveyArgs,
+    #[command(flatten)]
+    pub error_model: ErrorModelArgs,
+    #[command(flatten)]
+    pub field: FieldArgs,
+    #[command(flatten)]
+    pub north: NorthArgs,
+    #[command(flatten)]
+    pub separation: SeparationArgs,
+    #[command(flatten)]
+    pub text: TextArgs,
+}
+
+/// A field well as computed: its trajectory, and what was assumed of its file.
+struct Computed {
+    well: OffsetWell,
+    /// Its depths were in this unit, converted to the run's.
+    converted: Option<Units>,
+    /// Its angles all fit radians but were read as degrees.
+    radians: bool,
+}
+
+/// A field well's trajectory, in the run's unit, tied in at its slot; `Err` says why not.
+fn field_trajectory(well: FieldSurvey, units: Units, args: &SurveyArgs) -> Result<Computed> {
+    let source = format!("{} (well {})", well.source.display(), well.name);
+    let mut survey = well.survey;
+    if survey.md.is_empty() {
+        bail!("{source}: no stations");
+    }
+    let converted = survey.convert_to(units);
+    let radians = survey_input::radians_warning(&survey, &source).is_some();
+    let tie_in = slot_tie_in(&survey).unwrap_or(args.tie_in.unwrap_or_default());
+    let trajectory = survey_input::compute(&mut survey, &source, &tie_in, args)?;
+    Ok(Computed {
+        well: OffsetWell {
+            name: well.name,
+            trajectory,
+        },
+        converted,
+        radians,
+    })
+}
+
+/// Every readable well of the fields, named uniquely; what could not be read, one line each.
+fn read_wells(
+    args: &Args,
+    units: Units,
+    reference: &str,
+) -> Result<(Vec<OffsetWell>, Vec<String>)> {
+    let mut surveys: Vec<FieldSurvey> = Vec::new();
+    let mut faults: Vec<String> = Vec::new();
+    let mut not_surveys: Vec<PathBuf> = Vec::new();
+    for path in &args.fields {
+        let listing = read_field(path)?;
+        surveys.extend(listing.wells);
+        faults.extend(listing.unreadable.iter().map(ToString::to_string));
+        not_surveys.extend(listing.not_surveys);
+    }
+    if !not_surveys.is_empty() {
+        let shown: Vec<String> = not_surveys
+            .iter()
+            .take(5)
+            .map(|p| p.display().to_string())
+            .collect();
+        let more = not_surveys.len().saturating_sub(shown.len());
+        eprintln!(
+            "scan: {} files left out, not surveys by their extension: {}{}",
+            not_surveys.len(),
+            shown.join(", "),
+            if more > 0 {
+                format!(" and {more} more")
+            } else {
+                String::new()
+            }
+        );
+    }
+    // Two wells of one name would be one name in every report: which is which cannot be
+    // told, so the scan does not go on.
+    let mut seen: std::collections::HashMap<&str, &Path> = std::collections::HashMap::new();
+    for s in &surveys {
+        if let Some(first) = seen.insert(s.name.as_str(), s.source.as_path()) {
+            bail!(
+                "two wells named '{}' in the field: {} and {} (rename one: the reports name wells by name)",
+                s.name,
+                first.display(),
+                s.source.display()
+            );
+        }
+    }
+    let (own, others): (Vec<FieldSurvey>, Vec<FieldSurvey>) =
+        surveys.into_iter().partition(|s| s.name == reference);
+    for s in &own {
+        eprintln!(
+            "scan: {} (well {}) has the reference's name: taken to be the reference itself, left out",
+            s.source.display(),
+            s.name
+        );
+    }
+    let computed: Vec<Result<Computed>> = others
+        .into_par_iter()
+        .map(|s| field_trajectory(s, units, &args.survey))
+        .collect();
+    let mut wells = Vec::with_capacity(computed.len());
+    let (mut converted, mut radians) = (Vec::new(), Vec::new());
+    for w in computed {
+        match w {
+            Ok(c) => {
+                if let Some(from) = c.converted {
+                    converted.push((c.well.name.clone(), from));
+                }
+                if c.radians {
+                    radians.push(c.well.name.clone());
+                }
+                wells.push(c.well);
+            }
+            Err(e) => faults.push(crate::one_line(&e)),
+        }
+    }
+    if let Some((_, from)) = converted.first() {
+        eprintln!(
+            "scan: {} wells' depths in {}, converted to {} (--units)",
+            converted.len(),
+            from.name(),
+            units.name()
+        );
+    }
+    if !radians.is_empty() {
+        eprintln!(
+            "boresight: warning: {} field wells ({}{}) have every inclination within 0..π and every azimuth within 0..2π, and no angle unit in their headers: read as degrees",
+            radians.len(),
+            radians
+                .iter()
+                .take(5)
+                .cloned()
+                .collect::<Vec<_>>()
+                .join(", "),
+            if radians.len() > 5 { ", ..." } else { "" }
+        );
+    }
+    Ok((wells, faults))
+}
+
+pub fn run(args: &Args) -> Result<Outcome> {
+    let units: Units = args.survey.units.into();
+    for out in std::iter::once(&args.output).chain(args.summary.iter()) {
+        if out != Path::new("-") {
+            match TableFormat::from_path(out) {
+                Ok(TableFormat::Csv | TableFormat::Json | TableFormat::Parquet) => {}
+                _ => bail!(
+                    "{}: scan writes .csv, .json or .parquet (tables of approaches, not trajectories)",
+                    out.display()
+                ),
+            }
+        }
+    }
+    if args.summary.as_deref() == Some(Path::new("-")) && args.output == Path::new("-") {
+        bail!("the clearance rows and the summary cannot both go to standard output");
+    }
+    if args.error_model.error_sources.is_some() {
+        bail!("--error-sources is for trajectory and process, not scan");
+    }
+    let reference_survey = survey_input::read(&args.reference, units)?;
+    let (reference_field, latitude) = args.field.reference_with_header(
+        &args.north,
+        args.error_model.latitude,
+        &reference_survey.field,
+        &args.reference.display().to_string(),
+    )?;
+    let mut error_model = args.error_model.clone();
+    error_model.latitude = latitude;
+    let Some(uncertainty) = error_model.settings(&reference_field)? else {
+        bail!("scan needs --error-model (the wells' position uncertainty)");
+    };
+    let reference = super::clearance::well_of(&args.reference, reference_survey, &args.survey)?;
+    let (wells, faults) = read_wells(args, units, &stem(&args.reference))?;
+    if !faults.is_empty() {
+        for f in &faults {
+            eprintln!("scan: cannot read: {f}");
+        }
+        if !args.skip_unreadable {
+            bail!(
+                "{} of the field's survey files could not be read (above); a well left out is a well not checked (--skip-unreadable goes on without them)",
+                faults.len()
+            );
+        }
+        eprintln!(
+            "scan: going on without {} unreadable file(s): the scan does not cover them",
+            faults.len()
+        );
+    }
+    let settings = args.separation.settings();
+    let radius = args.radius * units.per_metre();
+    let found = scan(
+        &reference,
+        &wells,
+        &uncertainty,
+        &settings.rule(units),
+        radius,
+    )?;
+    let report = alarms(&found.wells, &args.rule);
+    let reference_name = args.reference.display().to_string();
+    let run = ScanRun {
+        clearance: ClearanceRun {
+            reference: &reference_name,
+            units,
+            settings: &settings,
+            uncertainty: &uncertainty,
+        },
+        radius_m: args.radius,
+        alarm: &args.rule,
+        field: found.field,
+    };
+    write_table_with(
+        scan_output(&found, &run),
+        &args.output,
+        &args.text.options(),
+    )?;
+    if let Some(path) = &args.summary {
+        write_table_with(
+            scan_summary_table(&report, &run),
+            path,
+            &args.text.options(),
+        )?;
+    }
+    if reference_field.site.is_some() {
+        eprintln!("scan: field: {}", reference_field.describe());
+    }
+    eprint!("{}", scan_report(&found, &report, &run));
+    args.separation.hole_note("scan");
+    if args.strict && report.iter().any(|a| a.status == Status::Stop) {
+        return Ok(Outcome::Flagged);
+    }
+    Ok(Outcome::Success)
+}
