@@ -240,18 +240,18 @@ mod tests {
 
     #[test]
     fn a_folder_of_pads_is_walked_and_a_table_of_wells_split() {
-        let dir = tempfile::tempdir().unwrap();
+        let dir = tempfile::tempdir().unwrap(); // ok: test
         let pad = dir.path().join("pad1");
-        std::fs::create_dir(&pad).unwrap();
-        std::fs::write(pad.join("A-1.csv"), "md,inc,azi\n0,0,0\n100,1,10\n").unwrap();
+        std::fs::create_dir(&pad).unwrap(); // ok: test
+        std::fs::write(pad.join("A-1.csv"), "md,inc,azi\n0,0,0\n100,1,10\n").unwrap(); // ok: test
         std::fs::write(
             dir.path().join("wells.csv"),
             "well,md,inc,azi\nB-1,0,0,0\nB-2,0,0,0\nB-1,100,2,20\nB-2,100,3,30\n",
         )
-        .unwrap();
-        std::fs::write(dir.path().join("notes.txt"), "not a survey").unwrap();
-        std::fs::write(dir.path().join("broken.csv"), "md,inc\n0,0\n").unwrap();
-        let listing = read_field(dir.path()).unwrap();
+        .unwrap(); // ok: test
+        std::fs::write(dir.path().join("notes.txt"), "not a survey").unwrap(); // ok: test
+        std::fs::write(dir.path().join("broken.csv"), "md,inc\n0,0\n").unwrap(); // ok: test
+        let listing = read_field(dir.path()).unwrap(); // ok: test
         let names: Vec<&str> = listing.wells.iter().map(|w| w.name.as_str()).collect();
         assert_eq!(names, ["A-1", "B-1", "B-2"]);
         assert_eq!(listing.wells[1].survey.md, [0.0, 100.0]);

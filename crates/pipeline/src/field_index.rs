@@ -161,13 +161,13 @@ mod tests {
         let md: Vec<f64> = (0..=40).map(|k| 30.0 * f64::from(k)).collect();
         let inc: Vec<f64> = md.iter().map(|m| (m * build).min(80.0)).collect();
         let azi = vec![azi; md.len()];
-        let stations = Stations::from_degrees(md, inc, azi).expect("a well");
+        let stations = Stations::from_degrees(md, inc, azi).expect("a well"); // ok: test
         let tie = TieIn {
             north,
             east,
             ..TieIn::default()
         };
-        Trajectory::compute(stations, &tie, Method::MinimumCurvature).expect("a trajectory")
+        Trajectory::compute(stations, &tie, Method::MinimumCurvature).expect("a trajectory") // ok: test
     }
 
     #[test]
@@ -188,7 +188,7 @@ mod tests {
         let w = well(5.0, -3.0, 70.0, 0.3);
         let b = boxes(&w);
         for k in 0..1200 {
-            let at = w.at_md(f64::from(k)).expect("on the well");
+            let at = w.at_md(f64::from(k)).expect("on the well"); // ok: test
             let p = [at.north, at.east, at.tvd];
             assert!(
                 b.iter().any(|bx| bx.contains_point(&p)),

@@ -137,9 +137,9 @@ mod tests {
 
     #[test]
     fn alarm_rules_parse() {
-        let r = parse_alarm_rule("stop=1.0,review=1.5").expect("the default");
+        let r = parse_alarm_rule("stop=1.0,review=1.5").expect("the default"); // ok: test
         assert_eq!((r.stop, r.review), (1.0, 1.5));
-        let r = parse_alarm_rule("review=2").expect("review alone");
+        let r = parse_alarm_rule("review=2").expect("review alone"); // ok: test
         assert_eq!((r.stop, r.review), (1.0, 2.0));
         for bad in [
             "stop=2",

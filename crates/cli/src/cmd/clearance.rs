@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Result, bail};
 use boresight_formats::{SurveyColumns, TableFormat, write_bytes, write_table_with};
-use boresight_pipeline::{OffsetWell, Units, clearance};
+use boresight_pipeline::{OffsetWell, ReferenceField, UncertaintySettings, Units, clearance};
 use boresight_render::{ClearanceRun, clearance_output, clearance_summary};
 use boresight_survey::Trajectory;
 
@@ -75,38 +75,85 @@ pub(crate) fn well_of(
     Ok(t)
 }
 
-pub fn run(args: &Args) -> Result<Outcome> {
-    let units: Units = args.survey.units.into();
-    // The reference's file may say the field it was surveyed in (a LAS header): used where
-    // no option gives it, and said.
-    let reference_survey = survey_input::read(&args.reference, units)?;
-    let (reference_field, latitude) = args.field.reference_with_header(
-        &args.north,
-        args.error_model.latitude,
-        &reference_survey.field,
-        &args.reference.display().to_string(),
-    )?;
-    let mut error_model = args.error_model.clone();
-    error_model.latitude = latitude;
-    let Some(uncertainty) = error_model.settings(&reference_field)? else {
-        bail!("clearance needs --error-model (the wells' position uncertainty)");
-    };
-    if args.error_model.error_sources.is_some() {
-        bail!("--error-sources is for trajectory and process, not clearance");
-    }
-    if args.output != Path::new("-") {
+/// The reference well of `clearance` and `scan`, with the field and error model its run
+/// evaluates both wells' uncertainty in.
+pub(crate) struct ClearanceReference {
+    pub trajectory: Trajectory,
+    pub field: ReferenceField,
+    pub uncertainty: UncertaintySettings,
+}
+
+/// The options a reference is read and evaluated with.
+pub(crate) struct ReferenceArgs<'a> {
+    pub path: &'a Path,
+    pub survey: &'a SurveyArgs,
+    pub error_model: &'a ErrorModelArgs,
+    pub field: &'a FieldArgs,
+    pub north: &'a NorthArgs,
+}
+
+/// Reads the reference and sets up the run's error model: the reference's file may say the
+/// field it was surveyed in (a LAS header), used where no option gives it, and said. Refuses
+/// a run without `--error-model` and one with `--error-sources`, and an output that is not
+/// a table of approaches.
+pub(crate) fn clearance_reference(
+    command: &str,
+    args: &ReferenceArgs<'_>,
+    outputs: &[&Path],
+) -> Result<ClearanceReference> {
+    for out in outputs.iter().filter(|o| **o != Path::new("-")) {
         // The extension read as every command reads it (any case, `.pq`); the trajectory
         // formats have no place for a table of approaches.
-        match TableFormat::from_path(&args.output) {
+        match TableFormat::from_path(out) {
             Ok(TableFormat::Csv | TableFormat::Json | TableFormat::Parquet) => {}
             _ => bail!(
-                "{}: clearance writes .csv, .json or .parquet (a table of approaches, not a \
+                "{}: {command} writes .csv, .json or .parquet (a table of approaches, not a \
                  trajectory)",
-                args.output.display()
+                out.display()
             ),
         }
     }
-    let reference = well_of(&args.reference, reference_survey, &args.survey)?;
+    if args.error_model.error_sources.is_some() {
+        bail!("--error-sources is for trajectory and process, not {command}");
+    }
+    let units: Units = args.survey.units.into();
+    let reference_survey = survey_input::read(args.path, units)?;
+    let (field, latitude) = args.field.reference_with_header(
+        args.north,
+        args.error_model.latitude,
+        &reference_survey.field,
+        &args.path.display().to_string(),
+    )?;
+    let mut error_model = args.error_model.clone();
+    error_model.latitude = latitude;
+    let Some(uncertainty) = error_model.settings(&field)? else {
+        bail!("{command} needs --error-model (the wells' position uncertainty)");
+    };
+    let trajectory = well_of(args.path, reference_survey, args.survey)?;
+    Ok(ClearanceReference {
+        trajectory,
+        field,
+        uncertainty,
+    })
+}
+
+pub fn run(args: &Args) -> Result<Outcome> {
+    let units: Units = args.survey.units.into();
+    let ClearanceReference {
+        trajectory: reference,
+        field: reference_field,
+        uncertainty,
+    } = clearance_reference(
+        "clearance",
+        &ReferenceArgs {
+            path: &args.reference,
+            survey: &args.survey,
+            error_model: &args.error_model,
+            field: &args.field,
+            north: &args.north,
+        },
+        &[&args.output],
+    )?;
     // Wells that share a file stem keep names of their own (`A-2`, `A-2-2`): in the
     // output's `offset` column and on the plot.
     let mut files = vec![args.reference.clone()];

@@ -5,13 +5,14 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Result, bail};
-use boresight_formats::{FieldSurvey, TableFormat, read_field, write_table_with};
+use boresight_formats::{FieldSurvey, read_field, write_table_with};
 use boresight_pipeline::{
     AlarmRule, DEFAULT_RADIUS_M, OffsetWell, Status, Units, alarms, scan, slot_tie_in,
 };
 use boresight_render::{ClearanceRun, ScanRun, scan_output, scan_report, scan_summary_table};
 use rayon::prelude::*;
 
+use super::clearance::{ClearanceReference, ReferenceArgs, clearance_reference};
 use crate::args::{
     ErrorModelArgs, FieldArgs, NorthArgs, SeparationArgs, SurveyArgs, TextArgs, parse_alarm_rule,
     positive, stem,
@@ -194,36 +195,26 @@ fn read_wells(
 
 pub fn run(args: &Args) -> Result<Outcome> {
     let units: Units = args.survey.units.into();
-    for out in std::iter::once(&args.output).chain(args.summary.iter()) {
-        if out != Path::new("-") {
-            match TableFormat::from_path(out) {
-                Ok(TableFormat::Csv | TableFormat::Json | TableFormat::Parquet) => {}
-                _ => bail!(
-                    "{}: scan writes .csv, .json or .parquet (tables of approaches, not trajectories)",
-                    out.display()
-                ),
-            }
-        }
-    }
     if args.summary.as_deref() == Some(Path::new("-")) && args.output == Path::new("-") {
         bail!("the clearance rows and the summary cannot both go to standard output");
     }
-    if args.error_model.error_sources.is_some() {
-        bail!("--error-sources is for trajectory and process, not scan");
-    }
-    let reference_survey = survey_input::read(&args.reference, units)?;
-    let (reference_field, latitude) = args.field.reference_with_header(
-        &args.north,
-        args.error_model.latitude,
-        &reference_survey.field,
-        &args.reference.display().to_string(),
+    let mut outputs = vec![args.output.as_path()];
+    outputs.extend(args.summary.as_deref());
+    let ClearanceReference {
+        trajectory: reference,
+        field: reference_field,
+        uncertainty,
+    } = clearance_reference(
+        "scan",
+        &ReferenceArgs {
+            path: &args.reference,
+            survey: &args.survey,
+            error_model: &args.error_model,
+            field: &args.field,
+            north: &args.north,
+        },
+        &outputs,
     )?;
-    let mut error_model = args.error_model.clone();
-    error_model.latitude = latitude;
-    let Some(uncertainty) = error_model.settings(&reference_field)? else {
-        bail!("scan needs --error-model (the wells' position uncertainty)");
-    };
-    let reference = super::clearance::well_of(&args.reference, reference_survey, &args.survey)?;
     let (wells, faults) = read_wells(args, units, &stem(&args.reference))?;
     if !faults.is_empty() {
         for f in &faults {
