@@ -83,9 +83,7 @@ pub use process::{
     find_stations, process_log, solve_and_survey,
 };
 pub use run_median::RunMedian;
-pub use scan::{
-    AlarmRule, DEFAULT_RADIUS_M, FieldScan, ScanSettings, Status, WellAlarm, alarms, scan,
-};
+pub use scan::{AlarmRule, DEFAULT_RADIUS_M, FieldScan, Status, WellAlarm, alarms, scan};
 pub use setup::{FieldValue, FieldValues, ReferenceField, SetupError, Site, UncertaintyOptions};
 pub use solve::{QcSummary, SolvedReading, solve_readings, summarize};
 pub use survey_file::{SurveyOptions, slot_tie_in, survey_trajectory};

@@ -9,8 +9,9 @@ use boresight_survey::Trajectory;
 use boresight_uncertainty::clearance::SeparationRule;
 
 use crate::clearance::clearance_of;
-use crate::{ClearanceRow, FieldIndex, OffsetClearance, OffsetWell, PipelineError};
-use crate::{UncertaintySettings, clearance::ClearanceSettings};
+use crate::{
+    ClearanceRow, FieldIndex, OffsetClearance, OffsetWell, PipelineError, UncertaintySettings,
+};
 
 /// What a scan found.
 #[derive(Debug, Clone)]
@@ -144,28 +145,6 @@ pub fn alarms(wells: &[OffsetClearance], rule: &AlarmRule) -> Vec<WellAlarm> {
 
 /// The default scan radius, m.
 pub const DEFAULT_RADIUS_M: f64 = 1000.0;
-
-/// The scan's settings as people give them: the separation rule's terms, the radius in
-/// metres, the alarm rule.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ScanSettings {
-    /// The separation factor's terms.
-    pub clearance: ClearanceSettings,
-    /// The scan radius, m.
-    pub radius_m: f64,
-    /// The alarm rule.
-    pub alarm: AlarmRule,
-}
-
-impl Default for ScanSettings {
-    fn default() -> Self {
-        Self {
-            clearance: ClearanceSettings::default(),
-            radius_m: DEFAULT_RADIUS_M,
-            alarm: AlarmRule::default(),
-        }
-    }
-}
 
 #[cfg(test)]
 mod tests {
