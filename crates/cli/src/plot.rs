@@ -1,17 +1,24 @@
 //! Drawing trajectories as SVG with plotters' SVG backend: plan view (east against north,
 //! equal aspect), vertical section (VS against TVD, TVD growing downward) and, where the
 //! columns exist, QC against MD (G_total, B_total, dip with their tolerance bands, flagged
-//! stations marked). Several trajectories overlay with a legend. Used by `plot` and by
-//! `process --plot`.
+//! stations marked). Several trajectories overlay with a legend. With a clearance, the
+//! plan view becomes the spider around the reference's slot and the clearance panels
+//! follow ([`clearance`]). Used by `plot`, `process --plot`, `clearance --plot` and
+//! `scan --plot`.
 
 use anyhow::{Result, anyhow, bail};
 use boresight_formats::Table;
 use boresight_pipeline::ReferenceField;
 use boresight_solver::QcLimits;
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use crate::args::positive;
+
+mod clearance;
+
+pub use clearance::{ClearancePlot, OffsetSeries, offset_series};
 
 /// The QC references and tolerances drawn as bands.
 #[derive(Debug, Clone, clap::Args)]
@@ -31,6 +38,18 @@ pub struct Bands {
     pub tol_b: f64,
     #[arg(long = "plot-tol-dip", value_name = "DEG", value_parser = positive, default_value_t = QcLimits::DEFAULT_TOL_DIP_DEG)]
     pub tol_dip: f64,
+}
+
+/// How the travelling cylinder is drawn (docs/model.md#clearance-plots).
+#[derive(Debug, Clone, Copy, Default, clap::Args)]
+pub struct CylinderArgs {
+    /// Draw the travelling cylinder north up (the horizontal bearing), not high side up.
+    #[arg(long)]
+    pub tc_north_up: bool,
+    /// The travelling cylinder's radius and the ladder's top, in the wells' unit (default:
+    /// one that shows the wells near the rule).
+    #[arg(long, value_name = "R", value_parser = positive)]
+    pub tc_radius: Option<f64>,
 }
 
 /// One trajectory to draw.
@@ -81,38 +100,6 @@ impl Default for Bands {
             tol_dip: QcLimits::DEFAULT_TOL_DIP_DEG,
         }
     }
-}
-
-/// One offset's separation factor against the reference's MD (a clearance table).
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct SfSeries {
-    pub name: String,
-    pub points: Vec<(f64, f64)>,
-}
-
-/// The separation factors of a clearance table (`offset`, `ref_md`, `sf`), per offset.
-pub fn sf_series(t: &Table) -> Result<Vec<SfSeries>> {
-    let names = t
-        .column("offset")
-        .map(|c| c.as_strings())
-        .ok_or_else(|| anyhow!("no column 'offset' (not a clearance table)"))?;
-    let col = |c: &str| {
-        t.column(c)
-            .and_then(|v| v.as_f64())
-            .ok_or_else(|| anyhow!("no numeric column '{c}'"))
-    };
-    let (md, sf) = (col("ref_md")?, col("sf")?);
-    let mut out: Vec<SfSeries> = Vec::new();
-    for ((name, m), f) in names.iter().zip(md).zip(sf) {
-        match out.iter_mut().find(|s| &s.name == name) {
-            Some(s) => s.points.push((m, f)),
-            None => out.push(SfSeries {
-                name: name.clone(),
-                points: vec![(m, f)],
-            }),
-        }
-    }
-    Ok(out)
 }
 
 impl Trace {
@@ -273,6 +260,20 @@ fn span(values: impl Iterator<Item = f64>) -> (f64, f64) {
 
 type DrawResult = Result<(), Box<dyn std::error::Error>>;
 
+/// A chart of the SVG with numeric axes.
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// The chart's legend, in every panel's one style.
+fn legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, position: SeriesLabelPosition) -> DrawResult {
+    chart
+        .configure_series_labels()
+        .position(position)
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
+}
+
 /// The east and north ranges of the plan view: every point and every ellipse's reach (its
 /// semi-major axis around its centre), so that the ellipse at TD is not cut off.
 fn plan_extent(traces: &[Trace]) -> ((f64, f64), (f64, f64)) {
@@ -295,7 +296,14 @@ fn plan_extent(traces: &[Trace]) -> ((f64, f64), (f64, f64)) {
     (east, north)
 }
 
-fn plan_view(area: &DrawingArea<SVGBackend<'_>, Shift>, traces: &[Trace], u: &str) -> DrawResult {
+/// The plan view; as a spider (`spider`), every well's slot marked and the reference's
+/// (the first trace's) with a cross.
+fn plan_view(
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
+    traces: &[Trace],
+    u: &str,
+    spider: bool,
+) -> DrawResult {
     let ((e0, e1), (n0, n1)) = plan_extent(traces);
     // Equal aspect: one metre is as long east as north.
     let (w, h) = area.dim_in_pixel();
@@ -304,8 +312,13 @@ fn plan_view(area: &DrawingArea<SVGBackend<'_>, Shift>, traces: &[Trace], u: &st
     let (ec, nc) = ((e0 + e1) / 2.0, (n0 + n1) / 2.0);
     let (e0, e1) = (ec - scale * pw / 2.0, ec + scale * pw / 2.0);
     let (n0, n1) = (nc - scale * ph / 2.0, nc + scale * ph / 2.0);
+    let caption = if spider {
+        "Spider: plan around the slot"
+    } else {
+        "Plan view"
+    };
     let mut chart = ChartBuilder::on(area)
-        .caption("Plan view", ("sans-serif", 18))
+        .caption(caption, ("sans-serif", 18))
         .margin(10)
         .x_label_area_size(35)
         .y_label_area_size(55)
@@ -326,6 +339,25 @@ fn plan_view(area: &DrawingArea<SVGBackend<'_>, Shift>, traces: &[Trace], u: &st
             .legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
             });
+    }
+    if spider {
+        for (k, t) in traces.iter().enumerate() {
+            if let (Some(&e), Some(&n)) = (t.east.first(), t.north.first()) {
+                if k == 0 {
+                    chart.draw_series(std::iter::once(Cross::new(
+                        (e, n),
+                        6,
+                        BLACK.stroke_width(2),
+                    )))?;
+                } else {
+                    chart.draw_series(std::iter::once(Circle::new(
+                        (e, n),
+                        3,
+                        colour(k).filled(),
+                    )))?;
+                }
+            }
+        }
     }
     let mut labelled = false;
     for (k, t) in traces.iter().enumerate() {
@@ -364,11 +396,7 @@ fn plan_view(area: &DrawingArea<SVGBackend<'_>, Shift>, traces: &[Trace], u: &st
         }
     }
     if traces.len() > 1 || labelled {
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut chart, SeriesLabelPosition::MiddleRight)?;
     }
     Ok(())
 }
@@ -475,118 +503,42 @@ fn qc_panel(
         }
     }
     if band.is_some() || any_flagged {
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
     }
     Ok(())
 }
 
-/// Separation factor against the reference's MD, with the SF = 1 and 1.5 lines.
-fn sf_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, series: &[SfSeries], u: &str) -> DrawResult {
-    let (m0, m1) = span(series.iter().flat_map(|s| s.points.iter().map(|p| p.0)));
-    // Separation factors of far wells run to hundreds: the panel shows up to 10.
-    let top = series
-        .iter()
-        .flat_map(|s| s.points.iter().map(|p| p.1))
-        .filter(|v| v.is_finite())
-        .fold(2.0f64, f64::max)
-        .min(10.0);
-    let bottom = series
-        .iter()
-        .flat_map(|s| s.points.iter().map(|p| p.1))
-        .filter(|v| v.is_finite())
-        .fold(0.0f64, f64::min)
-        .max(-2.0);
-    let mut chart = ChartBuilder::on(area)
-        .caption("Separation factor", ("sans-serif", 16))
-        .margin(8)
-        .x_label_area_size(30)
-        .y_label_area_size(55)
-        .build_cartesian_2d(m0..m1, bottom..top)?;
-    chart
-        .configure_mesh()
-        .x_desc(format!("Reference MD ({u})"))
-        .y_desc("SF")
-        .draw()?;
-    // The rule's lines in colours no offset curve takes: red for SF 1, dashed dark grey for
-    // 1.5.
-    chart
-        .draw_series(LineSeries::new([(m0, 1.0), (m1, 1.0)], RED.stroke_width(1)))?
-        .label("SF = 1")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RED.stroke_width(1)));
-    let grey = RGBColor(80, 80, 80);
-    chart
-        .draw_series(DashedLineSeries::new(
-            [(m0, 1.5), (m1, 1.5)],
-            6,
-            4,
-            grey.stroke_width(1),
-        ))?
-        .label("SF = 1.5")
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], grey.stroke_width(1)));
-    for (k, s) in series.iter().enumerate() {
-        // Offset k is trace k + 1 (the reference is the first trace).
-        let color = colour(k + 1);
-        chart
-            .draw_series(LineSeries::new(
-                s.points.iter().map(|&(m, f)| (m, f.clamp(bottom, top))),
-                color.stroke_width(2),
-            ))?
-            .label(s.name.clone())
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
-            });
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()?;
-    Ok(())
-}
-
-/// The SVG of the traces (and of a clearance's separation factors). Pure: no I/O.
+/// The SVG of the traces, and with a clearance its panels (docs/model.md#clearance-plots):
+/// the travelling cylinder beside the ladder, then the separation factor. Pure: no I/O.
 pub fn render(
     traces: &[Trace],
     units: &str,
     bands: &Bands,
-    clearance: Option<&[SfSeries]>,
+    clearance: Option<&ClearancePlot>,
 ) -> Result<String> {
     if traces.is_empty() {
         bail!("nothing to plot");
     }
     let has_qc = traces.iter().any(|t| !t.g_total.is_empty());
-    let sf_height = if clearance.is_some() { 360 } else { 0 };
-    let (w, h) = (1200u32, if has_qc { 1150 } else { 620 } + sf_height);
+    let (views, qc, cylinder, sf) = (620u32, if has_qc { 530 } else { 0 }, 600u32, 360u32);
+    let clearance_height = if clearance.is_some() {
+        cylinder + sf
+    } else {
+        0
+    };
+    let (w, h) = (1200u32, views + qc + clearance_height);
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
         let draw = || -> DrawResult {
             root.fill(&WHITE)?;
-            let (root, sf_area) = match clearance {
-                Some(_) => {
-                    let (a, b) = root.split_vertically(h - sf_height);
-                    (a, Some(b))
-                }
-                None => (root.clone(), None),
-            };
-            if let (Some(area), Some(series)) = (&sf_area, clearance) {
-                sf_panel(area, series, units)?;
-            }
-            let (top, bottom) = if has_qc {
-                root.split_vertically(620)
-            } else {
-                (root.clone(), root.clone())
-            };
+            let (top, rest) = root.split_vertically(views);
+            let (qc_area, rest) = rest.split_vertically(qc);
             let (left, right) = top.split_horizontally(w / 2);
-            plan_view(&left, traces, units)?;
+            plan_view(&left, traces, units, clearance.is_some())?;
             section_view(&right, traces, units)?;
             if has_qc {
-                let panels = bottom.split_evenly((3, 1));
+                let panels = qc_area.split_evenly((3, 1));
                 qc_panel(
                     &panels[0],
                     traces,
@@ -611,6 +563,13 @@ pub fn render(
                     bands.ref_dip.map(|d| (d, bands.tol_dip)),
                     units,
                 )?;
+            }
+            if let Some(plot) = clearance {
+                let (row, sf_area) = rest.split_vertically(cylinder);
+                let (tc, ladder) = row.split_horizontally(w / 2);
+                clearance::travelling_cylinder(&tc, plot, units)?;
+                clearance::ladder(&ladder, plot, units)?;
+                clearance::sf_panel(&sf_area, plot, units)?;
             }
             root.present()?;
             Ok(())

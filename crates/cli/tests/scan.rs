@@ -311,3 +311,167 @@ fn a_table_of_wells_is_a_field() {
     assert_eq!(t.text("status")[0], "stop");
     assert!(stderr.contains("scan: stop: B-1"), "{stderr}");
 }
+
+/// `scan --all` on the bundled field: each pair once, its reference the earlier well (all
+/// start at the surface), and for one well every pair it leads is what a scan of that well
+/// against the field reports, row for row.
+#[test]
+fn every_pair_of_a_field_once_and_as_a_scan_of_each_well() {
+    let dir = tempfile::tempdir().expect("tempdir"); // ok: test
+    let field = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/field/wells");
+    let pairs_summary = dir.path().join("pairs.csv");
+    let out = boresight()
+        .args(["scan", "--all", "--field"])
+        .arg(&field)
+        .args(MODEL)
+        .args(["--radius", "500", "-o"])
+        .arg(dir.path().join("rows.csv"))
+        .arg("--summary")
+        .arg(&pairs_summary)
+        .output()
+        .expect("runs"); // ok: test
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(stderr.contains("24 wells in the field"), "{stderr}");
+    let t = Csv::read(&pairs_summary);
+    let (refs, wells, min_sf) = (t.text("reference"), t.text("well"), t.col("min_sf"));
+    let mut seen = std::collections::HashSet::new();
+    for (r, w) in refs.iter().zip(&wells) {
+        assert_ne!(r, w, "a well paired with itself");
+        // The wells of the bundled field are named in the field's order.
+        assert!(r < w, "{r} and {w}: the reference is the earlier");
+        assert!(seen.insert((r.clone(), w.clone())), "{r} and {w} twice");
+    }
+    assert!(seen.len() > 24, "{} pairs", seen.len());
+    // The first well against the rest: the pairs it leads, exactly.
+    let first = field.join("pad00/P00-W00.csv");
+    let single = dir.path().join("single.csv");
+    let out = boresight()
+        .arg("scan")
+        .arg(&first)
+        .arg("--field")
+        .arg(&field)
+        .args(MODEL)
+        .args(["--radius", "500", "-o", "-", "--summary"])
+        .arg(&single)
+        .output()
+        .expect("runs"); // ok: test
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let s = Csv::read(&single);
+    let led: Vec<(String, f64)> = refs
+        .iter()
+        .zip(&wells)
+        .zip(&min_sf)
+        .filter(|((r, _), _)| r.as_str() == "P00-W00")
+        .map(|((_, w), sf)| (w.clone(), *sf))
+        .collect();
+    let scanned: Vec<(String, f64)> = s.text("well").into_iter().zip(s.col("min_sf")).collect();
+    assert_eq!(led, scanned);
+    // --all has no reference to draw around.
+    let out = boresight()
+        .args(["scan", "--all", "--field"])
+        .arg(&field)
+        .args(MODEL)
+        .args(["-o", "-", "--plot"])
+        .arg(dir.path().join("x.svg"))
+        .output()
+        .expect("runs"); // ok: test
+    assert_eq!(out.status.code(), Some(2));
+}
+
+/// The scan's plot: the spider, the travelling cylinder (high side up, or north up), the
+/// ladder and the SF shaded by the rule, every well in a colour of its own with a legend;
+/// `plot --clearance` draws the same from the scan's output, with its rule.
+#[test]
+fn the_scans_plots() {
+    let dir = tempfile::tempdir().expect("tempdir"); // ok: test
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/field");
+    let svg = dir.path().join("scan.svg");
+    let rows = dir.path().join("rows.parquet");
+    let summary = dir.path().join("summary.csv");
+    let out = boresight()
+        .arg("scan")
+        .arg(root.join("new-well.csv"))
+        .arg("--field")
+        .arg(root.join("wells"))
+        .args(MODEL)
+        .args(["--radius", "500", "--rule", "stop=1.0,review=2.0", "-o"])
+        .arg(&rows)
+        .arg("--summary")
+        .arg(&summary)
+        .arg("--plot")
+        .arg(&svg)
+        .output()
+        .expect("runs"); // ok: test
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&svg).expect("svg"); // ok: test
+    for part in [
+        "Spider: plan around the slot",
+        "Travelling cylinder (high side up)",
+        "HS 0°",
+        "Ladder: centre to centre",
+        "distance at SF 1",
+        "Separation factor",
+        "\nstop\n",
+        "\nSF = 1\n",
+        "\nSF = 2\n",
+        "P00-W01",
+    ] {
+        assert!(text.contains(part), "no '{part}' in the plot");
+    }
+    // Every well of the report is in the legend.
+    for well in Csv::read(&summary).text("well") {
+        // plotters writes each text's content on a line of its own.
+        assert!(
+            text.contains(&format!("\n{well}\n")),
+            "{well} not in the legend"
+        );
+    }
+    let reference = dir.path().join("new-well.csv");
+    let out = boresight()
+        .arg("trajectory")
+        .arg(root.join("new-well.csv"))
+        .arg("-o")
+        .arg(&reference)
+        .output()
+        .expect("runs"); // ok: test
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let again = dir.path().join("again.svg");
+    let out = boresight()
+        .arg("plot")
+        .arg(&reference)
+        .arg("-o")
+        .arg(&again)
+        .arg("--clearance")
+        .arg(&rows)
+        .args(["--tc-north-up", "--tc-radius", "60"])
+        .output()
+        .expect("runs"); // ok: test
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&again).expect("svg"); // ok: test
+    for part in [
+        "Travelling cylinder (north up)",
+        "\nN\n",
+        "60 m",
+        // The scan's own rule, read from its output.
+        "\nSF = 2\n",
+    ] {
+        assert!(text.contains(part), "no '{part}' in plot --clearance's");
+    }
+}

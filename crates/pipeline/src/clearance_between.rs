@@ -177,7 +177,7 @@ fn evaluate(
                 ref_tvd: p.tvd,
                 ref_north: p.north,
                 ref_east: p.east,
-                approach: approach_at([p.north, p.east, p.tvd], rc, &c, &oc, rule),
+                approach: approach_at([p.north, p.east, p.tvd], (p.inc, p.azi), rc, &c, &oc, rule),
                 between: true,
             })
         })

@@ -14,7 +14,7 @@
 //! settings name one), [`solve_readings`] solves station readings already averaged,
 //! [`position_uncertainty`] evaluates an ISCWSA error model along a trajectory,
 //! [`clearance`] compares a reference well with offset wells, [`scan`] with every well of a
-//! field near it, [`calibrate_log`] fits a
+//! field near it, [`scan_pairs`] every pair of a field's wells, [`calibrate_log`] fits a
 //! sensor model to a stand run, and [`inspect_log`] says what a log holds. The
 //! `boresight` binary is a thin wrapper of these, with `boresight-render` shaping the
 //! results into tables; any program can call them the same way. Nothing here knows a
@@ -52,6 +52,7 @@ mod probe;
 mod process;
 mod run_median;
 mod scan;
+mod scan_pairs;
 mod setup;
 mod solve;
 mod survey_file;
@@ -84,6 +85,7 @@ pub use process::{
 };
 pub use run_median::RunMedian;
 pub use scan::{AlarmRule, DEFAULT_RADIUS_M, FieldScan, Status, WellAlarm, alarms, scan};
+pub use scan_pairs::{FieldPairs, scan_pairs};
 pub use setup::{FieldValue, FieldValues, ReferenceField, SetupError, Site, UncertaintyOptions};
 pub use solve::{QcSummary, SolvedReading, solve_readings, summarize};
 pub use survey_file::{SurveyOptions, slot_tie_in, survey_trajectory};

@@ -10,7 +10,7 @@ use boresight_types::Units;
 
 /// The clearance table (docs/reference/columns.md#clearance): one row per reference station per
 /// offset and one at each minimum of the SF between stations (`ref_point` says which);
-/// bearing in degrees.
+/// bearing and the travelling cylinder's angle in degrees.
 pub fn clearance_table(results: &[OffsetClearance]) -> Table {
     let rows = || {
         results
@@ -44,6 +44,8 @@ pub fn clearance_table(results: &[OffsetClearance]) -> Table {
                 .collect(),
         ),
     );
+    t.push("tc_angle", col(&|r| r.approach.highside.to_degrees()));
+    t.push("sf1_dist", col(&|r| r.approach.sf_one_distance));
     t
 }
 

@@ -47,7 +47,10 @@ pub use metadata::{reference_metadata, solver_metadata};
 pub use msa::{msa_metadata, msa_report};
 pub use output::{Rows, process_output, solve_output, trajectory_output};
 pub use process::{process_table, solve_table, stations_table};
-pub use scan::{ScanRun, scan_metadata, scan_output, scan_report, scan_summary_table};
+pub use scan::{
+    ScanRun, pairs_output, pairs_report, pairs_summary_table, scan_metadata, scan_output,
+    scan_report, scan_summary_table,
+};
 pub use trajectory::{
     RowKinds, station_rows, trajectory_metadata, trajectory_summary, trajectory_table,
 };

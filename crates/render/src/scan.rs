@@ -5,7 +5,7 @@
 use std::fmt::Write as _;
 
 use boresight_formats::{Table, Values};
-use boresight_pipeline::{AlarmRule, FieldScan, Status, WellAlarm};
+use boresight_pipeline::{AlarmRule, FieldPairs, FieldScan, Status, WellAlarm};
 
 use crate::clearance::{ClearanceRun, clearance_metadata, clearance_table};
 
@@ -78,32 +78,95 @@ pub fn scan_summary_table(alarms: &[WellAlarm], run: &ScanRun<'_>) -> Table {
     t
 }
 
+/// `scan --all`'s clearance table: clearance's columns after a `reference` column, one
+/// block of rows per pair, with the scan's metadata.
+pub fn pairs_output(pairs: &FieldPairs, run: &ScanRun<'_>) -> Table {
+    let mut table = with_references(clearance_table(&pairs.clearances), pairs, |o| o.rows.len());
+    table.metadata = scan_metadata(run);
+    table
+}
+
+/// `scan --all`'s alarm report: the summary's columns after a `reference` column, one row
+/// per pair (`alarms` of [`FieldPairs::clearances`], in their order).
+pub fn pairs_summary_table(alarms: &[WellAlarm], pairs: &FieldPairs, run: &ScanRun<'_>) -> Table {
+    with_references(scan_summary_table(alarms, run), pairs, |_| 1)
+}
+
+/// `table` with a first column naming each pair's reference, `rows_of` rows per pair.
+fn with_references(
+    table: Table,
+    pairs: &FieldPairs,
+    rows_of: impl Fn(&boresight_pipeline::OffsetClearance) -> usize,
+) -> Table {
+    let names: Vec<String> = pairs
+        .references
+        .iter()
+        .zip(&pairs.clearances)
+        .flat_map(|(r, o)| std::iter::repeat_n(r.clone(), rows_of(o)))
+        .collect();
+    let mut out = Table {
+        columns: vec![("reference".to_string(), Values::Str(names))],
+        ..Table::default()
+    };
+    out.columns.extend(table.columns);
+    out.metadata = table.metadata;
+    out
+}
+
 /// The scan's lines for stderr: what the index left, then one line per well that is not
 /// `ok` (the worst first), then the count by status.
 pub fn scan_report(scan: &FieldScan, alarms: &[WellAlarm], run: &ScanRun<'_>) -> String {
-    let u = run.clearance.units.name();
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "scan: {} wells in the field ({} boxes); {} near the reference by the index, {} within {} m",
+    let mut out = format!(
+        "scan: {} wells in the field ({} boxes); {} near the reference by the index, {} within {} m\n",
         scan.field,
         scan.boxes,
         scan.candidates,
         scan.wells.len(),
         run.radius_m
     );
-    let mut flagged: Vec<&WellAlarm> = alarms.iter().filter(|a| a.status != Status::Ok).collect();
-    flagged.sort_by(|a, b| {
+    out.push_str(&alarm_lines(alarms, None, run));
+    out
+}
+
+/// `scan --all`'s lines for stderr, as [`scan_report`]'s, each pair named by both wells.
+pub fn pairs_report(pairs: &FieldPairs, alarms: &[WellAlarm], run: &ScanRun<'_>) -> String {
+    let mut out = format!(
+        "scan: {} wells in the field ({} boxes); {} pairs near each other by the index, {} within {} m\n",
+        pairs.field,
+        pairs.boxes,
+        pairs.candidates,
+        pairs.clearances.len(),
+        run.radius_m
+    );
+    out.push_str(&alarm_lines(alarms, Some(&pairs.references), run));
+    out
+}
+
+/// One line per alarm that is not `ok`, the worst first (the pair's reference named where
+/// `references` gives one per alarm), then the count by status.
+fn alarm_lines(alarms: &[WellAlarm], references: Option<&[String]>, run: &ScanRun<'_>) -> String {
+    let u = run.clearance.units.name();
+    let mut out = String::new();
+    let mut flagged: Vec<(usize, &WellAlarm)> = alarms
+        .iter()
+        .enumerate()
+        .filter(|(_, a)| a.status != Status::Ok)
+        .collect();
+    flagged.sort_by(|(_, a), (_, b)| {
         let sf = |w: &WellAlarm| w.minimum.map_or(f64::NEG_INFINITY, |r| r.approach.sf);
         b.status.cmp(&a.status).then(sf(a).total_cmp(&sf(b)))
     });
-    for a in flagged {
+    for (i, a) in flagged {
+        let name = match references.and_then(|r| r.get(i)) {
+            Some(r) => format!("{r} and {}", a.name),
+            None => a.name.clone(),
+        };
         let _ = match &a.minimum {
             Some(r) => writeln!(
                 out,
                 "scan: {}: {}: SF {:.3} at reference MD {:.2} {u}{} (offset MD {:.2} {u}, {:.2} {u} centre to centre)",
                 a.status.name(),
-                a.name,
+                name,
                 r.approach.sf,
                 r.ref_md,
                 if r.between { ", between stations" } else { "" },
@@ -114,7 +177,7 @@ pub fn scan_report(scan: &FieldScan, alarms: &[WellAlarm], run: &ScanRun<'_>) ->
                 out,
                 "scan: {}: {}: no stations to compare",
                 a.status.name(),
-                a.name
+                name
             ),
         };
     }

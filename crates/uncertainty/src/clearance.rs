@@ -64,6 +64,15 @@ impl SeparationRule {
             (ref_pcr * ref_pcr + offset_pcr * offset_pcr + self.sigma_pa * self.sigma_pa).sqrt();
         (distance - self.hole_radii - self.surface_margin) / (self.k * spread)
     }
+
+    /// The centre-to-centre distance at which the separation factor would be 1 with these
+    /// two radii: R_r + R_o + S_m + k √(σ_r² + σ_o² + σ_pa²), the wells' combined
+    /// uncertainty as a ladder plot draws it (docs/model.md#clearance-plots).
+    pub fn distance_at_unit_sf(&self, ref_pcr: f64, offset_pcr: f64) -> f64 {
+        let spread =
+            (ref_pcr * ref_pcr + offset_pcr * offset_pcr + self.sigma_pa * self.sigma_pa).sqrt();
+        self.hole_radii + self.surface_margin + self.k * spread
+    }
 }
 
 /// The closest approach of the offset to one reference station.
@@ -87,6 +96,13 @@ pub struct Approach {
     pub offset_pcr: f64,
     /// The ISCWSA separation factor.
     pub sf: f64,
+    /// The centre-to-centre distance at which the SF would be 1 here
+    /// ([`SeparationRule::distance_at_unit_sf`]).
+    pub sf_one_distance: f64,
+    /// The offset point's direction seen along the reference, rad in [0, 2π): clockwise
+    /// from the reference's high side in the plane normal to it, the travelling cylinder's
+    /// angle ([`highside_angle`]).
+    pub highside: f64,
 }
 
 /// One arc of the offset: from station `k` to `k + 1`.
@@ -448,6 +464,7 @@ pub fn approach(
 ) -> Approach {
     approach_at(
         reference.point(c.ref_row),
+        (reference.inc[c.ref_row], reference.azi[c.ref_row]),
         &reference.covariance[c.ref_row],
         c,
         offset_covariance,
@@ -455,10 +472,29 @@ pub fn approach(
     )
 }
 
-/// [`approach`] from any point `p` of the reference with its covariance there (a point
-/// between stations: docs/model.md#clearance).
+/// The direction of `d` (north, east, TVD) seen along a well of inclination `inc` and
+/// azimuth `azi` (rad): clockwise from the well's high side, in the plane normal to the
+/// well, rad in [0, 2π) (docs/model.md#clearance-plots). At a vertical station the high
+/// side is the station's azimuth (north where it is 0); straight ahead or behind is 0.
+pub fn highside_angle(inc: f64, azi: f64, d: [f64; 3]) -> f64 {
+    let (si, ci) = inc.sin_cos();
+    let (sa, ca) = azi.sin_cos();
+    // High side: up the hole's low side's opposite, in the normal plane; right: 90°
+    // clockwise from it looking down the hole.
+    let high = [ci * ca, ci * sa, -si];
+    let right = [-sa, ca, 0.0];
+    let (h, r) = (dot(d, high), dot(d, right));
+    if h == 0.0 && r == 0.0 {
+        return 0.0;
+    }
+    r.atan2(h).rem_euclid(std::f64::consts::TAU)
+}
+
+/// [`approach`] from any point `p` of the reference, its direction there (`inc`, `azi`,
+/// rad) and its covariance there (a point between stations: docs/model.md#clearance).
 pub fn approach_at(
     p: [f64; 3],
+    (inc, azi): (f64, f64),
     reference_covariance: &Covariance,
     c: &Closest,
     offset_covariance: &Covariance,
@@ -489,6 +525,8 @@ pub fn approach_at(
         ref_pcr,
         offset_pcr,
         sf: rule.separation_factor(c.distance, ref_pcr, offset_pcr),
+        sf_one_distance: rule.distance_at_unit_sf(ref_pcr, offset_pcr),
+        highside: highside_angle(inc, azi, d),
     }
 }
 
@@ -596,5 +634,47 @@ mod tests {
         let sf = rule.separation_factor(100.0, 0.0, 0.0);
         // The workbook's 56.5360212478774 used 3.281 ft per m for the holes.
         assert!((sf - 56.5360212478774).abs() < 3e-5, "{sf}");
+    }
+
+    #[test]
+    fn the_travelling_cylinder_angle_is_clockwise_from_the_high_side() {
+        let deg = |a: f64| a.to_degrees();
+        let h = std::f64::consts::FRAC_PI_2;
+        // Horizontal, heading north: up is the high side, east is 90° looking down the hole,
+        // below is 180°, west 270°.
+        for (d, want) in [
+            ([0.0, 0.0, -5.0], 0.0),
+            ([0.0, 5.0, 0.0], 90.0),
+            ([0.0, 0.0, 5.0], 180.0),
+            ([0.0, -5.0, 0.0], 270.0),
+            // Ahead along the hole, with a part to the right: still 90°.
+            ([20.0, 5.0, 0.0], 90.0),
+        ] {
+            let got = deg(highside_angle(h, 0.0, d));
+            assert!((got - want).abs() < 1e-9, "{d:?}: {got} not {want}");
+        }
+        // Inclined 30° heading east: the high side points on east and up.
+        let (s, c) = 30f64.to_radians().sin_cos();
+        let high = [0.0, c, -s];
+        assert!(deg(highside_angle(30f64.to_radians(), h, high)).abs() < 1e-9);
+        // North of a well heading east is on its left: 270°.
+        let got = deg(highside_angle(30f64.to_radians(), h, [4.0, 0.0, 0.0]));
+        assert!((got - 270.0).abs() < 1e-9, "{got}");
+        // Vertical: from the azimuth (here 0, so north), clockwise seen from above.
+        let got = deg(highside_angle(0.0, 0.0, [0.0, 3.0, 0.0]));
+        assert!((got - 90.0).abs() < 1e-9, "{got}");
+        assert_eq!(highside_angle(0.0, 0.0, [0.0, 0.0, 7.0]), 0.0);
+    }
+
+    #[test]
+    fn the_distance_at_unit_sf_has_unit_sf() {
+        let rule = SeparationRule {
+            k: 3.5,
+            sigma_pa: 0.5,
+            surface_margin: 0.3,
+            hole_radii: 0.4,
+        };
+        let d = rule.distance_at_unit_sf(2.0, 3.0);
+        assert!((rule.separation_factor(d, 2.0, 3.0) - 1.0).abs() < 1e-12);
     }
 }

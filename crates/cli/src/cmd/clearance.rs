@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Result, bail};
-use boresight_formats::{SurveyColumns, TableFormat, write_bytes, write_table_with};
+use boresight_formats::{HeaderField, SurveyColumns, TableFormat, write_bytes, write_table_with};
 use boresight_pipeline::{OffsetWell, ReferenceField, UncertaintySettings, Units, clearance};
 use boresight_render::{ClearanceRun, clearance_output, clearance_summary};
 use boresight_survey::Trajectory;
@@ -13,7 +13,7 @@ use crate::args::{
     ErrorModelArgs, FieldArgs, NorthArgs, SeparationArgs, SurveyArgs, TextArgs, finite,
     unique_stems,
 };
-use crate::plot::{Bands, SfSeries, Trace, render};
+use crate::plot::{Bands, ClearancePlot, CylinderArgs, OffsetSeries, Trace, render};
 use crate::{Outcome, survey_input};
 
 #[derive(Debug, clap::Args)]
@@ -47,10 +47,12 @@ pub struct Args {
     pub strict: bool,
     #[command(flatten)]
     pub text: TextArgs,
-    /// Also draw the wells on the plan view and vertical section, and the separation
-    /// factor against MD (with SF = 1 and 1.5), as an SVG.
+    /// Also draw the clearance as an SVG: the wells around the slot (spider) and in
+    /// section, the travelling cylinder, the ladder and the separation factor against MD.
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
+    #[command(flatten)]
+    pub cylinder: CylinderArgs,
 }
 
 /// A survey file to its trajectory, tied in at its first row's position when it has one.
@@ -101,6 +103,40 @@ pub(crate) fn clearance_reference(
     args: &ReferenceArgs<'_>,
     outputs: &[&Path],
 ) -> Result<ClearanceReference> {
+    check_outputs(command, args.error_model, outputs)?;
+    let units: Units = args.survey.units.into();
+    let reference_survey = survey_input::read(args.path, units)?;
+    let (field, uncertainty) = run_model(
+        command,
+        &ModelArgs {
+            error_model: args.error_model,
+            field: args.field,
+            north: args.north,
+        },
+        &reference_survey.field,
+        &args.path.display().to_string(),
+    )?;
+    let trajectory = well_of(args.path, reference_survey, args.survey)?;
+    Ok(ClearanceReference {
+        trajectory,
+        field,
+        uncertainty,
+    })
+}
+
+/// The options the wells' error model and field are set up from.
+pub(crate) struct ModelArgs<'a> {
+    pub error_model: &'a ErrorModelArgs,
+    pub field: &'a FieldArgs,
+    pub north: &'a NorthArgs,
+}
+
+/// Refuses `--error-sources` and an output that is not a table of approaches.
+pub(crate) fn check_outputs(
+    command: &str,
+    error_model: &ErrorModelArgs,
+    outputs: &[&Path],
+) -> Result<()> {
     for out in outputs.iter().filter(|o| **o != Path::new("-")) {
         // The extension read as every command reads it (any case, `.pq`); the trajectory
         // formats have no place for a table of approaches.
@@ -113,28 +149,29 @@ pub(crate) fn clearance_reference(
             ),
         }
     }
-    if args.error_model.error_sources.is_some() {
+    if error_model.error_sources.is_some() {
         bail!("--error-sources is for trajectory and process, not {command}");
     }
-    let units: Units = args.survey.units.into();
-    let reference_survey = survey_input::read(args.path, units)?;
-    let (field, latitude) = args.field.reference_with_header(
-        args.north,
-        args.error_model.latitude,
-        &reference_survey.field,
-        &args.path.display().to_string(),
-    )?;
+    Ok(())
+}
+
+/// The run's field (the options', else what the reference's file header says, `source`
+/// naming it) and error model; refuses a run without `--error-model`.
+pub(crate) fn run_model(
+    command: &str,
+    args: &ModelArgs<'_>,
+    header: &HeaderField,
+    source: &str,
+) -> Result<(ReferenceField, UncertaintySettings)> {
+    let (field, latitude) =
+        args.field
+            .reference_with_header(args.north, args.error_model.latitude, header, source)?;
     let mut error_model = args.error_model.clone();
     error_model.latitude = latitude;
     let Some(uncertainty) = error_model.settings(&field)? else {
         bail!("{command} needs --error-model (the wells' position uncertainty)");
     };
-    let trajectory = well_of(args.path, reference_survey, args.survey)?;
-    Ok(ClearanceReference {
-        trajectory,
-        field,
-        uncertainty,
-    })
+    Ok((field, uncertainty))
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
@@ -179,14 +216,13 @@ pub fn run(args: &Args) -> Result<Outcome> {
                 .iter()
                 .map(|o| Trace::from_trajectory(&o.name, &o.trajectory)),
         );
-        let series: Vec<SfSeries> = results
-            .iter()
-            .map(|o| SfSeries {
-                name: o.name.clone(),
-                points: o.rows.iter().map(|r| (r.ref_md, r.approach.sf)).collect(),
-            })
-            .collect();
-        let svg = render(&traces, units.name(), &Bands::default(), Some(&series))?;
+        let plot = ClearancePlot {
+            offsets: OffsetSeries::of_results(&results),
+            rule: boresight_pipeline::AlarmRule::default(),
+            north_up: args.cylinder.tc_north_up,
+            radius: args.cylinder.tc_radius,
+        };
+        let svg = render(&traces, units.name(), &Bands::default(), Some(&plot))?;
         write_bytes(path, svg.as_bytes())?;
     }
     let table = clearance_output(

@@ -9,7 +9,8 @@ use boresight_pipeline::Units;
 
 use crate::Outcome;
 use crate::args::UnitsArg;
-use crate::plot::{Bands, Trace, render, sf_series};
+use crate::args::parse_alarm_rule;
+use crate::plot::{Bands, ClearancePlot, CylinderArgs, Trace, offset_series, render};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -24,10 +25,17 @@ pub struct Args {
     pub units: Option<UnitsArg>,
     #[command(flatten)]
     pub bands: Bands,
-    /// A `clearance` output: adds the separation factor against MD (with SF = 1 and 1.5).
-    /// Give the reference first and the offsets after it to draw them all on the plan.
+    /// A `clearance` or `scan` output: adds the travelling cylinder, the ladder and the
+    /// separation factor against MD. Give the reference first and the offsets after it
+    /// to draw them all on the plan, as a spider around the reference's slot.
     #[arg(long, value_name = "CLEARANCE")]
     pub clearance: Option<PathBuf>,
+    /// The alarm rule that shades the separation factor (default: the file's, a scan's
+    /// --rule, else stop=1.0,review=1.5).
+    #[arg(long, value_name = "stop=SF,review=SF", value_parser = parse_alarm_rule, requires = "clearance")]
+    pub rule: Option<boresight_pipeline::AlarmRule>,
+    #[command(flatten)]
+    pub cylinder: CylinderArgs,
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
@@ -53,7 +61,29 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let clearance = match &args.clearance {
         Some(path) => {
             let table = read_table(path)?;
-            Some(sf_series(&table).map_err(|e| anyhow!("{}: {e}", path.display()))?)
+            let offsets = offset_series(&table).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+            let from_file = |key: &str| {
+                table
+                    .metadata
+                    .iter()
+                    .find(|(k, _)| k == key)
+                    .and_then(|(_, v)| v.parse::<f64>().ok())
+            };
+            let mut rule = boresight_pipeline::AlarmRule::default();
+            if let (Some(stop), Some(review)) = (from_file("rule_stop"), from_file("rule_review"))
+                && stop.is_finite()
+                && stop > 0.0
+                && review.is_finite()
+                && review >= stop
+            {
+                rule = boresight_pipeline::AlarmRule { stop, review };
+            }
+            Some(ClearancePlot {
+                offsets,
+                rule: args.rule.unwrap_or(rule),
+                north_up: args.cylinder.tc_north_up,
+                radius: args.cylinder.tc_radius,
+            })
         }
         None => None,
     };
@@ -61,7 +91,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         &traces,
         units.as_deref().unwrap_or("m"),
         &args.bands,
-        clearance.as_deref(),
+        clearance.as_ref(),
     )?;
     write_bytes(&args.output, svg.as_bytes())?;
     eprintln!(

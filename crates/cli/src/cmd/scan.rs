@@ -1,30 +1,49 @@
 //! `boresight scan REF --field PATH... --error-model M -o OUT`: anti-collision of a
-//! reference well against every well of a field near it (docs/guide/clearance.md#the-field-scan,
+//! reference well against every well of a field near it (`--all`: every pair of the
+//! field's wells) (docs/guide/clearance.md#the-field-scan,
 //! docs/model.md#field-scans).
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{Result, bail};
-use boresight_formats::{FieldSurvey, read_field, write_table_with};
-use boresight_pipeline::{
-    AlarmRule, DEFAULT_RADIUS_M, OffsetWell, Status, Units, alarms, scan, slot_tie_in,
+use boresight_formats::{
+    FieldSurvey, HeaderField, Table, read_field, write_bytes, write_table_with,
 };
-use boresight_render::{ClearanceRun, ScanRun, scan_output, scan_report, scan_summary_table};
+use boresight_pipeline::{
+    AlarmRule, DEFAULT_RADIUS_M, OffsetWell, ReferenceField, Status, Units, WellAlarm, alarms,
+    scan, scan_pairs, slot_tie_in,
+};
+use boresight_render::{
+    ClearanceRun, ScanRun, pairs_output, pairs_report, pairs_summary_table, scan_output,
+    scan_report, scan_summary_table,
+};
 use rayon::prelude::*;
 
-use super::clearance::{ClearanceReference, ReferenceArgs, clearance_reference};
+use super::clearance::{
+    ClearanceReference, ModelArgs, ReferenceArgs, check_outputs, clearance_reference, run_model,
+};
 use crate::args::{
     ErrorModelArgs, FieldArgs, NorthArgs, SeparationArgs, SurveyArgs, TextArgs, parse_alarm_rule,
     positive, stem,
 };
+use crate::plot::{Bands, ClearancePlot, CylinderArgs, OffsetSeries, Trace, render};
 use crate::{Outcome, survey_input};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// The reference well: a survey (CSV, Parquet, JSON, WITSML or LAS 2.0), tied in as for
-    /// clearance.
-    #[arg(value_name = "REF")]
-    pub reference: PathBuf,
+    /// clearance (none with --all).
+    #[arg(
+        value_name = "REF",
+        required_unless_present = "all",
+        conflicts_with = "all"
+    )]
+    pub reference: Option<PathBuf>,
+    /// Every pair of the field's wells within the radius, each once, instead of one
+    /// reference against the field: a pad's or a field's review. A pair's reference is the
+    /// well that starts shallower (a sidetrack's parent).
+    #[arg(long)]
+    pub all: bool,
     /// The field: a folder of surveys (its sub-folders too, a pad per folder), a survey file,
     /// or a table of wells (Parquet, JSON or CSV with a `well` column); repeat for several.
     #[arg(long = "field", value_name = "PATH", required = true)]
@@ -62,6 +81,64 @@ pub struct Args {
     pub separation: SeparationArgs,
     #[command(flatten)]
     pub text: TextArgs,
+    /// Also draw the scan as an SVG: the spider around the reference's slot, the
+    /// travelling cylinder, the ladder and the separation factor of the wells within the
+    /// radius (the 30 of least SF, when there are more), shaded by --rule.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
+    #[command(flatten)]
+    pub cylinder: CylinderArgs,
+}
+
+/// At most this many wells are drawn by `--plot` (those of least SF): a legend of more is
+/// not read.
+const PLOTTED_WELLS: usize = 30;
+
+/// The scan's plot: the reference and the wells of least SF, with their clearance panels.
+fn draw(
+    path: &Path,
+    reference: (&str, &boresight_survey::Trajectory),
+    wells: &[OffsetWell],
+    found: &[boresight_pipeline::OffsetClearance],
+    args: &Args,
+    units: Units,
+) -> Result<()> {
+    let least = |o: &boresight_pipeline::OffsetClearance| {
+        o.minimum().map_or(f64::NEG_INFINITY, |r| {
+            if r.approach.sf.is_nan() {
+                f64::NEG_INFINITY
+            } else {
+                r.approach.sf
+            }
+        })
+    };
+    let mut picked: Vec<&boresight_pipeline::OffsetClearance> = found.iter().collect();
+    picked.sort_by(|a, b| least(a).total_cmp(&least(b)));
+    picked.truncate(PLOTTED_WELLS);
+    // In the field's order again, so that colours follow the report's rows.
+    picked.sort_by_key(|o| found.iter().position(|f| f.name == o.name));
+    if found.len() > picked.len() {
+        eprintln!(
+            "scan: the plot draws the {} wells of least SF of {} within the radius",
+            picked.len(),
+            found.len()
+        );
+    }
+    let mut traces = vec![Trace::from_trajectory(reference.0, reference.1)];
+    for o in &picked {
+        if let Some(w) = wells.iter().find(|w| w.name == o.name) {
+            traces.push(Trace::from_trajectory(&w.name, &w.trajectory));
+        }
+    }
+    let plot = ClearancePlot {
+        offsets: OffsetSeries::of_results(picked),
+        rule: args.rule,
+        north_up: args.cylinder.tc_north_up,
+        radius: args.cylinder.tc_radius,
+    };
+    let svg = render(&traces, units.name(), &Bands::default(), Some(&plot))?;
+    write_bytes(path, svg.as_bytes())?;
+    Ok(())
 }
 
 /// A field well as computed: its trajectory, and what was assumed of its file.
@@ -98,7 +175,7 @@ fn field_trajectory(well: FieldSurvey, units: Units, args: &SurveyArgs) -> Resul
 fn read_wells(
     args: &Args,
     units: Units,
-    reference: &str,
+    reference: Option<&str>,
 ) -> Result<(Vec<OffsetWell>, Vec<String>)> {
     let mut surveys: Vec<FieldSurvey> = Vec::new();
     let mut faults: Vec<String> = Vec::new();
@@ -140,8 +217,9 @@ fn read_wells(
             );
         }
     }
-    let (own, others): (Vec<FieldSurvey>, Vec<FieldSurvey>) =
-        surveys.into_iter().partition(|s| s.name == reference);
+    let (own, others): (Vec<FieldSurvey>, Vec<FieldSurvey>) = surveys
+        .into_iter()
+        .partition(|s| Some(s.name.as_str()) == reference);
     for s in &own {
         eprintln!(
             "scan: {} (well {}) has the reference's name: taken to be the reference itself, left out",
@@ -193,6 +271,97 @@ fn read_wells(
     Ok((wells, faults))
 }
 
+/// Names the field's unreadable files; an error unless `--skip-unreadable`.
+fn faults_said(faults: &[String], args: &Args) -> Result<()> {
+    if faults.is_empty() {
+        return Ok(());
+    }
+    for f in faults {
+        eprintln!("scan: cannot read: {f}");
+    }
+    if !args.skip_unreadable {
+        bail!(
+            "{} of the field's survey files could not be read (above); a well left out is a well not checked (--skip-unreadable goes on without them)",
+            faults.len()
+        );
+    }
+    eprintln!(
+        "scan: going on without {} unreadable file(s): the scan does not cover them",
+        faults.len()
+    );
+    Ok(())
+}
+
+/// `scan --all`: every pair of the field's wells within the radius.
+fn run_all(args: &Args, units: Units, outputs: &[&Path]) -> Result<Outcome> {
+    if args.plot.is_some() {
+        bail!("--plot draws one reference's scan, not every pair of a field (give REF)");
+    }
+    check_outputs("scan", &args.error_model, outputs)?;
+    let (field, uncertainty) = run_model(
+        "scan",
+        &ModelArgs {
+            error_model: &args.error_model,
+            field: &args.field,
+            north: &args.north,
+        },
+        &HeaderField::default(),
+        "",
+    )?;
+    let (wells, faults) = read_wells(args, units, None)?;
+    faults_said(&faults, args)?;
+    let settings = args.separation.settings();
+    let pairs = scan_pairs(
+        &wells,
+        &uncertainty,
+        &settings.rule(units),
+        args.radius * units.per_metre(),
+    )?;
+    let report = alarms(&pairs.clearances, &args.rule);
+    let run = ScanRun {
+        clearance: ClearanceRun {
+            reference: "every well of the field",
+            units,
+            settings: &settings,
+            uncertainty: &uncertainty,
+        },
+        radius_m: args.radius,
+        alarm: &args.rule,
+        field: pairs.field,
+    };
+    finish(
+        args,
+        pairs_output(&pairs, &run),
+        pairs_summary_table(&report, &pairs, &run),
+        &pairs_report(&pairs, &report, &run),
+        (&field, &report),
+    )
+}
+
+/// Writes the rows and the summary, says the field and the report, and gives the exit
+/// status (3 on a stop under --strict).
+fn finish(
+    args: &Args,
+    rows: Table,
+    summary: Table,
+    report: &str,
+    (field, alarms): (&ReferenceField, &[WellAlarm]),
+) -> Result<Outcome> {
+    write_table_with(rows, &args.output, &args.text.options())?;
+    if let Some(path) = &args.summary {
+        write_table_with(summary, path, &args.text.options())?;
+    }
+    if field.site.is_some() {
+        eprintln!("scan: field: {}", field.describe());
+    }
+    eprint!("{report}");
+    args.separation.hole_note("scan");
+    if args.strict && alarms.iter().any(|a| a.status == Status::Stop) {
+        return Ok(Outcome::Flagged);
+    }
+    Ok(Outcome::Success)
+}
+
 pub fn run(args: &Args) -> Result<Outcome> {
     let units: Units = args.survey.units.into();
     if args.summary.as_deref() == Some(Path::new("-")) && args.output == Path::new("-") {
@@ -200,6 +369,9 @@ pub fn run(args: &Args) -> Result<Outcome> {
     }
     let mut outputs = vec![args.output.as_path()];
     outputs.extend(args.summary.as_deref());
+    let Some(reference_path) = &args.reference else {
+        return run_all(args, units, &outputs);
+    };
     let ClearanceReference {
         trajectory: reference,
         field: reference_field,
@@ -207,7 +379,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
     } = clearance_reference(
         "scan",
         &ReferenceArgs {
-            path: &args.reference,
+            path: reference_path,
             survey: &args.survey,
             error_model: &args.error_model,
             field: &args.field,
@@ -215,22 +387,8 @@ pub fn run(args: &Args) -> Result<Outcome> {
         },
         &outputs,
     )?;
-    let (wells, faults) = read_wells(args, units, &stem(&args.reference))?;
-    if !faults.is_empty() {
-        for f in &faults {
-            eprintln!("scan: cannot read: {f}");
-        }
-        if !args.skip_unreadable {
-            bail!(
-                "{} of the field's survey files could not be read (above); a well left out is a well not checked (--skip-unreadable goes on without them)",
-                faults.len()
-            );
-        }
-        eprintln!(
-            "scan: going on without {} unreadable file(s): the scan does not cover them",
-            faults.len()
-        );
-    }
+    let (wells, faults) = read_wells(args, units, Some(&stem(reference_path)))?;
+    faults_said(&faults, args)?;
     let settings = args.separation.settings();
     let radius = args.radius * units.per_metre();
     let found = scan(
@@ -241,7 +399,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         radius,
     )?;
     let report = alarms(&found.wells, &args.rule);
-    let reference_name = args.reference.display().to_string();
+    let reference_name = reference_path.display().to_string();
     let run = ScanRun {
         clearance: ClearanceRun {
             reference: &reference_name,
@@ -253,25 +411,21 @@ pub fn run(args: &Args) -> Result<Outcome> {
         alarm: &args.rule,
         field: found.field,
     };
-    write_table_with(
-        scan_output(&found, &run),
-        &args.output,
-        &args.text.options(),
-    )?;
-    if let Some(path) = &args.summary {
-        write_table_with(
-            scan_summary_table(&report, &run),
+    if let Some(path) = &args.plot {
+        draw(
             path,
-            &args.text.options(),
+            (&stem(reference_path), &reference),
+            &wells,
+            &found.wells,
+            args,
+            units,
         )?;
     }
-    if reference_field.site.is_some() {
-        eprintln!("scan: field: {}", reference_field.describe());
-    }
-    eprint!("{}", scan_report(&found, &report, &run));
-    args.separation.hole_note("scan");
-    if args.strict && report.iter().any(|a| a.status == Status::Stop) {
-        return Ok(Outcome::Flagged);
-    }
-    Ok(Outcome::Success)
+    finish(
+        args,
+        scan_output(&found, &run),
+        scan_summary_table(&report, &run),
+        &scan_report(&found, &report, &run),
+        (&reference_field, &report),
+    )
 }
