@@ -15,10 +15,12 @@ use crate::clearance::ClearanceRow;
 use crate::{PipelineError, UncertaintySettings, position_uncertainty_at, uncertainty_at_points};
 
 /// Points evaluated across a bracket in each round (its ends included).
-const POINTS: usize = 11;
-/// Rounds of narrowing: each keeps two of the ten steps, so after five the bracket is
-/// 0.2⁵ = 1/3125 of the interval (1 cm of a 30 m interval).
-const ROUNDS: usize = 5;
+const POINTS: usize = 31;
+/// Rounds of narrowing: each keeps two of the thirty steps, the last step 1/30 · 1/15 ·
+/// 1/15 = 1/6750 of the interval (4 mm of a 30 m interval). Each round propagates both
+/// wells once, and the points cost less than the walk: three rounds of 31 are finer than
+/// five of 11 for less (a scan of 10 wells: 165 M against 169 M instructions).
+const ROUNDS: usize = 3;
 
 /// The reference as the search reads it: its trajectory and the settings its covariance
 /// is evaluated with.

@@ -213,14 +213,15 @@ pub(crate) struct BlockWeights {
 }
 
 impl BlockWeights {
-    /// Room for `terms` terms' weights and `given` given columns.
+    /// Room for `terms` terms' weights and `given` given columns. The columns grow to the
+    /// rows evaluated (at most a block): zeroing a whole block per term up front cost a
+    /// clearance of 10 short wells 87 % of its instructions (three blocks of 6 × 2,048
+    /// weights per term per propagation, for wells of 80 stations).
     pub(crate) fn new(terms: usize, given: usize) -> Self {
         Self {
-            cols: (0..ALL_COLUMNS + given)
-                .map(|_| Vec::with_capacity(BLOCK))
-                .collect(),
+            cols: (0..ALL_COLUMNS + given).map(|_| Vec::new()).collect(),
             w: (0..terms)
-                .map(|_| std::array::from_fn(|_| vec![0.0; BLOCK]))
+                .map(|_| std::array::from_fn(|_| Vec::new()))
                 .collect(),
             pool: Vec::new(),
         }
