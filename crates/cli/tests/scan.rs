@@ -312,6 +312,17 @@ fn a_table_of_wells_is_a_field() {
     assert!(stderr.contains("scan: stop: B-1"), "{stderr}");
 }
 
+/// Runs the command; its stderr is the message when it fails.
+fn succeeded(cmd: &mut assert_cmd::Command) -> std::process::Output {
+    let out = cmd.output().expect("runs"); // ok: test
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
 /// `scan --all` on the bundled field: each pair once, its reference the earlier well (all
 /// start at the surface), and for one well every pair it leads is what a scan of that well
 /// against the field reports, row for row.
@@ -346,20 +357,15 @@ fn every_pair_of_a_field_once_and_as_a_scan_of_each_well() {
     // The first well against the rest: the pairs it leads, exactly.
     let first = field.join("pad00/P00-W00.csv");
     let single = dir.path().join("single.csv");
-    let out = boresight()
-        .arg("scan")
-        .arg(&first)
-        .arg("--field")
-        .arg(&field)
-        .args(MODEL)
-        .args(["--radius", "500", "-o", "-", "--summary"])
-        .arg(&single)
-        .output()
-        .expect("runs"); // ok: test
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    succeeded(
+        boresight()
+            .arg("scan")
+            .arg(&first)
+            .arg("--field")
+            .arg(&field)
+            .args(MODEL)
+            .args(["--radius", "500", "-o", "-", "--summary"])
+            .arg(&single),
     );
     let s = Csv::read(&single);
     let led: Vec<(String, f64)> = refs
@@ -393,24 +399,19 @@ fn the_scans_plots() {
     let svg = dir.path().join("scan.svg");
     let rows = dir.path().join("rows.parquet");
     let summary = dir.path().join("summary.csv");
-    let out = boresight()
-        .arg("scan")
-        .arg(root.join("new-well.csv"))
-        .arg("--field")
-        .arg(root.join("wells"))
-        .args(MODEL)
-        .args(["--radius", "500", "--rule", "stop=1.0,review=2.0", "-o"])
-        .arg(&rows)
-        .arg("--summary")
-        .arg(&summary)
-        .arg("--plot")
-        .arg(&svg)
-        .output()
-        .expect("runs"); // ok: test
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    succeeded(
+        boresight()
+            .arg("scan")
+            .arg(root.join("new-well.csv"))
+            .arg("--field")
+            .arg(root.join("wells"))
+            .args(MODEL)
+            .args(["--radius", "500", "--rule", "stop=1.0,review=2.0", "-o"])
+            .arg(&rows)
+            .arg("--summary")
+            .arg(&summary)
+            .arg("--plot")
+            .arg(&svg),
     );
     let text = std::fs::read_to_string(&svg).expect("svg"); // ok: test
     for part in [
@@ -436,33 +437,23 @@ fn the_scans_plots() {
         );
     }
     let reference = dir.path().join("new-well.csv");
-    let out = boresight()
-        .arg("trajectory")
-        .arg(root.join("new-well.csv"))
-        .arg("-o")
-        .arg(&reference)
-        .output()
-        .expect("runs"); // ok: test
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    succeeded(
+        boresight()
+            .arg("trajectory")
+            .arg(root.join("new-well.csv"))
+            .arg("-o")
+            .arg(&reference),
     );
     let again = dir.path().join("again.svg");
-    let out = boresight()
-        .arg("plot")
-        .arg(&reference)
-        .arg("-o")
-        .arg(&again)
-        .arg("--clearance")
-        .arg(&rows)
-        .args(["--tc-north-up", "--tc-radius", "60"])
-        .output()
-        .expect("runs"); // ok: test
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    succeeded(
+        boresight()
+            .arg("plot")
+            .arg(&reference)
+            .arg("-o")
+            .arg(&again)
+            .arg("--clearance")
+            .arg(&rows)
+            .args(["--tc-north-up", "--tc-radius", "60"]),
     );
     let text = std::fs::read_to_string(&again).expect("svg"); // ok: test
     for part in [
