@@ -45,20 +45,21 @@ pub fn scan(
         .map(|k| &field[k])
         .collect();
     let all = clearance_of(reference, &candidates, uncertainty, rule)?;
-    let wells = all
-        .into_iter()
-        .filter(|o| {
-            o.rows
-                .iter()
-                .any(|r| r.approach.distance.is_finite() && r.approach.distance <= radius)
-        })
-        .collect();
+    let wells = all.into_iter().filter(|o| within(o, radius)).collect();
     Ok(FieldScan {
         wells,
         field: field.len(),
         candidates: candidates.len(),
         boxes: index.boxes(),
     })
+}
+
+/// Whether an offset's clearance rows (at stations or between them) come within `radius`
+/// centre to centre.
+pub(crate) fn within(o: &OffsetClearance, radius: f64) -> bool {
+    o.rows
+        .iter()
+        .any(|r| r.approach.distance.is_finite() && r.approach.distance <= radius)
 }
 
 /// A well's status under the operator's rule.

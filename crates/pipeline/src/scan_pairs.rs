@@ -9,6 +9,7 @@ use boresight_uncertainty::clearance::SeparationRule;
 use rayon::prelude::*;
 
 use crate::clearance::clearance_of;
+use crate::scan::within;
 use crate::{FieldIndex, OffsetClearance, OffsetWell, PipelineError, UncertaintySettings};
 
 /// What a scan of every pair found.
@@ -78,14 +79,7 @@ pub fn scan_pairs(
             }
             let wells: Vec<&OffsetWell> = near.iter().map(|&j| &field[j]).collect();
             let all = clearance_of(&field[i].trajectory, &wells, uncertainty, rule)?;
-            Ok(all
-                .into_iter()
-                .filter(|o| {
-                    o.rows
-                        .iter()
-                        .any(|r| r.approach.distance.is_finite() && r.approach.distance <= radius)
-                })
-                .collect())
+            Ok(all.into_iter().filter(|o| within(o, radius)).collect())
         })
         .collect();
     let (mut references, mut clearances) = (Vec::new(), Vec::new());
