@@ -32,6 +32,8 @@ mod calibration;
 pub mod check;
 mod column_units;
 mod csv;
+#[cfg(feature = "parquet")]
+mod decoder_guard;
 mod durable;
 mod error;
 mod field;

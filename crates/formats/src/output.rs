@@ -10,7 +10,7 @@ use crate::error::{FormatError, Result};
 use crate::table::{Table, TableFormat};
 
 /// Writes `table` to `path` (or CSV to standard output for `-`). Takes the table by value:
-/// Parquet columns are handed to polars without a copy.
+/// Parquet columns are handed to polars-parquet without a copy.
 pub fn write_table(table: Table, path: &Path, precision: Option<usize>) -> Result<()> {
     let options = TextOptions {
         precision,

@@ -1,13 +1,15 @@
 //! Parquet for tables of plain numbers (a trajectory is eight f64 columns), written page by
 //! page with polars' own page-level writer.
 //!
-//! polars' `ParquetWriter` probes every column for a dictionary (a cardinality estimate
-//! over all values) and computes min/max with a scalar loop; for a million-station
+//! polars' DataFrame `ParquetWriter` (no longer built) probed every column for a
+//! dictionary (a cardinality estimate over all values) and computed min/max with a scalar
+//! loop; for a million-station
 //! trajectory those and its copies were most of the run. Here each page is the column's
 //! bytes as they are (PLAIN, the doubles little-endian), snappy-compressed, with min/max
 //! statistics from one pass; the columns of a row group are encoded in parallel while the
 //! row group before is written. Columns are REQUIRED (a trajectory has no missing values).
-//! Tables with text or missing values go through `ParquetWriter` (table.rs).
+//! Tables with text or missing values go through polars-parquet's Arrow row-group writer
+//! (`parquet_table.rs`).
 
 use std::io::Write;
 
