@@ -12,7 +12,8 @@ use boresight_uncertainty::{TieOn, Virtual};
 use rayon::prelude::*;
 
 use crate::clearance_between::{Offset, Reference, minima_between};
-use crate::{PipelineError, UncertaintySettings, position_uncertainty, position_uncertainty_at};
+use crate::kept_uncertainty::keep_uncertainty;
+use crate::{PipelineError, UncertaintySettings};
 
 /// The separation factor's terms as people give them, whatever the wells' unit: k, the
 /// project-ahead uncertainty and the surface margin in metres, the hole diameters in inches
@@ -198,8 +199,9 @@ pub(crate) fn clearance_of(
             });
         }
     }
-    let ref_cov = position_uncertainty(reference, uncertainty)?.covariances;
-    let ref_columns = Columns::of(reference, ref_cov);
+    // Kept: the search between stations asks the reference for points, for every offset.
+    let (ref_kept, _) = keep_uncertainty(reference, uncertainty, &[])?;
+    let ref_columns = Columns::of(reference, ref_kept.stations.clone());
     offsets
         .par_iter()
         .map(|offset| {
@@ -233,14 +235,15 @@ pub(crate) fn clearance_of(
             };
             let sub;
             let sub_columns;
-            let (r_traj, r_columns) = match kick_off {
+            let sub_kept;
+            let (r_traj, r_columns, r_kept) = match kick_off {
                 Some(kop) => {
                     sub = below(reference, kop)?;
-                    let cov = position_uncertainty(&sub, &with_tie(TieOn::Station))?.covariances;
-                    sub_columns = Columns::of(&sub, cov);
-                    (&sub, &sub_columns)
+                    sub_kept = keep_uncertainty(&sub, &with_tie(TieOn::Station), &[])?.0;
+                    sub_columns = Columns::of(&sub, sub_kept.stations.clone());
+                    (&sub, &sub_columns, &sub_kept)
                 }
-                None => (reference, &ref_columns),
+                None => (reference, &ref_columns, &ref_kept),
             };
             let r_well = r_columns.well(r_traj);
             let o_geometry_well = o_geometry.well(o);
@@ -265,7 +268,7 @@ pub(crate) fn clearance_of(
                     }
                 })
                 .collect();
-            let (o_unc, at_points) = position_uncertainty_at(o, &offset_settings, &points)?;
+            let (o_kept, at_points) = keep_uncertainty(o, &offset_settings, &points)?;
             let mut point_cov = vec![None; approaches.len()];
             for (&i, c) in between.iter().zip(at_points) {
                 point_cov[i] = Some(c);
@@ -275,7 +278,7 @@ pub(crate) fn clearance_of(
                 .zip(point_cov)
                 .map(|(c, at)| {
                     let cov =
-                        at.unwrap_or_else(|| o_unc.covariances[c.station().unwrap_or(c.interval)]);
+                        at.unwrap_or_else(|| o_kept.stations[c.station().unwrap_or(c.interval)]);
                     ClearanceRow {
                         ref_md: r_well.md[c.ref_row],
                         ref_tvd: r_well.tvd[c.ref_row],
@@ -296,13 +299,14 @@ pub(crate) fn clearance_of(
                 &Reference {
                     trajectory: r_traj,
                     settings: &r_settings,
+                    kept: r_kept,
                 },
                 &Offset {
                     trajectory: o,
                     well: &o_geometry_well,
                     index: &index,
                     settings: &offset_settings,
-                    covariances: &o_unc.covariances,
+                    kept: &o_kept,
                 },
                 rule,
             )?;

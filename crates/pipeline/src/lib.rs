@@ -47,6 +47,7 @@ mod clearance_between;
 mod error;
 mod field_index;
 mod inspect;
+mod kept_uncertainty;
 mod own_uncertainty;
 mod probe;
 mod process;

@@ -148,22 +148,90 @@ pub fn position_uncertainty_at(
     settings: &UncertaintySettings,
     points: &[Virtual],
 ) -> Result<(PositionUncertainty, Vec<Covariance>), PipelineError> {
-    let stations = trajectory.stations();
-    let units = trajectory.units();
-    let to_m = 1.0 / units.per_metre();
-    let md: Vec<f64> = stations.md().iter().map(|v| v * to_m).collect();
-    let tvd: Vec<f64> = trajectory.tvd().iter().map(|v| v * to_m).collect();
-    let inc = stations.inc_radians();
-    let azi = stations.azi_radians();
-    let survey = boresight_uncertainty::Survey {
-        md: &md,
-        inc: &inc,
-        azi: &azi,
-        tvd: &tvd,
-    };
-    let area = units.per_metre() * units.per_metre();
+    walk(trajectory, settings, points, false).map(|(u, p, _)| (u, p))
+}
+
+/// A trajectory's stations as the engine reads them: metres and radians, and the factors
+/// back to the trajectory's units.
+#[derive(Debug, Clone)]
+pub(crate) struct EngineSurvey {
+    pub(crate) md: Vec<f64>,
+    pub(crate) inc: Vec<f64>,
+    pub(crate) azi: Vec<f64>,
+    pub(crate) tvd: Vec<f64>,
+    /// Metres per unit of the trajectory.
+    pub(crate) to_m: f64,
+    /// The trajectory's units² per m².
+    pub(crate) area: f64,
+}
+
+impl EngineSurvey {
+    pub(crate) fn of(trajectory: &Trajectory) -> Self {
+        let stations = trajectory.stations();
+        let units = trajectory.units();
+        let to_m = 1.0 / units.per_metre();
+        EngineSurvey {
+            md: stations.md().iter().map(|v| v * to_m).collect(),
+            tvd: trajectory.tvd().iter().map(|v| v * to_m).collect(),
+            inc: stations.inc_radians(),
+            azi: stations.azi_radians(),
+            to_m,
+            area: units.per_metre() * units.per_metre(),
+        }
+    }
+
+    pub(crate) fn survey(&self) -> boresight_uncertainty::Survey<'_> {
+        boresight_uncertainty::Survey {
+            md: &self.md,
+            inc: &self.inc,
+            azi: &self.azi,
+            tvd: &self.tvd,
+        }
+    }
+
+    /// Points in the trajectory's units, in metres.
+    pub(crate) fn in_metres(&self, points: &[Virtual]) -> Vec<Virtual> {
+        points
+            .iter()
+            .map(|p| Virtual {
+                md: p.md * self.to_m,
+                tvd: p.tvd * self.to_m,
+                ..*p
+            })
+            .collect()
+    }
+
+    /// Covariances in m², in the trajectory's units².
+    pub(crate) fn to_units(&self, covariances: &mut [Covariance]) {
+        if self.area != 1.0 {
+            for c in covariances {
+                c.nev *= self.area;
+            }
+        }
+    }
+}
+
+/// The walk down the trajectory, keeping what later points need when asked
+/// ([`crate::kept_uncertainty`]).
+#[allow(clippy::type_complexity)] // the three results of one walk
+pub(crate) fn walk(
+    trajectory: &Trajectory,
+    settings: &UncertaintySettings,
+    points: &[Virtual],
+    keep: bool,
+) -> Result<
+    (
+        PositionUncertainty,
+        Vec<Covariance>,
+        Option<(EngineSurvey, boresight_uncertainty::Kept)>,
+    ),
+    PipelineError,
+> {
+    let engine = EngineSurvey::of(trajectory);
+    let survey = engine.survey();
+    let area = engine.area;
     let mut sources = Vec::new();
-    let mut keep = |row: usize, term: usize, c: &Covariance| {
+    let mut keep_source = |row: usize, term: usize, c: &Covariance| {
         sources.push(SourceShare {
             row,
             term,
@@ -171,31 +239,22 @@ pub fn position_uncertainty_at(
         });
     };
     let per_source: Option<boresight_uncertainty::PerSource<'_>> = if settings.per_source {
-        Some(&mut keep)
+        Some(&mut keep_source)
     } else {
         None
     };
-    let points_m: Vec<Virtual> = points
-        .iter()
-        .map(|p| Virtual {
-            md: p.md * to_m,
-            tvd: p.tvd * to_m,
-            ..*p
-        })
-        .collect();
-    let (mut covariances, mut at_points) = boresight_uncertainty::propagate_with(
+    let points_m = engine.in_metres(points);
+    let (mut covariances, mut at_points, kept) = boresight_uncertainty::propagate_kept(
         &settings.model,
         &settings.field,
         &survey,
         per_source,
         &points_m,
+        keep,
     )
     .map_err(PipelineError::Uncertainty)?;
-    if area != 1.0 {
-        for c in covariances.iter_mut().chain(at_points.iter_mut()) {
-            c.nev *= area;
-        }
-    }
+    engine.to_units(&mut covariances);
+    engine.to_units(&mut at_points);
     Ok((
         PositionUncertainty {
             covariances,
@@ -203,6 +262,7 @@ pub fn position_uncertainty_at(
             own: None,
         },
         at_points,
+        kept.map(|k| (engine, k)),
     ))
 }
 

@@ -50,5 +50,5 @@ pub use model::{
     BundledModel, ErrorModel, HashCheck, Propagation, RunVar, StationVar, Term, Var, Weights,
     bundled_models, bundled_names,
 };
-pub use propagate::{PerSource, propagate, propagate_with};
+pub use propagate::{KEEP_LIMIT, Kept, PerSource, propagate, propagate_kept, propagate_with};
 pub use survey::{Survey, Virtual};

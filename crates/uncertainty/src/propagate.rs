@@ -51,9 +51,121 @@ pub fn propagate_with(
     model: &ErrorModel,
     field: &Field,
     survey: &Survey<'_>,
-    mut per_source: Option<PerSource<'_>>,
+    per_source: Option<PerSource<'_>>,
     points: &[Virtual],
 ) -> Result<(Vec<Covariance>, Vec<Covariance>), UncertaintyError> {
+    walk_down(model, field, survey, per_source, points, false).map(|(s, p, _)| (s, p))
+}
+
+/// [`propagate_with`], keeping what later points need ([`Kept`]) when `keep` is set and the
+/// well is short enough for it: `None` otherwise (beyond [`KEEP_LIMIT`] values).
+#[allow(clippy::type_complexity)] // the three results of one walk
+pub fn propagate_kept(
+    model: &ErrorModel,
+    field: &Field,
+    survey: &Survey<'_>,
+    per_source: Option<PerSource<'_>>,
+    points: &[Virtual],
+    keep: bool,
+) -> Result<(Vec<Covariance>, Vec<Covariance>, Option<Kept>), UncertaintyError> {
+    walk_down(model, field, survey, per_source, points, keep)
+}
+
+/// Stations × terms kept at most by [`propagate_kept`] (168 bytes each: 22 MB), beyond
+/// which points are evaluated by walking the well again.
+pub const KEEP_LIMIT: usize = 1 << 17;
+
+/// What a point between stations needs from the walk down the well, kept per station:
+/// each term's running sums as they stood when the walk reached the station (before the
+/// station's own errors) and the station's weights. [`Kept::points`] evaluates points
+/// from them without walking the well again, with the same arithmetic as the walk: the
+/// covariances are bit for bit those of [`propagate_with`].
+#[derive(Debug)]
+pub struct Kept {
+    bound: Vec<Bound>,
+    used: [bool; ALL_COLUMNS],
+    surface_allowance: bool,
+    stations: usize,
+    /// `running[k * terms + t]`: term t at station k.
+    running: Vec<Running>,
+    /// `weights[k * terms + t]`: term t's weights at station k.
+    weights: Vec<[f64; 6]>,
+}
+
+impl Kept {
+    /// The covariance at each of `points` (in the order given), of the same model, field
+    /// and survey as the walk that kept this.
+    pub fn points(
+        &self,
+        model: &ErrorModel,
+        field: &Field,
+        survey: &Survey<'_>,
+        points: &[Virtual],
+    ) -> Result<Vec<Covariance>, UncertaintyError> {
+        if survey.md.len() != self.stations || model.terms.len() != self.bound.len() {
+            return Err(UncertaintyError::Lengths);
+        }
+        check(model, field, survey, points)?;
+        let mut at_points = vec![Covariance::default(); points.len()];
+        if self.stations < 2 || points.is_empty() {
+            return Ok(at_points);
+        }
+        let terms = self.bound.len();
+        let (order, sorted, point_weights) =
+            point_weights(&self.bound, &self.used, model, field, survey, points);
+        let mut walk = Walk {
+            model,
+            bound: &self.bound,
+            survey,
+            field,
+            surface_allowance: self.surface_allowance,
+            running: vec![Running::default(); terms],
+            points: &sorted,
+            point_weights: &point_weights,
+            next_point: 0,
+            at_points: vec![Covariance::default(); sorted.len()],
+            kept: None,
+        };
+        while let Some(v) = sorted.get(walk.next_point) {
+            let k = v.interval;
+            let at = k * terms..(k + 1) * terms;
+            walk.running.copy_from_slice(&self.running[at.clone()]);
+            let weights = &self.weights[at];
+            walk.points_in(k, &|t| weights[t])?;
+        }
+        for (j, &i) in order.iter().enumerate() {
+            at_points[i] = walk.at_points[j];
+        }
+        Ok(at_points)
+    }
+}
+
+/// The points in interval order (with where each came from) and their weights.
+fn point_weights(
+    bound: &[Bound],
+    used: &[bool; ALL_COLUMNS],
+    model: &ErrorModel,
+    field: &Field,
+    survey: &Survey<'_>,
+    points: &[Virtual],
+) -> (Vec<usize>, Vec<Virtual>, BlockWeights) {
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    order.sort_by_key(|&i| points[i].interval);
+    let sorted: Vec<Virtual> = order.iter().map(|&i| points[i]).collect();
+    let mut weights = BlockWeights::new(bound.len(), model.given.len());
+    fill_virtual_columns(&mut weights.cols, survey, field, &model.given, &sorted);
+    weights.weights(bound, used, sorted.len());
+    (order, sorted, weights)
+}
+
+/// The survey, field and points a walk can take: lengths that agree, a finite field, MDs
+/// that increase, points inside the survey.
+fn check(
+    model: &ErrorModel,
+    field: &Field,
+    survey: &Survey<'_>,
+    points: &[Virtual],
+) -> Result<(), UncertaintyError> {
     let n = survey.md.len();
     if survey.inc.len() != n || survey.azi.len() != n || survey.tvd.len() != n {
         return Err(UncertaintyError::Lengths);
@@ -95,6 +207,21 @@ pub fn propagate_with(
     if model.given.iter().any(|c| c.len() != n) {
         return Err(UncertaintyError::Lengths);
     }
+    Ok(())
+}
+
+/// The walk down the well, keeping [`Kept`] when asked and short enough.
+#[allow(clippy::type_complexity)] // the three results of one walk
+fn walk_down(
+    model: &ErrorModel,
+    field: &Field,
+    survey: &Survey<'_>,
+    mut per_source: Option<PerSource<'_>>,
+    points: &[Virtual],
+    keep: bool,
+) -> Result<(Vec<Covariance>, Vec<Covariance>, Option<Kept>), UncertaintyError> {
+    let n = survey.md.len();
+    check(model, field, survey, points)?;
     let bound = bind(model, field)?;
     let surface_allowance = field
         .first_station_allowance
@@ -103,7 +230,7 @@ pub fn propagate_with(
     let mut out = vec![Covariance::default(); n];
     let mut at_points = vec![Covariance::default(); points.len()];
     if n < 2 {
-        return Ok((out, at_points));
+        return Ok((out, at_points, None));
     }
     let mut used = [false; ALL_COLUMNS];
     for b in &bound {
@@ -112,14 +239,9 @@ pub fn propagate_with(
             .chain(b.singular.iter().flatten())
             .for_each(|n| n.columns(&mut used));
     }
-    // The points in interval order, with their weights.
-    let mut order: Vec<usize> = (0..points.len()).collect();
-    order.sort_by_key(|&i| points[i].interval);
-    let sorted: Vec<Virtual> = order.iter().map(|&i| points[i]).collect();
     let given = &model.given;
-    let mut point_weights = BlockWeights::new(bound.len(), given.len());
-    fill_virtual_columns(&mut point_weights.cols, survey, field, given, &sorted);
-    point_weights.weights(&bound, &used, sorted.len());
+    let (order, sorted, point_weights) = point_weights(&bound, &used, model, field, survey, points);
+    let keep = keep && n.saturating_mul(bound.len()) <= KEEP_LIMIT;
     let mut walk = Walk {
         model,
         bound: &bound,
@@ -131,6 +253,12 @@ pub fn propagate_with(
         point_weights: &point_weights,
         next_point: 0,
         at_points: vec![Covariance::default(); sorted.len()],
+        kept: keep.then(|| {
+            (
+                Vec::with_capacity(n * bound.len()),
+                Vec::with_capacity(n * bound.len()),
+            )
+        }),
     };
     let mut here = BlockWeights::new(bound.len(), given.len());
     let mut next = BlockWeights::new(bound.len(), given.len());
@@ -162,7 +290,17 @@ pub fn propagate_with(
     for (j, &i) in order.iter().enumerate() {
         at_points[i] = walk.at_points[j];
     }
-    Ok((out, at_points))
+    let kept = walk.kept.take();
+    drop(walk); // its borrow of `bound`
+    let kept = kept.map(|(running, weights)| Kept {
+        bound,
+        used,
+        surface_allowance,
+        stations: n,
+        running,
+        weights,
+    });
+    Ok((out, at_points, kept))
 }
 
 /// The propagation down the well: the running sums of every term.
@@ -178,6 +316,9 @@ struct Walk<'a> {
     point_weights: &'a BlockWeights,
     next_point: usize,
     at_points: Vec<Covariance>,
+    /// When kept ([`Kept`]): the running sums and weights of every term at every station
+    /// reached so far.
+    kept: Option<(Vec<Running>, Vec<[f64; 6]>)>,
 }
 
 /// The leg derivatives at a station (SPE 67616 Appendix A): what multiplies a term's
@@ -349,6 +490,11 @@ impl Walk<'_> {
         k: usize,
         w_k: &dyn Fn(usize) -> [f64; 6],
     ) -> Result<(), UncertaintyError> {
+        // The walk reaches each station here once, before the station's own errors.
+        if let Some((running, weights)) = self.kept.as_mut() {
+            running.extend_from_slice(&self.running);
+            weights.extend((0..self.bound.len()).map(w_k));
+        }
         while self.next_point < self.points.len() && self.points[self.next_point].interval == k {
             let j = self.next_point;
             let v = self.points[j];

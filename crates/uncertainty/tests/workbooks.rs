@@ -339,3 +339,48 @@ fn a_point_between_stations_is_a_station_there() {
         }
     }
 }
+
+/// Points asked of a kept propagation (`propagate_kept`, then `Kept::points`) are, bit for
+/// bit, the points of a walk given them (`propagate_with`), under every tie-on mode and in
+/// every interval, the first included; and the stations are the same as without points.
+#[test]
+fn points_of_a_kept_propagation_are_those_of_the_walk() {
+    use boresight_uncertainty::{TieOn, Virtual, propagate_kept, propagate_with};
+    let w = workbook(3);
+    let model = model_at(Revision::Rev51);
+    let survey = Survey {
+        md: &w.md,
+        inc: &w.inc,
+        azi: &w.azi,
+        tvd: &w.tvd,
+    };
+    let n = w.md.len();
+    // Two points in every interval, given out of order.
+    let mut points = Vec::new();
+    for k in (0..n - 1).rev() {
+        for f in [0.61, 0.2] {
+            points.push(Virtual {
+                interval: k,
+                md: w.md[k] + f * (w.md[k + 1] - w.md[k]),
+                inc: w.inc[k] + f * (w.inc[k + 1] - w.inc[k]),
+                azi: w.azi[k] + f * (w.azi[k + 1] - w.azi[k]),
+                tvd: w.tvd[k] + f * (w.tvd[k + 1] - w.tvd[k]),
+            });
+        }
+    }
+    for tie_on in [TieOn::Exact, TieOn::Station, TieOn::Uncorrelated] {
+        let field = boresight_uncertainty::Field { tie_on, ..w.field };
+        let (want_stations, want) = propagate_with(&model, &field, &survey, None, &points).unwrap();
+        let (stations, none, kept) =
+            propagate_kept(&model, &field, &survey, None, &[], true).unwrap();
+        assert!(none.is_empty());
+        assert_eq!(stations, want_stations, "{tie_on:?}");
+        let kept = kept.expect("a well of 150 stations is kept");
+        let got = kept.points(&model, &field, &survey, &points).unwrap();
+        assert_eq!(got, want, "{tie_on:?}");
+        // A point outside the survey is refused as by the walk.
+        let mut outside = points[0];
+        outside.md += 1e6;
+        assert!(kept.points(&model, &field, &survey, &[outside]).is_err());
+    }
+}

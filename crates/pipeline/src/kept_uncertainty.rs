@@ -1,0 +1,99 @@
+//! A trajectory's propagation kept for points asked later (the engine's
+//! `boresight_uncertainty::Kept`): the search for clearance minima between stations asks
+//! each well for the covariance at points round after round, and each round would
+//! otherwise walk both wells down again (docs/model.md#clearance).
+
+use boresight_survey::{Point, Trajectory};
+use boresight_uncertainty::{Covariance, Kept, Virtual};
+
+use crate::uncertainty::{EngineSurvey, walk};
+use crate::{PipelineError, PositionUncertainty, UncertaintySettings};
+
+/// A trajectory's position uncertainty at its stations, and what the covariance at any
+/// point of its arc needs without a new walk (when the well is short enough to keep it:
+/// `boresight_uncertainty::KEEP_LIMIT`; otherwise each question walks the well).
+#[derive(Debug)]
+pub(crate) struct KeptUncertainty {
+    /// The stations' covariances, in the trajectory's units².
+    pub(crate) stations: Vec<Covariance>,
+    kept: Option<(EngineSurvey, Kept)>,
+}
+
+/// The walk down `trajectory` with `points` (each as a station there), keeping it.
+pub(crate) fn keep_uncertainty(
+    trajectory: &Trajectory,
+    settings: &UncertaintySettings,
+    points: &[Virtual],
+) -> Result<(KeptUncertainty, Vec<Covariance>), PipelineError> {
+    let (PositionUncertainty { covariances, .. }, at_points, kept) =
+        walk(trajectory, settings, points, true)?;
+    Ok((
+        KeptUncertainty {
+            stations: covariances,
+            kept,
+        },
+        at_points,
+    ))
+}
+
+impl KeptUncertainty {
+    /// The covariance at each of `points` between stations (MD and TVD in the trajectory's
+    /// units), as at a survey station there: bit for bit what a walk given them finds.
+    pub(crate) fn between(
+        &self,
+        trajectory: &Trajectory,
+        settings: &UncertaintySettings,
+        points: &[Virtual],
+    ) -> Result<Vec<Covariance>, PipelineError> {
+        let Some((engine, kept)) = &self.kept else {
+            return walk(trajectory, settings, points, false).map(|(_, at, _)| at);
+        };
+        let mut at = kept
+            .points(
+                &settings.model,
+                &settings.field,
+                &engine.survey(),
+                &engine.in_metres(points),
+            )
+            .map_err(PipelineError::Uncertainty)?;
+        engine.to_units(&mut at);
+        Ok(at)
+    }
+
+    /// The covariance at each point of the trajectory's arc (`Trajectory::at_mds`): at a
+    /// station, the station's; between two, that of a survey station there.
+    pub(crate) fn on_arc(
+        &self,
+        trajectory: &Trajectory,
+        settings: &UncertaintySettings,
+        points: &[Point],
+    ) -> Result<Vec<Covariance>, PipelineError> {
+        let md = trajectory.stations().md();
+        let mut at = Vec::with_capacity(points.len());
+        let mut between = Vec::new();
+        for p in points {
+            // The last station at or above the point.
+            let k = md.partition_point(|&m| m <= p.md).saturating_sub(1);
+            if md[k] == p.md || k + 1 >= md.len() {
+                at.push(Err(k));
+            } else {
+                at.push(Ok(between.len()));
+                between.push(Virtual {
+                    interval: k,
+                    md: p.md,
+                    inc: p.inc,
+                    azi: p.azi,
+                    tvd: p.tvd,
+                });
+            }
+        }
+        let at_points = self.between(trajectory, settings, &between)?;
+        Ok(at
+            .iter()
+            .map(|r| match r {
+                Ok(i) => at_points[*i],
+                Err(k) => self.stations[*k],
+            })
+            .collect())
+    }
+}
