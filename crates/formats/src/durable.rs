@@ -15,44 +15,59 @@ const SYNC_EVERY: u64 = 8 << 20;
 /// every [`SYNC_EVERY`] bytes, so that the disk writes the file while the table is still
 /// being encoded. Measured on the 1M-station trajectory (README, Performance): the promise
 /// of a file that survives a crash cost 90 ms of a 180 ms run with one fsync at the end.
+/// The helper starts with the first [`SYNC_EVERY`] bytes: a small file (a clearance
+/// summary) has its one fsync at the end and no thread.
 pub(crate) struct EarlySync<'a> {
     file: &'a mut std::fs::File,
     since: u64,
-    kick: Option<std::sync::mpsc::SyncSender<()>>,
-    worker: Option<std::thread::JoinHandle<()>>,
+    helper: Helper,
+}
+
+/// The flushing thread: not yet started, running (its channel and handle), or not to be
+/// had (no second handle or no thread: the file is then flushed once at the end).
+enum Helper {
+    NotStarted,
+    Running(std::sync::mpsc::SyncSender<()>, std::thread::JoinHandle<()>),
+    Unavailable,
 }
 
 impl<'a> EarlySync<'a> {
     pub(crate) fn new(file: &'a mut std::fs::File) -> Self {
-        // Without a second handle (or a thread) the file is still written, and flushed
-        // once at the end.
-        let (kick, worker) = match file.try_clone() {
-            Ok(clone) => {
-                let (tx, rx) = std::sync::mpsc::sync_channel::<()>(1);
-                let worker = std::thread::Builder::new()
-                    .name("boresight-sync".into())
-                    .spawn(move || {
-                        while rx.recv().is_ok() {
-                            let _ = clone.sync_data();
-                        }
-                    })
-                    .ok();
-                (worker.as_ref().map(|_| tx), worker)
-            }
-            Err(_) => (None, None),
-        };
         Self {
             file,
             since: 0,
-            kick,
-            worker,
+            helper: Helper::NotStarted,
+        }
+    }
+
+    /// Asks the helper (started the first time) to flush what has been written.
+    fn kick(&mut self) {
+        if matches!(self.helper, Helper::NotStarted) {
+            self.helper = match self.file.try_clone() {
+                Ok(clone) => {
+                    let (tx, rx) = std::sync::mpsc::sync_channel::<()>(1);
+                    std::thread::Builder::new()
+                        .name("boresight-sync".into())
+                        .spawn(move || {
+                            while rx.recv().is_ok() {
+                                let _ = clone.sync_data();
+                            }
+                        })
+                        .map_or(Helper::Unavailable, |worker| Helper::Running(tx, worker))
+                }
+                Err(_) => Helper::Unavailable,
+            };
+        }
+        if let Helper::Running(kick, _) = &self.helper {
+            // A flush still running takes this one's bytes too.
+            let _ = kick.try_send(());
         }
     }
 
     /// Stops the helper (its last flush done); the caller's fsync covers the rest.
-    pub(crate) fn finish(mut self) {
-        self.kick = None;
-        if let Some(worker) = self.worker.take() {
+    pub(crate) fn finish(self) {
+        if let Helper::Running(kick, worker) = self.helper {
+            drop(kick);
             let _ = worker.join();
         }
     }
@@ -64,10 +79,7 @@ impl Write for EarlySync<'_> {
         self.since += n as u64;
         if self.since >= SYNC_EVERY {
             self.since = 0;
-            if let Some(kick) = &self.kick {
-                // A flush still running takes this one's bytes too.
-                let _ = kick.try_send(());
-            }
+            self.kick();
         }
         Ok(n)
     }

@@ -2,12 +2,18 @@
 //! terms) along a 100,000-station deviated well (1 m course lengths, vertical to 500 m, a
 //! 3°/30 m build to 90°, then a slow turn), and the formula evaluation alone.
 //!
+//! Then points between the stations of a clearance-sized well (81 stations, 30 m apart):
+//! a walk given the points against points asked of a kept walk (what the search for
+//! clearance minima between stations does round after round).
+//!
 //! `cargo bench -p boresight-uncertainty`; the per-station-per-term cost is the reported
 //! time divided by stations × terms.
 
 use std::hint::black_box;
 
-use boresight_uncertainty::{ErrorModel, Field, Survey, propagate};
+use boresight_uncertainty::{
+    ErrorModel, Field, Survey, Virtual, propagate, propagate_kept, propagate_with,
+};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
 struct Well {
@@ -90,6 +96,48 @@ fn bench(c: &mut Criterion) {
     c.bench_function("load A001Mc (parse, resolve, compile)", |b| {
         b.iter(|| ErrorModel::bundled(black_box("A001Mc")))
     });
+    points_between(c, &model, &field);
+}
+
+/// Points between stations: four points (one round of the search over four brackets) and
+/// 44 (its first grid), by a new walk and from a kept one.
+fn points_between(c: &mut Criterion, model: &ErrorModel, field: &Field) {
+    let long = well(2431);
+    // Every 30th metre: 81 stations to 2,400 m.
+    let pick = |v: &[f64]| v.iter().step_by(30).copied().collect::<Vec<_>>();
+    let (md, inc, azi, tvd) = (
+        pick(&long.md),
+        pick(&long.inc),
+        pick(&long.azi),
+        pick(&long.tvd),
+    );
+    let survey = Survey {
+        md: &md,
+        inc: &inc,
+        azi: &azi,
+        tvd: &tvd,
+    };
+    let point = |k: usize, f: f64| Virtual {
+        interval: k,
+        md: md[k] + f * (md[k + 1] - md[k]),
+        inc: inc[k] + f * (inc[k + 1] - inc[k]),
+        azi: azi[k] + f * (azi[k + 1] - azi[k]),
+        tvd: tvd[k] + f * (tvd[k + 1] - tvd[k]),
+    };
+    let (_, _, kept) = propagate_kept(model, field, &survey, None, &[], true).expect("walks");
+    let kept = kept.expect("81 stations are kept");
+    let mut group = c.benchmark_group("points_between_81_stations");
+    for n in [4usize, 44] {
+        let points: Vec<Virtual> = (0..n).map(|j| point(20 + j % 40, 0.37)).collect();
+        group.throughput(Throughput::Elements(n as u64));
+        group.bench_function(format!("{n} points, a new walk"), |b| {
+            b.iter(|| propagate_with(model, field, black_box(&survey), None, black_box(&points)))
+        });
+        group.bench_function(format!("{n} points, kept walk"), |b| {
+            b.iter(|| kept.points(model, field, black_box(&survey), black_box(&points)))
+        });
+    }
+    group.finish();
 }
 
 criterion_group!(benches, bench);

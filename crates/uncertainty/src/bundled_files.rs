@@ -1,9 +1,10 @@
 // The files of crates/uncertainty/models/, as published (models/SOURCES.md), compiled into
 // the binary so that a model's name needs no path. One line per file: a test in model.rs
-// fails when a file there is not listed here.
+// fails when a file there is not listed here. Statics, not consts: each text has one
+// address, which model.rs compares to know a bundled text from a copy.
 
 /// Bundled libraries: (library id, JSON).
-pub(crate) const LIBRARIES: &[(&str, &str)] = &[
+pub(crate) static LIBRARIES: &[(&str, &str)] = &[
     (
         "iscwsa:rev0",
         include_str!("../models/library/iscwsa/rev0.json"),
@@ -39,7 +40,7 @@ pub(crate) const LIBRARIES: &[(&str, &str)] = &[
 ];
 
 /// Bundled models: (file stem, JSON).
-pub(crate) const MODELS: &[(&str, &str)] = &[
+pub(crate) static MODELS: &[(&str, &str)] = &[
     (
         "A001Mc",
         include_str!("../models/generic_iscwsa/A001Mc.json"),

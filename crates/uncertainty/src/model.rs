@@ -538,8 +538,33 @@ pub fn bundled_names() -> Vec<(String, String)> {
 }
 
 /// The declared hash of `text` against its content's; a mismatch is refused unless
-/// `accept_modified`.
+/// `accept_modified`. A file compiled into the binary is not hashed again at every run
+/// (the canonical JSON and its SHA-256 were a tenth of a short clearance's instructions):
+/// the test `every_bundled_file_is_what_its_hash_declares` holds every bundled file to its
+/// declared hash, and the bundled texts are those very bytes.
 fn check_hash(
+    file: &str,
+    text: &str,
+    declared: Option<&str>,
+    accept_modified: bool,
+) -> Result<HashCheck, ModelError> {
+    if declared.is_some() && is_bundled(text) {
+        return Ok(HashCheck::Verified);
+    }
+    check_content_hash(file, text, declared, accept_modified)
+}
+
+/// Whether `text` is one of the bundled files itself (the same bytes in the binary, not a
+/// copy that could have been edited).
+fn is_bundled(text: &str) -> bool {
+    MODELS
+        .iter()
+        .chain(LIBRARIES)
+        .any(|(_, t)| std::ptr::eq(t.as_ptr(), text.as_ptr()) && t.len() == text.len())
+}
+
+/// [`check_hash`], always recomputing the content's hash.
+fn check_content_hash(
     file: &str,
     text: &str,
     declared: Option<&str>,
@@ -571,21 +596,24 @@ fn load_library(
     near: Option<&Path>,
     accept_modified: bool,
 ) -> Result<LibraryFile, ModelError> {
-    let text: String = match LIBRARIES.iter().find(|(id, _)| *id == reference.id) {
-        Some((_, text)) => (*text).to_string(),
-        None => {
-            let path = near
-                .and_then(|dir| library_beside(dir, &reference.id))
-                .ok_or_else(|| ModelError::UnknownLibrary {
-                    file: file.to_string(),
-                    id: reference.id.clone(),
-                })?;
-            std::fs::read_to_string(&path).map_err(|e| ModelError::Read {
-                file: path.display().to_string(),
-                message: e.to_string(),
-            })?
-        }
-    };
+    let text: std::borrow::Cow<'static, str> =
+        match LIBRARIES.iter().find(|(id, _)| *id == reference.id) {
+            Some((_, text)) => std::borrow::Cow::Borrowed(text),
+            None => {
+                let path = near
+                    .and_then(|dir| library_beside(dir, &reference.id))
+                    .ok_or_else(|| ModelError::UnknownLibrary {
+                        file: file.to_string(),
+                        id: reference.id.clone(),
+                    })?;
+                std::borrow::Cow::Owned(std::fs::read_to_string(&path).map_err(|e| {
+                    ModelError::Read {
+                        file: path.display().to_string(),
+                        message: e.to_string(),
+                    }
+                })?)
+            }
+        };
     let library: LibraryFile = serde_json::from_str(&text).map_err(|e| ModelError::Json {
         file: format!("library {}", reference.id),
         message: e.to_string(),
@@ -808,6 +836,30 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// What lets `check_hash` take a bundled file as verified without hashing it again.
+    #[test]
+    fn every_bundled_file_is_what_its_hash_declares() {
+        let mut declared = 0;
+        for (name, text) in MODELS.iter().chain(LIBRARIES) {
+            let value: serde_json::Value = serde_json::from_str(text).unwrap(); // ok: test
+            let Some(hash) = value.get("hash_value").and_then(|h| h.as_str()) else {
+                continue;
+            };
+            declared += 1;
+            let check = check_content_hash(name, text, Some(hash), false);
+            assert!(
+                matches!(check, Ok(HashCheck::Verified)),
+                "{name}: {check:?}"
+            );
+            assert!(is_bundled(text), "{name}");
+            assert!(
+                !is_bundled(&String::from(*text)),
+                "{name}: a copy is not bundled"
+            );
+        }
+        assert!(declared > 40, "{declared} bundled files declare a hash");
     }
 
     #[test]

@@ -136,11 +136,14 @@ impl Kept {
         for (j, &i) in order.iter().enumerate() {
             at_points[i] = walk.at_points[j];
         }
+        drop(walk);
+        give_back(point_weights);
         Ok(at_points)
     }
 }
 
-/// The points in interval order (with where each came from) and their weights.
+/// The points in interval order (with where each came from) and their weights, in a
+/// scratch block of this thread's ([`SCRATCH`]): give it back with [`give_back`].
 fn point_weights(
     bound: &[Bound],
     used: &[bool; ALL_COLUMNS],
@@ -152,10 +155,26 @@ fn point_weights(
     let mut order: Vec<usize> = (0..points.len()).collect();
     order.sort_by_key(|&i| points[i].interval);
     let sorted: Vec<Virtual> = order.iter().map(|&i| points[i]).collect();
-    let mut weights = BlockWeights::new(bound.len(), model.given.len());
+    let mut weights = SCRATCH
+        .with(|s| s.borrow_mut().take())
+        .filter(|w| w.fits(bound.len(), model.given.len()))
+        .unwrap_or_else(|| BlockWeights::new(bound.len(), model.given.len()));
     fill_virtual_columns(&mut weights.cols, survey, field, &model.given, &sorted);
     weights.weights(bound, used, sorted.len());
     (order, sorted, weights)
+}
+
+thread_local! {
+    /// A block of weights kept between the evaluations of points on this thread: the
+    /// search between stations asks for a few points at a time, round after round, and
+    /// allocating a block's 6 columns per term each time was a third of their cost.
+    static SCRATCH: std::cell::RefCell<Option<BlockWeights>> =
+        const { std::cell::RefCell::new(None) };
+}
+
+/// Returns a block of weights to this thread's [`SCRATCH`].
+fn give_back(weights: BlockWeights) {
+    SCRATCH.with(|s| *s.borrow_mut() = Some(weights));
 }
 
 /// The survey, field and points a walk can take: lengths that agree, a finite field, MDs

@@ -227,6 +227,11 @@ impl BlockWeights {
         }
     }
 
+    /// Whether this block has the shape of [`BlockWeights::new`]`(terms, given)`.
+    pub(crate) fn fits(&self, terms: usize, given: usize) -> bool {
+        self.w.len() == terms && self.cols.len() == ALL_COLUMNS + given
+    }
+
     #[allow(clippy::too_many_arguments)] // the block, and what it is evaluated from
     pub(crate) fn evaluate(
         &mut self,

@@ -347,9 +347,21 @@ fn finish(
     report: &str,
     (field, alarms): (&ReferenceField, &[WellAlarm]),
 ) -> Result<Outcome> {
-    write_table_with(rows, &args.output, &args.text.options())?;
-    if let Some(path) = &args.summary {
-        write_table_with(summary, path, &args.text.options())?;
+    // The two files at once: each waits for the disk (fsync) for a few ms.
+    let options = args.text.options();
+    let (rows_written, summary_written) = std::thread::scope(|s| {
+        let summary = args
+            .summary
+            .as_ref()
+            .map(|path| s.spawn(|| write_table_with(summary, path, &options)));
+        let rows = write_table_with(rows, &args.output, &options);
+        (rows, summary.map(|job| job.join()))
+    });
+    rows_written?;
+    match summary_written {
+        Some(Ok(written)) => written?,
+        Some(Err(_)) => anyhow::bail!("writing the summary stopped"),
+        None => {}
     }
     if field.site.is_some() {
         eprintln!("scan: field: {}", field.describe());
