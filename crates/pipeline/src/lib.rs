@@ -68,8 +68,9 @@ pub use boresight_stations::{NoiseFloor, RawStation, StationConfig};
 pub use boresight_types::{M_PER_IN, STANDARD_GRAVITY, Sample, StationReading, Units};
 pub use boresight_uncertainty::clearance::{Approach, SeparationRule};
 pub use boresight_uncertainty::{
-    BundledModel, Covariance, ErrorModel, Field, HashCheck, ModelError, RunVar, UncertaintyError,
-    bundled_models, bundled_names,
+    AssumedParameter, BundledModel, Covariance, ErrorModel, Field, HashCheck, LoadOptions,
+    ModelError, RunVar, UncertaintyError, XCL_TORTUOSITY_DEG_PER_100FT, bundled_models,
+    bundled_names,
 };
 pub use calibrate::{CalibrationRun, calibrate_log};
 pub use clearance::{ClearanceRow, ClearanceSettings, OffsetClearance, OffsetWell, clearance};

@@ -13,6 +13,7 @@ static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 mod approaches;
 mod arrow;
 mod errors;
+mod field_scan;
 mod process;
 mod readings;
 mod settings;
@@ -222,6 +223,85 @@ fn clearance(
         .unbind())
 }
 
+/// A reference against every well of `field` (a dict of name to file or Arrow table) that
+/// comes within `radius` metres: the clearance rows of those wells (minima between
+/// reference stations included) and the alarm summary (one row per well, its status by
+/// `stop` and `review`), as `boresight scan` writes them.
+#[pyfunction]
+#[pyo3(signature = (
+    reference, field, *, error_model, radius=None, stop=None, review=None, units="m",
+    method="minimum-curvature", declination=None, grid_convergence=None, site=None,
+    date=None, ref_gravity=None, ref_b_total=None, ref_dip=None, latitude=None, k=None,
+    sigma_pa=None, surface_margin=None, ref_hole=None, offset_hole=None
+))]
+#[allow(clippy::too_many_arguments)] // ok: Python keyword arguments, one per option
+fn scan(
+    py: Python<'_>,
+    reference: &Bound<'_, PyAny>,
+    field: &Bound<'_, pyo3::types::PyDict>,
+    error_model: String,
+    radius: Option<f64>,
+    stop: Option<f64>,
+    review: Option<f64>,
+    units: &str,
+    method: &str,
+    declination: Option<f64>,
+    grid_convergence: Option<f64>,
+    site: Option<Vec<f64>>,
+    date: Option<String>,
+    ref_gravity: Option<f64>,
+    ref_b_total: Option<f64>,
+    ref_dip: Option<f64>,
+    latitude: Option<f64>,
+    k: Option<f64>,
+    sigma_pa: Option<f64>,
+    surface_margin: Option<f64>,
+    ref_hole: Option<f64>,
+    offset_hole: Option<f64>,
+) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
+    let wells = field
+        .iter()
+        .map(|(name, well)| Ok((name.extract::<String>()?, SurveyInput::extract(&well)?)))
+        .collect::<PyResult<Vec<_>>>()?;
+    let d = boresight_pipeline::ClearanceSettings::default();
+    let alarm = boresight_pipeline::AlarmRule::default();
+    let args = field_scan::ScanArgs {
+        clearance: approaches::ClearanceArgs {
+            units: units.to_string(),
+            method: method.to_string(),
+            error_model,
+            field: FieldArgs {
+                ref_gravity,
+                ref_b_total,
+                ref_dip,
+                declination,
+                grid_convergence,
+                site,
+                date,
+            },
+            latitude,
+            rule: boresight_pipeline::ClearanceSettings {
+                k: k.unwrap_or(d.k),
+                sigma_pa_m: sigma_pa.unwrap_or(d.sigma_pa_m),
+                surface_margin_m: surface_margin.unwrap_or(d.surface_margin_m),
+                ref_hole_in: ref_hole.unwrap_or(d.ref_hole_in),
+                offset_hole_in: offset_hole.unwrap_or(d.offset_hole_in),
+            },
+        },
+        radius_m: radius.unwrap_or(boresight_pipeline::DEFAULT_RADIUS_M),
+        alarm: boresight_pipeline::AlarmRule {
+            stop: stop.unwrap_or(alarm.stop),
+            review: review.unwrap_or(alarm.review),
+        },
+    };
+    let input = SurveyInput::extract(reference)?;
+    let (rows, summary) = field_scan::run(py, input, wells, &args)?;
+    Ok((
+        rows.into_pyarrow(py)?.unbind(),
+        summary.into_pyarrow(py)?.unbind(),
+    ))
+}
+
 /// Station readings already averaged (md, gx, gy, gz, bx, by, bz[, temp_c]; a CSV file)
 /// to angles and QC, one row per reading.
 #[pyfunction]
@@ -332,6 +412,7 @@ fn _boresight(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(process_log, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory, m)?)?;
     m.add_function(wrap_pyfunction!(clearance, m)?)?;
+    m.add_function(wrap_pyfunction!(scan, m)?)?;
     m.add_function(wrap_pyfunction!(solve, m)?)?;
     m.add_function(wrap_pyfunction!(calibrate, m)?)?;
     m.add_function(wrap_pyfunction!(read_table, m)?)?;

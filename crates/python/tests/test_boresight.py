@@ -156,6 +156,33 @@ def test_clearance_gives_the_command_lines_separation_factors(cli, tmp_path):
     same_numbers(again, table, ["sf", "cc_dist"])
 
 
+def test_scan_gives_the_command_lines_rows_and_summary(cli, tmp_path):
+    ref = str(FIXTURES / "field" / "new-well.csv")
+    pad = FIXTURES / "field" / "wells" / "pad00"
+    field = {p.stem: str(p) for p in sorted(pad.glob("*.csv"))}
+    rows, summary = tmp_path / "rows.csv", tmp_path / "summary.csv"
+    model = ["--error-model", "A001Mc", "--ref-b-total", "50000", "--ref-dip", "72",
+             "--declination", "-4"]
+    run_cli(cli, "scan", ref, "--field", str(pad), *model, "--radius", "500",
+            "--rule", "stop=1,review=2", "-o", str(rows), "--summary", str(summary))
+    got_rows, got_summary = boresight.scan(ref, field, error_model="A001Mc", ref_b_total=50000,
+                                           ref_dip=72, declination=-4, radius=500, stop=1,
+                                           review=2)
+    for ours, path in [(got_rows, rows), (got_summary, summary)]:
+        theirs = pacsv.read_csv(path)
+        assert ours.column_names == theirs.column_names
+        text = [c for c in ours.column_names if pa.types.is_string(ours.schema.field(c).type)]
+        for c in text:
+            assert ours.column(c).to_pylist() == theirs.column(c).to_pylist(), c
+        same_numbers(ours, theirs, [c for c in ours.column_names if c not in text])
+    assert got_summary.num_rows > 0
+    statuses = set(got_summary.column("status").to_pylist())
+    assert statuses <= {"stop", "review", "ok"}
+    with pytest.raises(ValueError, match="radius"):
+        boresight.scan(ref, field, error_model="A001Mc", ref_b_total=50000, ref_dip=72,
+                       declination=-4, radius=-1)
+
+
 @pytest.mark.parametrize("make", ["pyarrow", "polars", "pandas"])
 def test_a_survey_table_goes_in_from_any_arrow_producer(make):
     md, inc, azi = [0.0, 100.0, 200.0, 300.0], [0.0, 5.0, 10.0, 15.0], [0.0, 45.0, 45.0, 50.0]

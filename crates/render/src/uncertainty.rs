@@ -99,6 +99,11 @@ pub fn uncertainty_metadata(
     if let HashCheck::MismatchAccepted { .. } = model.hash_check {
         m.push(("error_model_hash_check".into(), model.hash_check.describe()));
     }
+    // Parameters the model does not give, taken from the defaults (--xcl-tortuosity).
+    if !model.assumed.is_empty() {
+        let assumed: Vec<String> = model.assumed.iter().map(ToString::to_string).collect();
+        m.push(("error_model_assumed".into(), assumed.join("; ")));
+    }
     m
 }
 

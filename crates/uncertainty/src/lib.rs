@@ -47,8 +47,8 @@ pub use covariance::{Covariance, SixTerms};
 pub use error::{ModelError, UncertaintyError};
 pub use field::{Field, TieOn};
 pub use model::{
-    BundledModel, ErrorModel, HashCheck, Propagation, RunVar, StationVar, Term, Var, Weights,
-    bundled_models, bundled_names,
+    AssumedParameter, BundledModel, ErrorModel, HashCheck, LoadOptions, Propagation, RunVar,
+    StationVar, Term, Var, Weights, XCL_TORTUOSITY_DEG_PER_100FT, bundled_models, bundled_names,
 };
 pub use propagate::{KEEP_LIMIT, Kept, PerSource, propagate, propagate_kept, propagate_with};
 pub use survey::{Survey, Virtual};

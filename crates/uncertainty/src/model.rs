@@ -171,6 +171,65 @@ pub struct ErrorModel {
     /// probe's own). Empty for a library model. At a point between stations a column is
     /// interpolated linearly in MD.
     pub given: Vec<Vec<f64>>,
+    /// Parameters the model's formulas use that its file does not give, taken from the
+    /// loading options ([`LoadOptions::defaults`]): to be said wherever the model is used.
+    pub assumed: Vec<AssumedParameter>,
+}
+
+/// A parameter a model's formulas use that the file does not give, and the value taken.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AssumedParameter {
+    /// Its name in the formulas (`XCLTortuosity`).
+    pub name: String,
+    /// The value taken, in `unit`.
+    pub value: f64,
+    /// Its unit, as the model files write units (`deg/100ft`).
+    pub unit: String,
+}
+
+impl std::fmt::Display for AssumedParameter {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}={} {}", self.name, self.value, self.unit)
+    }
+}
+
+/// How model files are read: whether a file whose content does not match its declared
+/// hash is taken, and the parameters taken where a model uses one its file does not give.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadOptions {
+    /// Take a file edited by hand (recorded in [`ErrorModel::hash_check`]).
+    pub accept_modified: bool,
+    /// (name, value, unit) of parameters for models that do not give them; each one used is
+    /// recorded in [`ErrorModel::assumed`].
+    pub defaults: Vec<(String, f64, String)>,
+}
+
+/// The tortuosity of the survey-interval terms XCLA and XCLH (1 deg/100ft), for the models
+/// that use them without giving it (the inclination-only `A027Ub`, `A028Ub`): every
+/// published model that gives it gives this value (`every_given_tortuosity_is_the_default`).
+pub const XCL_TORTUOSITY_DEG_PER_100FT: f64 = 1.0;
+
+impl Default for LoadOptions {
+    fn default() -> Self {
+        Self {
+            accept_modified: false,
+            defaults: vec![(
+                "XCLTortuosity".into(),
+                XCL_TORTUOSITY_DEG_PER_100FT,
+                "deg/100ft".into(),
+            )],
+        }
+    }
+}
+
+impl LoadOptions {
+    /// The default options, `accept_modified` as given.
+    pub fn accepting_modified(accept_modified: bool) -> Self {
+        Self {
+            accept_modified,
+            ..Self::default()
+        }
+    }
 }
 
 /// What the content hash recomputed from a file (its RFC 8785 canonical JSON) said of the
@@ -276,6 +335,7 @@ impl ErrorModel {
             terms,
             surface_allowance: false,
             given,
+            assumed: Vec::new(),
         }
     }
 
@@ -288,6 +348,11 @@ impl ErrorModel {
     /// [`ErrorModel::bundled`]; `accept_modified` takes a file whose content does not match
     /// its declared hash (recorded in [`ErrorModel::hash_check`]) instead of refusing it.
     pub fn bundled_with(name: &str, accept_modified: bool) -> Result<Self, ModelError> {
+        Self::bundled_with_options(name, &LoadOptions::accepting_modified(accept_modified))
+    }
+
+    /// [`ErrorModel::bundled`] read with `options`.
+    pub fn bundled_with_options(name: &str, options: &LoadOptions) -> Result<Self, ModelError> {
         let wanted = name.trim();
         let found = MODELS.iter().find(|(stem, text)| {
             stem.eq_ignore_ascii_case(wanted)
@@ -311,13 +376,7 @@ impl ErrorModel {
                     .collect(),
             });
         };
-        Self::from_json_with(
-            text,
-            &format!("bundled:{stem}"),
-            "bundled",
-            None,
-            accept_modified,
-        )
+        Self::from_json_with_options(text, &format!("bundled:{stem}"), "bundled", None, options)
     }
 
     /// A model file by path; its libraries are the bundled ones, or found in the ISCWSA
@@ -328,12 +387,17 @@ impl ErrorModel {
 
     /// [`ErrorModel::from_path`], `accept_modified` as for [`ErrorModel::bundled_with`].
     pub fn from_path_with(path: &Path, accept_modified: bool) -> Result<Self, ModelError> {
+        Self::from_path_with_options(path, &LoadOptions::accepting_modified(accept_modified))
+    }
+
+    /// [`ErrorModel::from_path`] read with `options`.
+    pub fn from_path_with_options(path: &Path, options: &LoadOptions) -> Result<Self, ModelError> {
         let file = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| ModelError::Read {
             file: file.clone(),
             message: e.to_string(),
         })?;
-        Self::from_json_with(&text, &file, &file, path.parent(), accept_modified)
+        Self::from_json_with_options(&text, &file, &file, path.parent(), options)
     }
 
     /// A name (bundled) or a path: a name that is a file on disk, or ends in `.json`, is a
@@ -344,11 +408,22 @@ impl ErrorModel {
 
     /// [`ErrorModel::find`], `accept_modified` as for [`ErrorModel::bundled_with`].
     pub fn find_with(name_or_path: &str, accept_modified: bool) -> Result<Self, ModelError> {
+        Self::find_with_options(
+            name_or_path,
+            &LoadOptions::accepting_modified(accept_modified),
+        )
+    }
+
+    /// [`ErrorModel::find`] read with `options`.
+    pub fn find_with_options(
+        name_or_path: &str,
+        options: &LoadOptions,
+    ) -> Result<Self, ModelError> {
         let path = Path::new(name_or_path);
         if path.is_file() || name_or_path.ends_with(".json") {
-            Self::from_path_with(path, accept_modified)
+            Self::from_path_with_options(path, options)
         } else {
-            Self::bundled_with(name_or_path, accept_modified)
+            Self::bundled_with_options(name_or_path, options)
         }
     }
 
@@ -373,6 +448,24 @@ impl ErrorModel {
         near: Option<&Path>,
         accept_modified: bool,
     ) -> Result<Self, ModelError> {
+        Self::from_json_with_options(
+            text,
+            file,
+            origin,
+            near,
+            &LoadOptions::accepting_modified(accept_modified),
+        )
+    }
+
+    /// [`ErrorModel::from_json`] read with `options`.
+    pub fn from_json_with_options(
+        text: &str,
+        file: &str,
+        origin: &str,
+        near: Option<&Path>,
+        options: &LoadOptions,
+    ) -> Result<Self, ModelError> {
+        let accept_modified = options.accept_modified;
         let model: ModelFile = serde_json::from_str(text).map_err(|e| ModelError::Json {
             file: file.to_string(),
             message: e.to_string(),
@@ -390,6 +483,7 @@ impl ErrorModel {
         };
         let library_id = first.library_id.clone();
         let mut terms = Vec::with_capacity(model.terms.len());
+        let assumed_names = std::cell::RefCell::new(std::collections::BTreeSet::new());
         let mut seen = std::collections::HashSet::new();
         for picked in &model.terms {
             // A term listed twice would be counted twice: refused, naming it.
@@ -414,7 +508,7 @@ impl ErrorModel {
                 library,
                 &picked.term,
                 picked.magnitude,
-                &model,
+                (&model, &options.defaults, &assumed_names),
             )?);
         }
         if model.gyro.is_some() {
@@ -443,6 +537,16 @@ impl ErrorModel {
             surface_allowance: framework_revision(&model.metadata.framework)
                 .is_some_and(|r| r >= 5.0),
             given: Vec::new(),
+            assumed: options
+                .defaults
+                .iter()
+                .filter(|(name, _, _)| assumed_names.borrow().contains(name))
+                .map(|(name, value, unit)| AssumedParameter {
+                    name: name.clone(),
+                    value: *value,
+                    unit: unit.clone(),
+                })
+                .collect(),
         })
     }
 
@@ -652,13 +756,22 @@ fn library_beside(dir: &Path, id: &str) -> Option<PathBuf> {
         .find(|p| p.is_file())
 }
 
+/// The parameters a formula's names resolve against: the model file's, the defaults for
+/// those it lacks, and the names of the defaults taken.
+type Parameters<'a> = (
+    &'a ModelFile,
+    &'a [(String, f64, String)],
+    &'a std::cell::RefCell<std::collections::BTreeSet<String>>,
+);
+
 fn resolve_term(
     file: &str,
     library: &LibraryFile,
     name: &str,
     magnitude: f64,
-    model: &ModelFile,
+    parameters: Parameters<'_>,
 ) -> Result<Term, ModelError> {
+    let (model, defaults, assumed) = parameters;
     let unknown = || ModelError::UnknownTerm {
         file: file.to_string(),
         term: name.to_string(),
@@ -702,15 +815,22 @@ fn resolve_term(
         })?;
     let position_direct = def.requires.iter().any(|r| r == "xcl_position_direct");
     let parse = |field: &str, formula: &str| -> Result<Expr<Var>, ModelError> {
-        expr::parse(formula, &mut |n| resolve_name(n, model))
-            .map(|e| e.map_leaves(&mut |l: &Expr<Var>| l.clone()).folded())
-            .map_err(|e| ModelError::Formula {
-                file: file.to_string(),
-                term: name.to_string(),
-                field: field.to_string(),
-                formula: formula.to_string(),
-                message: e.to_string(),
+        expr::parse(formula, &mut |n| {
+            resolve_name(n, model, defaults).map(|(e, default)| {
+                if default {
+                    assumed.borrow_mut().insert(n.to_string());
+                }
+                e
             })
+        })
+        .map(|e| e.map_leaves(&mut |l: &Expr<Var>| l.clone()).folded())
+        .map_err(|e| ModelError::Formula {
+            file: file.to_string(),
+            term: name.to_string(),
+            field: field.to_string(),
+            formula: formula.to_string(),
+            message: e.to_string(),
+        })
     };
     let depth = parse("depth", &wf.depth)?;
     let inclination = parse("inclination", &wf.inclination)?;
@@ -758,8 +878,27 @@ fn unit_to_si(unit: &str) -> Option<f64> {
 }
 
 /// A name of a formula: a station value, a run value, a constant, or a model parameter
-/// (converted to the unit the formulas assume: radians per metre for a tortuosity).
-fn resolve_name(name: &str, model: &ModelFile) -> Result<Expr<Var>, String> {
+/// (converted to the unit the formulas assume: radians per metre for a tortuosity), from
+/// the model file or else from `defaults` (then `true`).
+fn resolve_name(
+    name: &str,
+    model: &ModelFile,
+    defaults: &[(String, f64, String)],
+) -> Result<(Expr<Var>, bool), String> {
+    let default = defaults.iter().find(|(n, _, _)| n == name);
+    match default {
+        // Only for a parameter the file does not give: its own value, good or bad, stands.
+        Some((_, value, unit)) if !model.parameters.contains_key(name) => {
+            let scale = parameter_to_si(unit)
+                .ok_or_else(|| format!("parameter '{name}': unit '{unit}' is not known"))?;
+            Ok((Expr::Num(value * scale), true))
+        }
+        _ => resolve_in_file(name, model).map(|e| (e, false)),
+    }
+}
+
+/// [`resolve_name`] from the file alone.
+fn resolve_in_file(name: &str, model: &ModelFile) -> Result<Expr<Var>, String> {
     use StationVar as S;
     let station = |v| Ok(Expr::Leaf(Var::Station(v)));
     let run = |v| Ok(Expr::Leaf(Var::Run(v)));
@@ -826,16 +965,39 @@ mod tests {
                     assert_eq!(ErrorModel::bundled(&short).unwrap().id, m.id); // ok: test
                 }
                 Err(e) => {
+                    // Gyro tools only: the inclination-only codes read with the default
+                    // tortuosity.
                     let text = e.to_string();
-                    // Gyro tools, and the two inclination-only codes, whose XCL terms
-                    // need a tortuosity the model does not give.
-                    assert!(
-                        text.contains("gyro") || text.contains("'XCLTortuosity'"),
-                        "{id}: {text}"
-                    );
+                    assert!(text.contains("gyro"), "{id}: {text}");
                 }
             }
         }
+    }
+
+    /// The default tortuosity is no invention: every bundled model that gives one gives it.
+    #[test]
+    fn every_given_tortuosity_is_the_default() {
+        let mut given = 0;
+        for (name, text) in MODELS {
+            let m: ModelFile = serde_json::from_str(text).unwrap(); // ok: test
+            if let Some(p) = m.parameters.get("XCLTortuosity") {
+                given += 1;
+                assert_eq!(
+                    p.value.as_f64(),
+                    Some(XCL_TORTUOSITY_DEG_PER_100FT),
+                    "{name}"
+                );
+                assert_eq!(p.unit.as_deref(), Some("deg/100ft"), "{name}");
+            }
+        }
+        assert!(given >= 20, "{given} models give XCLTortuosity");
+        // The two inclination-only tools read, with the default said.
+        for id in ["A027Ub", "A028Ub"] {
+            let m = ErrorModel::bundled(id).unwrap(); // ok: test
+            let names: Vec<_> = m.assumed.iter().map(|a| a.name.as_str()).collect();
+            assert_eq!(names, ["XCLTortuosity"], "{id}");
+        }
+        assert!(ErrorModel::bundled("A001Mc").unwrap().assumed.is_empty()); // ok: test
     }
 
     /// What lets `check_hash` take a bundled file as verified without hashing it again.
@@ -930,19 +1092,37 @@ mod tests {
         )
         .unwrap_err();
         assert!(e.to_string().contains("gyro_modes"), "{e}");
-        // XCLA without the tortuosity parameter: the formula names what it lacks.
-        let e = ErrorModel::from_json(
-            &base(r#"{"term":"XCLA","magnitude":1}"#, ""),
-            "m.json",
-            "",
-            None,
-        )
-        .unwrap_err()
-        .to_string();
+        // XCLA without the tortuosity parameter and no default for it: the formula names
+        // what it lacks.
+        let no_defaults = LoadOptions {
+            defaults: Vec::new(),
+            ..LoadOptions::default()
+        };
+        let xcla = base(r#"{"term":"XCLA","magnitude":1}"#, "");
+        let e = ErrorModel::from_json_with_options(&xcla, "m.json", "", None, &no_defaults)
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains("XCLTortuosity") && e.contains("Max(Sin(Abs"),
             "{e}"
         );
+        // With the default, it reads and says what it took; a value of the file's own
+        // stands, and is not an assumption.
+        let m = ErrorModel::from_json(&xcla, "m.json", "", None).unwrap();
+        assert_eq!(m.assumed.len(), 1);
+        assert_eq!(m.assumed[0].to_string(), "XCLTortuosity=1 deg/100ft");
+        let own = base(
+            r#"{"term":"XCLA","magnitude":1}"#,
+            r#""XCLTortuosity":{"value":2,"unit":"deg/30m"}"#,
+        );
+        let m = ErrorModel::from_json(&own, "m.json", "", None).unwrap();
+        assert!(m.assumed.is_empty());
+        let bad_unit = base(
+            r#"{"term":"XCLA","magnitude":1}"#,
+            r#""XCLTortuosity":{"value":2,"unit":"furlongs"}"#,
+        );
+        let e = ErrorModel::from_json(&bad_unit, "m.json", "", None).unwrap_err();
+        assert!(e.to_string().contains("furlongs"), "{e}");
         let e = ErrorModel::from_json("{", "bad.json", "", None)
             .unwrap_err()
             .to_string();

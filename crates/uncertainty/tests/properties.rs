@@ -1,10 +1,11 @@
 //! Properties that hold for any input: the formula parser reads back what a printer writes;
 //! every covariance is symmetric and positive semi-definite; magnitudes scale covariances
-//! by their square; the closest-approach tree finds what testing every arc finds.
+//! by their square; the closest-approach tree finds what testing every arc finds; every
+//! bundled model that reads propagates to 95° without a non-finite value.
 
 use boresight_uncertainty::clearance::{OffsetIndex, Well, closest};
 use boresight_uncertainty::expr::{self, Expr, Fun1, Fun2};
-use boresight_uncertainty::{Covariance, ErrorModel, Field, Survey, propagate};
+use boresight_uncertainty::{Covariance, ErrorModel, Field, Survey, bundled_names, propagate};
 use proptest::prelude::*;
 
 /// A random formula over one variable `x`.
@@ -118,8 +119,71 @@ fn field() -> Field {
     }
 }
 
+/// Every bundled model that reads (all but the gyro tools, refused by name), read once.
+fn readable_models() -> &'static [ErrorModel] {
+    static MODELS: std::sync::OnceLock<Vec<ErrorModel>> = std::sync::OnceLock::new();
+    MODELS.get_or_init(|| {
+        bundled_names()
+            .into_iter()
+            .filter_map(|(id, _)| ErrorModel::bundled(&id).ok())
+            .collect()
+    })
+}
+
+/// Every model that reads, along a well built at 3°/30 m from vertical to 95° and held
+/// there: finite covariances at every station, the vertical and horizontal ones included.
+#[test]
+fn every_readable_model_propagates_to_95_degrees() {
+    let models = readable_models();
+    assert!(models.len() >= 47, "{} models read", models.len());
+    let (mut md, mut inc, mut azi) = (Vec::new(), Vec::new(), Vec::new());
+    for k in 0..160 {
+        let m = 30.0 * k as f64;
+        md.push(m);
+        inc.push(((m - 300.0).max(0.0) * 0.1).min(95.0).to_radians());
+        azi.push(if m > 300.0 {
+            (40.0 + 0.02 * m).to_radians()
+        } else {
+            0.0
+        });
+    }
+    let t = tvd(&md, &inc);
+    let mut f = field();
+    f.latitude = Some(60f64.to_radians());
+    let survey = Survey {
+        md: &md,
+        inc: &inc,
+        azi: &azi,
+        tvd: &t,
+    };
+    for model in models {
+        let cov =
+            propagate(model, &f, &survey, None).unwrap_or_else(|e| panic!("{}: {e}", model.id));
+        for (k, c) in cov.iter().enumerate() {
+            assert!(
+                c.nev.iter().all(|x| x.is_finite()),
+                "{} at station {k}",
+                model.id
+            );
+        }
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn every_readable_model_is_finite_on_random_wells((md, inc, azi) in well()) {
+        let t = tvd(&md, &inc);
+        let mut f = field();
+        f.latitude = Some(60f64.to_radians());
+        let survey = Survey { md: &md, inc: &inc, azi: &azi, tvd: &t };
+        for model in readable_models() {
+            let cov = propagate(model, &f, &survey, None)
+                .map_err(|e| TestCaseError::fail(format!("{}: {e}", model.id)))?;
+            prop_assert!(cov.iter().all(|c| c.nev.iter().all(|x| x.is_finite())), "{}", model.id);
+        }
+    }
 
     #[test]
     fn a_printed_formula_reads_back(e in formula(), x in -10.0f64..10.0) {

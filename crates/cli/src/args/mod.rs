@@ -9,9 +9,9 @@ use std::path::PathBuf;
 use anyhow::{Result, anyhow, bail};
 use boresight_formats::{HeaderField, TextOptions};
 use boresight_pipeline::{
-    ClearanceSettings, ErrorModel, FieldValue, FieldValues, ReadOptions, ReferenceField,
-    SetupError, StationConfig, StationMode, UncertaintyOptions, UncertaintySettings, Units,
-    load_probe,
+    ClearanceSettings, ErrorModel, FieldValue, FieldValues, LoadOptions, ReadOptions,
+    ReferenceField, SetupError, StationConfig, StationMode, UncertaintyOptions,
+    UncertaintySettings, Units, XCL_TORTUOSITY_DEG_PER_100FT, load_probe,
 };
 use boresight_solver::{ProbeModel, QcLimits, SolveModel};
 use boresight_survey::{Method, TieIn};
@@ -428,6 +428,13 @@ pub struct ErrorModelArgs {
     /// (edited by hand); the outputs' metadata records it.
     #[arg(long, requires = "error_model")]
     pub accept_modified_model: bool,
+    /// The tortuosity of the survey-interval terms XCLA and XCLH, in °/100 ft, for a model
+    /// that uses them without giving it (the inclination-only A027Ub and A028Ub); a note
+    /// and the outputs' metadata say it was taken. The default is the value of every
+    /// published model that gives one.
+    #[arg(long, value_name = "DEG/100FT", value_parser = non_negative,
+          default_value_t = XCL_TORTUOSITY_DEG_PER_100FT)]
+    pub xcl_tortuosity: f64,
 }
 
 /// `--first-station-allowance`.
@@ -462,7 +469,21 @@ impl ErrorModelArgs {
                 "--error-model calibration is the probe's own uncertainty, built from a log's stations and its calibration: use it with process"
             );
         }
-        let model = ErrorModel::find_with(name, self.accept_modified_model)?;
+        let options = LoadOptions {
+            accept_modified: self.accept_modified_model,
+            defaults: vec![(
+                "XCLTortuosity".into(),
+                self.xcl_tortuosity,
+                "deg/100ft".into(),
+            )],
+        };
+        let model = ErrorModel::find_with_options(name, &options)?;
+        for a in &model.assumed {
+            eprintln!(
+                "error model {}: {} not given by the model, {} {} taken (--xcl-tortuosity)",
+                model.id, a.name, a.value, a.unit
+            );
+        }
         UncertaintySettings::new(model, reference, &self.options())
             .map(Some)
             .map_err(|e| setup_error(e, Some(name)))

@@ -33,6 +33,7 @@ from ._boresight import (
     clearance,
     models,
     process_log,
+    scan,
     solve,
     trajectory,
 )
@@ -48,6 +49,7 @@ __all__ = [
     "models",
     "process_log",
     "read_table",
+    "scan",
     "solve",
     "trajectory",
     "write_table",

@@ -95,6 +95,35 @@ def clearance(
     table) against the reference, one row per reference station per offset; the rule's
     k, sigma_pa (m), surface_margin (m) and hole diameters (inches) as in the command."""
 
+def scan(
+    reference: _Path | Any,
+    field: dict[str, _Path | Any],
+    *,
+    error_model: str,
+    radius: float | None = None,
+    stop: float | None = None,
+    review: float | None = None,
+    units: str = "m",
+    method: str = "minimum-curvature",
+    declination: float | None = None,
+    grid_convergence: float | None = None,
+    site: Sequence[float] | None = None,
+    date: str | None = None,
+    ref_gravity: float | None = None,
+    ref_b_total: float | None = None,
+    ref_dip: float | None = None,
+    latitude: float | None = None,
+    k: float | None = None,
+    sigma_pa: float | None = None,
+    surface_margin: float | None = None,
+    ref_hole: float | None = None,
+    offset_hole: float | None = None,
+) -> tuple[pa.Table, pa.Table]:
+    """The reference against every well of the field (name -> file or Arrow table) that
+    comes within radius metres (1000 by default), as `boresight scan`: the clearance rows
+    of those wells and the alarm summary, one row per well, its status by stop (1.0) and
+    review (1.5)."""
+
 def solve(
     path: _Path,
     *,
