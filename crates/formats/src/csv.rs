@@ -6,6 +6,7 @@ use std::io::Write;
 use std::path::Path;
 
 use boresight_reader::delimited::Delimited;
+use rayon::prelude::*;
 
 use crate::column_units::{TextOptions, column_unit};
 use crate::error::{FormatError, Result};
@@ -31,7 +32,6 @@ impl Table {
         options: &TextOptions,
     ) -> std::io::Result<()> {
         let precision = options.precision;
-        let mut line = String::with_capacity(256);
         let names: Vec<&str> = self.columns.iter().map(|(n, _)| n.as_str()).collect();
         writeln!(out, "{}", names.join(","))?;
         if options.units_row {
@@ -39,26 +39,56 @@ impl Table {
             let units: Vec<&str> = names.iter().map(|n| column_unit(n, feet)).collect();
             writeln!(out, "{}", units.join(","))?;
         }
-        for i in 0..self.rows() {
-            line.clear();
-            for (k, (_, values)) in self.columns.iter().enumerate() {
-                if k > 0 {
-                    line.push(',');
-                }
-                match values {
-                    Values::F64(v) if precision.is_none() && v[i].is_finite() => {
-                        line.push_str(ryu::Buffer::new().format_finite(v[i]));
+        // Rows are formatted in parallel, a few blocks at a time, and written in order:
+        // shortest-form numbers are most of a large table's time (26 columns × 100 k rows
+        // of an error-model trajectory), and a wave of blocks bounds the text held at once.
+        let rows = self.rows();
+        let mut start = 0;
+        while start < rows {
+            let wave: Vec<std::ops::Range<usize>> = (0..WAVE)
+                .map(|b| start + b * BLOCK_ROWS)
+                .take_while(|&from| from < rows)
+                .map(|from| from..(from + BLOCK_ROWS).min(rows))
+                .collect();
+            let texts: Vec<String> = wave
+                .par_iter()
+                .map(|range| {
+                    let mut text = String::with_capacity(range.len() * 16 * self.columns.len());
+                    for i in range.clone() {
+                        self.push_csv_row(&mut text, i, precision);
                     }
-                    Values::Str(v) => push_csv_text(&mut line, &v[i]),
-                    _ => line.push_str(&values.text(i, precision)),
-                }
+                    text
+                })
+                .collect();
+            for text in &texts {
+                out.write_all(text.as_bytes())?;
             }
-            line.push('\n');
-            out.write_all(line.as_bytes())?;
+            start = wave.last().map_or(rows, |r| r.end);
         }
         Ok(())
     }
+
+    /// Row `i` as a CSV line, its newline included.
+    fn push_csv_row(&self, line: &mut String, i: usize, precision: Option<usize>) {
+        for (k, (_, values)) in self.columns.iter().enumerate() {
+            if k > 0 {
+                line.push(',');
+            }
+            match values {
+                Values::F64(v) if precision.is_none() && v[i].is_finite() => {
+                    line.push_str(ryu::Buffer::new().format_finite(v[i]));
+                }
+                Values::Str(v) => push_csv_text(line, &v[i]),
+                _ => line.push_str(&values.text(i, precision)),
+            }
+        }
+        line.push('\n');
+    }
 }
+
+/// Rows formatted by one task, and tasks in one wave (see `write_csv_with`).
+const BLOCK_ROWS: usize = 4096;
+const WAVE: usize = 4;
 
 fn push_csv_text(line: &mut String, text: &str) {
     if text.contains([',', '"', '\n', '\r']) {
