@@ -139,3 +139,30 @@ pub fn csv_table(path: &Path, bytes: &[u8]) -> Result<Table> {
     }
     Ok(table)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Rows formatted in parallel blocks come out in order, each once, over several waves
+    /// and a ragged last block.
+    #[test]
+    fn rows_of_many_blocks_are_written_in_order() {
+        let rows = 2 * WAVE * BLOCK_ROWS + 17;
+        let mut table = Table::default();
+        table.push("i", Values::F64((0..rows).map(|i| i as f64).collect()));
+        table.push(
+            "name",
+            Values::Str((0..rows).map(|i| format!("w{i}")).collect()),
+        );
+        let mut out = Vec::new();
+        table.write_csv(&mut out, None).expect("write"); // ok: test
+        let text = String::from_utf8(out).expect("utf-8"); // ok: test
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines.len(), rows + 1);
+        assert_eq!(lines[0], "i,name");
+        for (i, line) in lines[1..].iter().enumerate() {
+            assert_eq!(*line, format!("{}.0,w{i}", i), "row {i}");
+        }
+    }
+}
