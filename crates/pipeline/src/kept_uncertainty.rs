@@ -6,7 +6,7 @@
 use boresight_survey::{Point, Trajectory};
 use boresight_uncertainty::{Covariance, Kept, Virtual};
 
-use crate::uncertainty::{EngineSurvey, walk};
+use crate::uncertainty::{EngineSurvey, arc_points, walk};
 use crate::{PipelineError, PositionUncertainty, UncertaintySettings};
 
 /// A trajectory's position uncertainty at its stations, and what the covariance at any
@@ -68,25 +68,7 @@ impl KeptUncertainty {
         settings: &UncertaintySettings,
         points: &[Point],
     ) -> Result<Vec<Covariance>, PipelineError> {
-        let md = trajectory.stations().md();
-        let mut at = Vec::with_capacity(points.len());
-        let mut between = Vec::new();
-        for p in points {
-            // The last station at or above the point.
-            let k = md.partition_point(|&m| m <= p.md).saturating_sub(1);
-            if md[k] == p.md || k + 1 >= md.len() {
-                at.push(Err(k));
-            } else {
-                at.push(Ok(between.len()));
-                between.push(Virtual {
-                    interval: k,
-                    md: p.md,
-                    inc: p.inc,
-                    azi: p.azi,
-                    tvd: p.tvd,
-                });
-            }
-        }
+        let (at, between) = arc_points(trajectory, points);
         let at_points = self.between(trajectory, settings, &between)?;
         Ok(at
             .iter()

@@ -266,16 +266,14 @@ pub(crate) fn walk(
     ))
 }
 
-/// The covariance at points of the trajectory's arc (`Trajectory::at_mds`,
-/// `with_step`): at a station, the station's; between two, that of a survey station
-/// there. Also the stations' own.
-pub fn uncertainty_at_points(
+/// Where each point of the trajectory's arc stands: `Err(k)` at station k, `Ok(i)` the
+/// `i`-th of the points between stations (returned with them).
+#[allow(clippy::type_complexity)] // the map and the points it maps to
+pub(crate) fn arc_points(
     trajectory: &Trajectory,
-    settings: &UncertaintySettings,
     points: &[boresight_survey::Point],
-) -> Result<(PositionUncertainty, Vec<Covariance>), PipelineError> {
+) -> (Vec<Result<usize, usize>>, Vec<Virtual>) {
     let md = trajectory.stations().md();
-    // Row k of `points` is station `at[k]`, or the `between` virtual point `at[k]`.
     let mut at = Vec::with_capacity(points.len());
     let mut between = Vec::new();
     for p in points {
@@ -294,6 +292,18 @@ pub fn uncertainty_at_points(
             });
         }
     }
+    (at, between)
+}
+
+/// The covariance at points of the trajectory's arc (`Trajectory::at_mds`,
+/// `with_step`): at a station, the station's; between two, that of a survey station
+/// there. Also the stations' own.
+pub fn uncertainty_at_points(
+    trajectory: &Trajectory,
+    settings: &UncertaintySettings,
+    points: &[boresight_survey::Point],
+) -> Result<(PositionUncertainty, Vec<Covariance>), PipelineError> {
+    let (at, between) = arc_points(trajectory, points);
     let (u, at_points) = position_uncertainty_at(trajectory, settings, &between)?;
     let rows = at
         .iter()

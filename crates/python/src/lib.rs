@@ -159,6 +159,25 @@ fn trajectory(
         .unbind())
 }
 
+/// The separation rule from the keyword arguments given, the command's defaults for the
+/// others.
+fn separation(
+    k: Option<f64>,
+    sigma_pa: Option<f64>,
+    surface_margin: Option<f64>,
+    ref_hole: Option<f64>,
+    offset_hole: Option<f64>,
+) -> boresight_pipeline::ClearanceSettings {
+    let d = boresight_pipeline::ClearanceSettings::default();
+    boresight_pipeline::ClearanceSettings {
+        k: k.unwrap_or(d.k),
+        sigma_pa_m: sigma_pa.unwrap_or(d.sigma_pa_m),
+        surface_margin_m: surface_margin.unwrap_or(d.surface_margin_m),
+        ref_hole_in: ref_hole.unwrap_or(d.ref_hole_in),
+        offset_hole_in: offset_hole.unwrap_or(d.offset_hole_in),
+    }
+}
+
 /// Closest approach and ISCWSA separation factor of `offsets` (a dict of name to file or
 /// Arrow table) against `reference`, one row per reference station per offset.
 #[pyfunction]
@@ -194,7 +213,6 @@ fn clearance(
         .iter()
         .map(|(name, well)| Ok((name.extract::<String>()?, SurveyInput::extract(&well)?)))
         .collect::<PyResult<Vec<_>>>()?;
-    let d = boresight_pipeline::ClearanceSettings::default();
     let args = approaches::ClearanceArgs {
         units: units.to_string(),
         method: method.to_string(),
@@ -209,13 +227,7 @@ fn clearance(
             date,
         },
         latitude,
-        rule: boresight_pipeline::ClearanceSettings {
-            k: k.unwrap_or(d.k),
-            sigma_pa_m: sigma_pa.unwrap_or(d.sigma_pa_m),
-            surface_margin_m: surface_margin.unwrap_or(d.surface_margin_m),
-            ref_hole_in: ref_hole.unwrap_or(d.ref_hole_in),
-            offset_hole_in: offset_hole.unwrap_or(d.offset_hole_in),
-        },
+        rule: separation(k, sigma_pa, surface_margin, ref_hole, offset_hole),
     };
     let input = SurveyInput::extract(reference)?;
     Ok(approaches::run(py, input, offsets, &args)?
@@ -263,7 +275,6 @@ fn scan(
         .iter()
         .map(|(name, well)| Ok((name.extract::<String>()?, SurveyInput::extract(&well)?)))
         .collect::<PyResult<Vec<_>>>()?;
-    let d = boresight_pipeline::ClearanceSettings::default();
     let alarm = boresight_pipeline::AlarmRule::default();
     let args = field_scan::ScanArgs {
         clearance: approaches::ClearanceArgs {
@@ -280,13 +291,7 @@ fn scan(
                 date,
             },
             latitude,
-            rule: boresight_pipeline::ClearanceSettings {
-                k: k.unwrap_or(d.k),
-                sigma_pa_m: sigma_pa.unwrap_or(d.sigma_pa_m),
-                surface_margin_m: surface_margin.unwrap_or(d.surface_margin_m),
-                ref_hole_in: ref_hole.unwrap_or(d.ref_hole_in),
-                offset_hole_in: offset_hole.unwrap_or(d.offset_hole_in),
-            },
+            rule: separation(k, sigma_pa, surface_margin, ref_hole, offset_hole),
         },
         radius_m: radius.unwrap_or(boresight_pipeline::DEFAULT_RADIUS_M),
         alarm: boresight_pipeline::AlarmRule {

@@ -1108,14 +1108,14 @@ mod tests {
         );
         // With the default, it reads and says what it took; a value of the file's own
         // stands, and is not an assumption.
-        let m = ErrorModel::from_json(&xcla, "m.json", "", None).unwrap();
+        let m = ErrorModel::from_json(&xcla, "m.json", "", None).unwrap(); // ok: test
         assert_eq!(m.assumed.len(), 1);
         assert_eq!(m.assumed[0].to_string(), "XCLTortuosity=1 deg/100ft");
         let own = base(
             r#"{"term":"XCLA","magnitude":1}"#,
             r#""XCLTortuosity":{"value":2,"unit":"deg/30m"}"#,
         );
-        let m = ErrorModel::from_json(&own, "m.json", "", None).unwrap();
+        let m = ErrorModel::from_json(&own, "m.json", "", None).unwrap(); // ok: test
         assert!(m.assumed.is_empty());
         let bad_unit = base(
             r#"{"term":"XCLA","magnitude":1}"#,
