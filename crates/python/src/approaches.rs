@@ -1,8 +1,9 @@
 //! `boresight.clearance`: closest approach and ISCWSA separation factor of offset wells
 //! against a reference (docs/guide/clearance.md), as `boresight clearance` computes them.
 
-use boresight_pipeline::{ClearanceSettings, OffsetWell, Units, clearance};
+use boresight_pipeline::{ClearanceSettings, OffsetWell, UncertaintySettings, Units, clearance};
 use boresight_render::{ClearanceRun, clearance_output};
+use boresight_survey::Method;
 use pyo3::prelude::*;
 use pyo3_arrow::PyTable;
 
@@ -21,6 +22,18 @@ pub struct ClearanceArgs {
     pub rule: ClearanceSettings,
 }
 
+/// The units, the method and the error model of a clearance (or a scan, `what`).
+pub fn prepare(a: &ClearanceArgs, what: &str) -> PyResult<(Units, Method, UncertaintySettings)> {
+    let units: Units = settings::units(&a.units)?;
+    let method = settings::method(&a.method)?;
+    let field = a.field.resolve()?;
+    let Some(uncertainty) = settings::uncertainty(Some(&a.error_model), &field, a.latitude, None)?
+    else {
+        return Err(errors::argument(format!("{what} needs an error model")));
+    };
+    Ok((units, method, uncertainty))
+}
+
 /// The wells' trajectories, their covariances and every approach, with the GIL released.
 pub fn run(
     py: Python<'_>,
@@ -28,13 +41,7 @@ pub fn run(
     offsets: Vec<(String, SurveyInput)>,
     a: &ClearanceArgs,
 ) -> PyResult<PyTable> {
-    let units: Units = settings::units(&a.units)?;
-    let method = settings::method(&a.method)?;
-    let field = a.field.resolve()?;
-    let Some(uncertainty) = settings::uncertainty(Some(&a.error_model), &field, a.latitude, None)?
-    else {
-        return Err(errors::argument("clearance needs an error model"));
-    };
+    let (units, method, uncertainty) = prepare(a, "clearance")?;
     let (reference, reference_name) = well(reference, units, method)?;
     let offsets = offsets
         .into_iter()

@@ -2,15 +2,14 @@
 //! (docs/guide/clearance.md#the-field-scan), as `boresight scan` computes it: the rows of
 //! the wells within the radius and the alarm summary, one row per well.
 
-use boresight_pipeline::{AlarmRule, OffsetWell, Units, alarms, scan};
+use boresight_pipeline::{AlarmRule, OffsetWell, alarms, scan};
 use boresight_render::{ClearanceRun, ScanRun, scan_output, scan_summary_table};
 use pyo3::prelude::*;
 use pyo3_arrow::PyTable;
 
-use crate::approaches::ClearanceArgs;
+use crate::approaches::{ClearanceArgs, prepare};
 use crate::arrow::to_arrow;
 use crate::errors;
-use crate::settings;
 use crate::survey_table::{SurveyInput, well};
 
 /// The scan's own arguments, beside the clearance ones.
@@ -40,14 +39,7 @@ pub fn run(
             "the rule's stop and review must be numbers, stop at most review",
         ));
     }
-    let units: Units = settings::units(&c.units)?;
-    let method = settings::method(&c.method)?;
-    let reference_field = c.field.resolve()?;
-    let Some(uncertainty) =
-        settings::uncertainty(Some(&c.error_model), &reference_field, c.latitude, None)?
-    else {
-        return Err(errors::argument("scan needs an error model"));
-    };
+    let (units, method, uncertainty) = prepare(c, "scan")?;
     let (reference, reference_name) = well(reference, units, method)?;
     let mut seen = std::collections::HashSet::new();
     let wells = field
