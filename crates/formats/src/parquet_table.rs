@@ -139,11 +139,13 @@ fn write_arrays(
 }
 
 /// Rows read per row group, at most: a bound on what a damaged row count can make the
-/// decoder allocate (a million-station trajectory is 2^20 rows).
-const MAX_ROWS: usize = 1 << 28;
+/// decoder allocate (a million-station trajectory is 2^20 rows, a field of 2,000 wells of
+/// 1,000 stations 2^21).
+const MAX_ROWS: usize = 1 << 26;
 
-/// Bytes of one page, at most, compressed or not.
-const MAX_PAGE: usize = 1 << 30;
+/// Bytes of one page, at most, compressed or (a data page) not: writers cut pages at about
+/// 1 MiB (ours at 512 KiB), so a larger size is a damaged header, not a page to allocate.
+const MAX_PAGE: usize = 64 << 20;
 
 /// The table of a Parquet file held in memory: every top-level column, numbers (of any
 /// width) as f64 with their nulls, text and anything else as text.
@@ -257,7 +259,8 @@ fn is_nested(dtype: &ArrowDataType) -> bool {
 }
 
 /// A column chunk's page headers before any page is decoded: every encoding one Parquet
-/// knows, no negative count, and values for exactly the row group's rows (a flat column
+/// knows, no negative count, data pages of at most [`MAX_PAGE`] bytes uncompressed, and
+/// values for exactly the row group's rows (a flat column
 /// has one value, or null, per row). polars-parquet's decoder unwraps the encodings and
 /// sizes its buffers from the counts.
 fn check_pages(pages: PageReader, rows: usize) -> std::result::Result<(), String> {
@@ -272,6 +275,12 @@ fn check_pages(pages: PageReader, rows: usize) -> std::result::Result<(), String
         let CompressedPage::Data(page) = page.map_err(|e| e.to_string())? else {
             continue;
         };
+        if page.uncompressed_size() > MAX_PAGE {
+            return Err(format!(
+                "a page of {} bytes uncompressed (at most {MAX_PAGE} are read)",
+                page.uncompressed_size()
+            ));
+        }
         let count = match page.header() {
             DataPageHeader::V1(h) => {
                 known(h.encoding)?;
