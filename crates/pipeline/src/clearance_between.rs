@@ -25,6 +25,10 @@ const ITERATIONS: usize = 24;
 const TOLERANCE: f64 = 1e-4;
 /// Brent's golden step, (3 − √5) / 2.
 const GOLDEN: f64 = 0.381_966_011_250_105_2;
+/// The batched grid of wells too long to keep: points across a bracket in each round (its
+/// ends included), and rounds.
+const POINTS: usize = 31;
+const ROUNDS: usize = 3;
 
 /// The reference as the search reads it: its trajectory, the settings its covariance is
 /// evaluated with, and its propagation kept for points.
@@ -76,18 +80,58 @@ pub(crate) fn minima_between(
     if brackets.is_empty() {
         return Ok(Vec::new());
     }
+    let spans: Vec<(f64, f64)> = brackets.iter().map(|&(_, lo, hi)| (lo, hi)).collect();
+    // Brent's points one at a time cost nothing but their own terms when both walks are
+    // kept; a well too long to keep is walked again for every round, and then the fewer
+    // rounds of the batched grid cost less.
+    let best = if reference.kept.is_kept() && offset.kept.is_kept() {
+        by_brent(&spans, reference, offset, rule)?
+    } else {
+        by_grid(&spans, reference, offset, rule)?
+    };
+    // One row per minimum: the lower of its two sides, when below the station's SF and
+    // not at the station itself.
+    let found: Vec<(usize, Option<ClearanceRow>)> =
+        brackets.iter().map(|b| b.0).zip(best).collect();
+    let mut out: Vec<ClearanceRow> = Vec::new();
+    for sides in found.chunk_by(|a, b| a.0 == b.0) {
+        let station = &stations[sides[0].0];
+        let Some(row) = sides
+            .iter()
+            .filter_map(|s| s.1)
+            .min_by(|a, b| a.approach.sf.total_cmp(&b.approach.sf))
+        else {
+            continue;
+        };
+        let apart = (row.ref_md - station.ref_md).abs() > 1e-6 * (1.0 + station.ref_md.abs());
+        let repeated = out
+            .last()
+            .is_some_and(|l| (l.ref_md - row.ref_md).abs() <= 1e-9);
+        if apart && !repeated && row.approach.sf < station.approach.sf {
+            out.push(row);
+        }
+    }
+    Ok(out)
+}
+
+/// The least SF in each of `spans` (reference MDs): an 11-point grid, then Brent's method in
+/// the valley of the lowest, every bracket's point of a round evaluated together.
+fn by_brent(
+    spans: &[(f64, f64)],
+    reference: &Reference<'_>,
+    offset: &Offset<'_>,
+    rule: &SeparationRule,
+) -> Result<Vec<Option<ClearanceRow>>, PipelineError> {
     // The grid across every bracket, in one evaluation of both wells.
-    let mds: Vec<f64> = brackets
+    let mds: Vec<f64> = spans
         .iter()
-        .flat_map(|&(_, lo, hi)| {
-            (0..GRID).map(move |j| lo + (hi - lo) * j as f64 / (GRID - 1) as f64)
-        })
+        .flat_map(|&(lo, hi)| (0..GRID).map(move |j| lo + (hi - lo) * j as f64 / (GRID - 1) as f64))
         .collect();
     let rows = evaluate(&mds, reference, offset, rule)?;
-    let mut searches: Vec<Option<Brent>> = brackets
+    let mut searches: Vec<Option<Brent>> = spans
         .iter()
         .enumerate()
-        .map(|(b, &(_, lo, hi))| {
+        .map(|(b, &(lo, hi))| {
             Brent::from_grid(
                 lo,
                 hi,
@@ -114,30 +158,47 @@ pub(crate) fn minima_between(
             }
         }
     }
-    let best: Vec<Option<ClearanceRow>> = searches.into_iter().map(|s| s.map(|s| s.best)).collect();
-    // One row per minimum: the lower of its two sides, when below the station's SF and
-    // not at the station itself.
-    let found: Vec<(usize, Option<ClearanceRow>)> =
-        brackets.iter().map(|b| b.0).zip(best).collect();
-    let mut out: Vec<ClearanceRow> = Vec::new();
-    for sides in found.chunk_by(|a, b| a.0 == b.0) {
-        let station = &stations[sides[0].0];
-        let Some(row) = sides
+    Ok(searches.into_iter().map(|s| s.map(|s| s.best)).collect())
+}
+
+/// The least SF in each of `spans`: [`ROUNDS`] rounds of [`POINTS`] points across each
+/// span, each round narrowed to two steps around the lowest (1/6750 of the interval at
+/// the end), every bracket's points of a round evaluated together.
+fn by_grid(
+    spans: &[(f64, f64)],
+    reference: &Reference<'_>,
+    offset: &Offset<'_>,
+    rule: &SeparationRule,
+) -> Result<Vec<Option<ClearanceRow>>, PipelineError> {
+    let mut best: Vec<Option<ClearanceRow>> = vec![None; spans.len()];
+    let mut spans = spans.to_vec();
+    for _ in 0..ROUNDS {
+        let mds: Vec<f64> = spans
             .iter()
-            .filter_map(|s| s.1)
-            .min_by(|a, b| a.approach.sf.total_cmp(&b.approach.sf))
-        else {
-            continue;
-        };
-        let apart = (row.ref_md - station.ref_md).abs() > 1e-6 * (1.0 + station.ref_md.abs());
-        let repeated = out
-            .last()
-            .is_some_and(|l| (l.ref_md - row.ref_md).abs() <= 1e-9);
-        if apart && !repeated && row.approach.sf < station.approach.sf {
-            out.push(row);
+            .flat_map(|&(lo, hi)| {
+                (0..POINTS).map(move |j| lo + (hi - lo) * j as f64 / (POINTS - 1) as f64)
+            })
+            .collect();
+        let rows = evaluate(&mds, reference, offset, rule)?;
+        for (b, span) in spans.iter_mut().enumerate() {
+            let chunk = &rows[b * POINTS..(b + 1) * POINTS];
+            let Some((j, row)) = chunk
+                .iter()
+                .enumerate()
+                .filter_map(|(j, r)| r.map(|r| (j, r)))
+                .min_by(|a, b| a.1.approach.sf.total_cmp(&b.1.approach.sf))
+            else {
+                continue;
+            };
+            if best[b].is_none_or(|o| row.approach.sf < o.approach.sf) {
+                best[b] = Some(row);
+            }
+            let step = (span.1 - span.0) / (POINTS - 1) as f64;
+            let centre = span.0 + step * j as f64;
+            *span = ((centre - step).max(span.0), (centre + step).min(span.1));
         }
     }
-    Ok(out)
+    Ok(best)
 }
 
 /// Brent's minimisation (golden sections and parabolic steps, R. P. Brent, *Algorithms

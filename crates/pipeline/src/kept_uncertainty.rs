@@ -37,6 +37,11 @@ pub(crate) fn keep_uncertainty(
 }
 
 impl KeptUncertainty {
+    /// Whether the walk is kept (points cost no new walk).
+    pub(crate) fn is_kept(&self) -> bool {
+        self.kept.is_some()
+    }
+
     /// The covariance at each of `points` between stations (MD and TVD in the trajectory's
     /// units), as at a survey station there: bit for bit what a walk given them finds.
     pub(crate) fn between(
