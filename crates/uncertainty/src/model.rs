@@ -211,18 +211,20 @@ pub const XCL_TORTUOSITY_DEG_PER_100FT: f64 = 1.0;
 
 impl Default for LoadOptions {
     fn default() -> Self {
-        Self {
-            accept_modified: false,
-            defaults: vec![(
-                "XCLTortuosity".into(),
-                XCL_TORTUOSITY_DEG_PER_100FT,
-                "deg/100ft".into(),
-            )],
-        }
+        Self::with_xcl_tortuosity(false, XCL_TORTUOSITY_DEG_PER_100FT)
     }
 }
 
 impl LoadOptions {
+    /// `accept_modified`, and `deg_per_100ft` as the XCLA/XCLH tortuosity of the models
+    /// that do not give one.
+    pub fn with_xcl_tortuosity(accept_modified: bool, deg_per_100ft: f64) -> Self {
+        Self {
+            accept_modified,
+            defaults: vec![("XCLTortuosity".into(), deg_per_100ft, "deg/100ft".into())],
+        }
+    }
+
     /// The default options, `accept_modified` as given.
     pub fn accepting_modified(accept_modified: bool) -> Self {
         Self {

@@ -283,6 +283,19 @@ fn per_source_sheets() {
     assert!(checked > 500, "{checked}");
 }
 
+/// The point a fraction `f` of interval `k` down the workbook's well, each column
+/// interpolated linearly.
+fn between(w: &Workbook, k: usize, f: f64) -> boresight_uncertainty::Virtual {
+    let at = |v: &[f64]| v[k] + f * (v[k + 1] - v[k]);
+    boresight_uncertainty::Virtual {
+        interval: k,
+        md: at(&w.md),
+        inc: at(&w.inc),
+        azi: at(&w.azi),
+        tvd: at(&w.tvd),
+    }
+}
+
 /// A point between stations has the covariance of a survey station there: the same as
 /// the survey cut after the station above with the point appended as its last station.
 #[test]
@@ -298,13 +311,7 @@ fn a_point_between_stations_is_a_station_there() {
     let mut points = Vec::new();
     for k in [0usize, 1, 5, 40, 77, 120, 140] {
         let f = 0.37;
-        points.push(boresight_uncertainty::Virtual {
-            interval: k,
-            md: w.md[k] + f * (w.md[k + 1] - w.md[k]),
-            inc: w.inc[k] + f * (w.inc[k + 1] - w.inc[k]),
-            azi: w.azi[k] + f * (w.azi[k + 1] - w.azi[k]),
-            tvd: w.tvd[k] + f * (w.tvd[k + 1] - w.tvd[k]),
-        });
+        points.push(between(&w, k, f));
     }
     let (stations, at) =
         boresight_uncertainty::propagate_with(&model, &w.field, &survey, None, &points).unwrap();
@@ -345,7 +352,7 @@ fn a_point_between_stations_is_a_station_there() {
 /// every interval, the first included; and the stations are the same as without points.
 #[test]
 fn points_of_a_kept_propagation_are_those_of_the_walk() {
-    use boresight_uncertainty::{TieOn, Virtual, propagate_kept, propagate_with};
+    use boresight_uncertainty::{TieOn, propagate_kept, propagate_with};
     let w = workbook(3);
     let model = model_at(Revision::Rev51);
     let survey = Survey {
@@ -359,13 +366,7 @@ fn points_of_a_kept_propagation_are_those_of_the_walk() {
     let mut points = Vec::new();
     for k in (0..n - 1).rev() {
         for f in [0.61, 0.2] {
-            points.push(Virtual {
-                interval: k,
-                md: w.md[k] + f * (w.md[k + 1] - w.md[k]),
-                inc: w.inc[k] + f * (w.inc[k + 1] - w.inc[k]),
-                azi: w.azi[k] + f * (w.azi[k + 1] - w.azi[k]),
-                tvd: w.tvd[k] + f * (w.tvd[k + 1] - w.tvd[k]),
-            });
+            points.push(between(&w, k, f));
         }
     }
     for tie_on in [TieOn::Exact, TieOn::Station, TieOn::Uncorrelated] {

@@ -469,14 +469,8 @@ impl ErrorModelArgs {
                 "--error-model calibration is the probe's own uncertainty, built from a log's stations and its calibration: use it with process"
             );
         }
-        let options = LoadOptions {
-            accept_modified: self.accept_modified_model,
-            defaults: vec![(
-                "XCLTortuosity".into(),
-                self.xcl_tortuosity,
-                "deg/100ft".into(),
-            )],
-        };
+        let options =
+            LoadOptions::with_xcl_tortuosity(self.accept_modified_model, self.xcl_tortuosity);
         let model = ErrorModel::find_with_options(name, &options)?;
         for a in &model.assumed {
             eprintln!(
