@@ -15,7 +15,7 @@ secs=${1:-60}
 shift || true
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(mcap_log csv_log cdr calibration survey golden readings witsml error_model las field)
+  targets=(mcap_log csv_log cdr calibration survey golden readings witsml error_model las field well_file)
 fi
 cargo +nightly fuzz build
 # The targets run from the binaries just built, so that editing the crates meanwhile

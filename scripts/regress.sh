@@ -74,4 +74,8 @@ for log in demo_continuous.mcap continuous_py.csv; do
       --ref-b-total 50000 --ref-dip 65 --stations every:10
   done
 done
+# A survey program (docs/guide/wells.md): the demo well of three legs, a gyro station list
+# and two probe logs, against the tool's own earlier output (regression: 1e-9).
+run well-D-1 fixtures/golden/well-D-1.csv --tol-pos 1e-9 --tol-angle 1e-9 -- \
+  well fixtures/well/D-1.toml
 exit $fail

@@ -49,6 +49,9 @@ enum Command {
     Solve(cmd::solve::Args),
     /// A station list (md, inc, azi) -> trajectory.
     Trajectory(cmd::trajectory::Args),
+    /// A well file's survey program (legs of several runs and tools) -> its definitive
+    /// survey, with the uncertainty across the legs.
+    Well(cmd::well::Args),
     /// Plan view and vertical section (and QC against MD) of trajectories, as SVG.
     Plot(cmd::plot::Args),
     /// Regression check of a trajectory against a golden one.
@@ -97,6 +100,7 @@ fn main() -> ExitCode {
         Command::Calibrate(a) => cmd::calibrate::run(a),
         Command::Solve(a) => cmd::solve::run(a),
         Command::Trajectory(a) => cmd::trajectory::run(a),
+        Command::Well(a) => cmd::well::run(a),
         Command::Check(a) => cmd::check::run(a),
         Command::Plot(a) => cmd::plot::run(a),
         Command::Clearance(a) => cmd::clearance::run(a),

@@ -73,6 +73,9 @@ fn crash_inputs_of_the_table_readers_are_refused() {
     for input in regressions("readings") {
         survives(&["solve", &input.display().to_string()], &input);
     }
+    for input in regressions("well_file") {
+        survives(&["well", &input.display().to_string()], &input);
+    }
     for input in regressions("calibration") {
         let stations = fixture("solve/stations.csv");
         let path = input.display().to_string();

@@ -18,3 +18,4 @@ mod solve;
 mod trajectory;
 mod uncertainty;
 mod util;
+mod well;

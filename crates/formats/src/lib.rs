@@ -6,7 +6,8 @@
 //!   ([`read_table`]);
 //! - surveys ([`read_survey`]) and station readings ([`read_station_readings`]) through the
 //!   project's one delimited-text reader (`boresight_reader::delimited`);
-//! - the calibration file ([`read_calibration`], [`calibration_toml`]);
+//! - the calibration file ([`read_calibration`], [`calibration_toml`]) and the well file
+//!   ([`read_well_file`]);
 //! - probe logs written in the three formats the reader reads ([`log_writer`]);
 //! - the regression comparison of two tables ([`check`]).
 //!
@@ -72,6 +73,7 @@ mod read;
 mod readings;
 mod survey;
 mod table;
+mod well_file;
 mod witsml;
 
 pub use calibration::{calibration_from_toml, calibration_toml, read_calibration};
@@ -88,6 +90,9 @@ pub use survey::{
     HeaderField, RowSource, SurveyColumns, read_survey, survey_from_bytes, survey_from_table,
 };
 pub use table::{Table, TableFormat, Values};
+pub use well_file::{
+    LegSource, Sidetrack, WellField, WellFile, WellLeg, read_well_file, well_from_toml,
+};
 pub use witsml::{witsml_table, write_witsml};
 
 /// `boresight <version>`: what the exchange formats name as the program that wrote them

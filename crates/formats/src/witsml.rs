@@ -201,17 +201,26 @@ pub fn write_witsml(table: &Table, out: &mut dyn Write, path: &Path) -> std::io:
         let (_, values) = table.extra.iter().find(|(n, _)| n == name)?;
         values.number(i)
     };
-    let qc = match table.column("qc") {
+    let text_column = |name: &str| match table.column(name) {
         Some(Values::Str(v)) => Some(v),
         _ => None,
     };
+    let qc = text_column("qc");
+    // A survey program's rows (`well`): each station's type and tool, its leg and run.
+    let row_types = text_column("station_type");
+    let tools = text_column("tool");
+    let runs = text_column("run");
+    let legs = table.column("leg");
     for i in 0..rows {
         let uid = format!("stn-{}", i + 1);
         doc.start("trajectoryStation", &[("uid", &uid)])?;
         let tie_in = i < tie_in_rows;
+        let row_type = row_types
+            .and_then(|v| v.get(i))
+            .map_or(station_type, String::as_str);
         doc.text(
             "typeTrajStation",
-            if tie_in { "tie in point" } else { station_type },
+            if tie_in { "tie in point" } else { row_type },
         )?;
         doc.measure("md", u.length, cell(table, "md", i))?;
         doc.measure("tvd", u.length, cell(table, "tvd", i))?;
@@ -222,6 +231,9 @@ pub fn write_witsml(table: &Table, out: &mut dyn Write, path: &Path) -> std::io:
         doc.measure("dispEw", u.length, cell(table, "east", i))?;
         doc.measure("vertSect", u.length, cell(table, "vsec", i))?;
         doc.measure("dls", u.dls, cell(table, "dls", i))?;
+        if let Some(tool) = tools.and_then(|v| v.get(i)).filter(|t| !t.is_empty()) {
+            doc.text("iscwsaToolErrorModel", tool)?;
+        }
         if processed && !tie_in {
             let flag = |b: bool| if b { "true" } else { "false" };
             doc.text("magXAxialCorUsed", "false")?;
@@ -258,9 +270,19 @@ pub fn write_witsml(table: &Table, out: &mut dyn Write, path: &Path) -> std::io:
             }
             doc.end("matrixCov")?;
         }
+        let mut comments = Vec::new();
+        if let Some(leg) = legs.and_then(|v| v.number(i)) {
+            comments.push(format!("leg {leg}"));
+        }
+        if let Some(run) = runs.and_then(|v| v.get(i)).filter(|r| !r.is_empty()) {
+            comments.push(format!("run {run}"));
+        }
         if let Some(flags) = qc.and_then(|v| v.get(i)).filter(|f| !f.is_empty()) {
+            comments.push(format!("qc: {flags}"));
+        }
+        if !comments.is_empty() {
             doc.start("commonData", &[])?;
-            doc.text("comments", &format!("qc: {flags}"))?;
+            doc.text("comments", &comments.join("; "))?;
             doc.end("commonData")?;
         }
         doc.end("trajectoryStation")?;

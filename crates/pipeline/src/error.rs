@@ -103,6 +103,33 @@ pub enum PipelineError {
         /// Why.
         source: CalibrationError,
     },
+    /// A well file's program that cannot be composed: legs that do not follow each other
+    /// down the well, a parent that is the well itself or a cycle of parents, a kick-off
+    /// off the parent.
+    #[error("{}: {}{message}", file.display(), leg.map_or(String::new(), |(n, line)| format!("leg {n} (line {line}): ")))]
+    Well {
+        /// The well file.
+        file: PathBuf,
+        /// The leg at fault and the line of its `[[leg]]`, if one is.
+        leg: Option<(usize, usize)>,
+        /// What is wrong.
+        message: String,
+    },
+    /// A leg of a well file whose stations or tool could not be had.
+    #[error("{}: leg {leg} (line {line}): {source}", file.display())]
+    WellLeg {
+        /// The well file.
+        file: PathBuf,
+        /// The leg, 1-based.
+        leg: usize,
+        /// The line of its `[[leg]]`.
+        line: usize,
+        /// Why.
+        source: Box<PipelineError>,
+    },
+    /// An error-model file or name that cannot be read.
+    #[error(transparent)]
+    ErrorModel(#[from] boresight_uncertainty::ModelError),
     /// Wells of a clearance run in different length units.
     #[error("{name}: its lengths are in {found}, the reference's in {expected}")]
     MixedUnits {

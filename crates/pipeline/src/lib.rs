@@ -58,6 +58,8 @@ mod setup;
 mod solve;
 mod survey_file;
 mod uncertainty;
+mod well;
+mod well_overlap;
 mod window;
 
 pub use assumptions::{
@@ -65,6 +67,7 @@ pub use assumptions::{
 };
 pub use boresight_reader::{Log, ReadError, ReadOptions, ReadReport};
 pub use boresight_stations::{NoiseFloor, RawStation, StationConfig};
+pub use boresight_types::Share;
 pub use boresight_types::{M_PER_IN, STANDARD_GRAVITY, Sample, StationReading, Units};
 pub use boresight_uncertainty::clearance::{Approach, SeparationRule};
 pub use boresight_uncertainty::{
@@ -95,3 +98,5 @@ pub use uncertainty::{
     PositionUncertainty, SourceShare, UncertaintySettings, position_uncertainty,
     position_uncertainty_at, uncertainty_at_points,
 };
+pub use well::{DEFAULT_OVERLAP_K, DefinitiveLeg, WellOptions, WellSurvey, well_survey};
+pub use well_overlap::OverlapRow;

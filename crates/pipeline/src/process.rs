@@ -31,6 +31,22 @@ pub enum StationMode {
     Every(f64),
 }
 
+impl StationMode {
+    /// `stops` or `every:M` (M metres of depth, positive), as a front end spells it.
+    pub fn parse(text: &str) -> Result<StationMode, String> {
+        match text.trim() {
+            "stops" => Ok(StationMode::Stops),
+            t => match t.strip_prefix("every:").map(|m| m.trim().parse::<f64>()) {
+                Some(Ok(m)) if m.is_finite() && m > 0.0 => Ok(StationMode::Every(m)),
+                Some(_) => Err(format!(
+                    "'{t}': the bin length M of every:M must be positive"
+                )),
+                None => Err("expected 'stops' or 'every:M' (M metres of depth)".into()),
+            },
+        }
+    }
+}
+
 /// Everything that is the same for every log of a run. Angles in radians.
 #[derive(Debug, Clone)]
 pub struct Settings {

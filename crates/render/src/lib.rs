@@ -37,6 +37,7 @@ mod scan;
 mod trajectory;
 mod truth;
 mod uncertainty;
+mod well;
 
 pub use calibration::{calibration_file, calibration_report};
 pub use clearance::{
@@ -59,3 +60,4 @@ pub use uncertainty::{
     covariance_columns, ellipse_sigma_of, error_sources_table, uncertainty_columns,
     uncertainty_metadata,
 };
+pub use well::{overlap_summary, overlaps_table, well_output};

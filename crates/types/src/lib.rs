@@ -17,6 +17,9 @@
 
 pub mod angle;
 pub mod calibration;
+mod share;
+
+pub use share::Share;
 
 /// The probe's readings at one instant, in the tool's units: accelerations in g (gravity
 /// convention: +1 g on an axis pointing down), fields in nT, depth in m. Raw: the sensor

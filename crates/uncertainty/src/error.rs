@@ -189,6 +189,26 @@ pub enum UncertaintyError {
         /// Its MD, m.
         md: f64,
     },
+    /// A term name with two propagation modes in two legs of one survey (C27: a name is
+    /// one error source in every leg).
+    #[error("term '{term}' is {first} and {second}: one name cannot be two error sources")]
+    TwoModes {
+        /// The term.
+        term: String,
+        /// Its mode and model in the first leg that has it.
+        first: String,
+        /// Its other mode and model.
+        second: String,
+    },
+    /// A leg that does not start below the leg above (the first at the first row), or past
+    /// the survey's end.
+    #[error("leg {leg}: its first row {start} is not below the leg above and inside the survey")]
+    LegStart {
+        /// The leg, 1-based.
+        leg: usize,
+        /// The row it starts at.
+        start: usize,
+    },
     #[error("row {row}: MD {} m does not increase from the row before", Shortest(*md))]
     /// An MD that does not increase.
     MdNotIncreasing {

@@ -30,6 +30,7 @@
 
 #![warn(missing_docs)]
 
+mod angles;
 mod bundled_files;
 mod canonical;
 pub mod clearance;
@@ -38,14 +39,17 @@ mod error;
 pub mod expr;
 mod field;
 pub mod files;
+mod legs;
 mod model;
 mod propagate;
 mod survey;
 mod weights;
 
+pub use angles::{AngleErrors, angle_errors, angle_errors_at};
 pub use covariance::{Covariance, SixTerms};
 pub use error::{ModelError, UncertaintyError};
 pub use field::{Field, TieOn};
+pub use legs::{Leg, LegTerm, Share, leg_terms, propagate_legs, restarts};
 pub use model::{
     AssumedParameter, BundledModel, ErrorModel, HashCheck, LoadOptions, Propagation, RunVar,
     StationVar, Term, Var, Weights, XCL_TORTUOSITY_DEG_PER_100FT, bundled_models, bundled_names,

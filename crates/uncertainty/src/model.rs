@@ -149,6 +149,9 @@ pub struct ErrorModel {
     pub short_name: String,
     /// The long name.
     pub long_name: String,
+    /// The tool's kind as the file's metadata gives it: `Magnetic`, `Gyro`, `Utility`,
+    /// ... (empty for a model built from terms).
+    pub tool_type: String,
     /// The model's revision.
     pub revision: String,
     /// The `hash_value` the file declares (SHA-256 of its canonical JSON), when it has one.
@@ -328,6 +331,7 @@ impl ErrorModel {
             id: id.to_string(),
             short_name: id.to_string(),
             long_name: long_name.to_string(),
+            tool_type: String::new(),
             revision: String::new(),
             declared_hash: None,
             file_sha256: String::new(),
@@ -529,6 +533,7 @@ impl ErrorModel {
             id: model.metadata.model_id.clone(),
             short_name: model.metadata.short_name.clone(),
             long_name: model.metadata.long_name.clone(),
+            tool_type: model.metadata.tool_type.clone(),
             revision: model.metadata.revision.clone(),
             declared_hash: model.hash_value.clone(),
             file_sha256,

@@ -21,13 +21,39 @@ pub type PerSource<'a> = &'a mut (dyn FnMut(usize, usize, &Covariance) + Send);
 
 /// The running state of one term along the well.
 #[derive(Debug, Clone, Copy, Default)]
-struct Running {
-    /// Random: Σ e eᵀ over the stations above.
-    random_sum: SixTerms,
-    /// Systematic, per well, global: Σ e over the stations above.
-    systematic_sum: [f64; 3],
+pub(crate) struct Running {
+    /// Random: Σ e eᵀ over the stations above. A systematic term restarted at a leg
+    /// boundary (`closed`) keeps here Σ s sᵀ of the sums s of its closed legs.
+    pub(crate) random_sum: SixTerms,
+    /// Systematic, per well, global: Σ e over the stations above (in this leg).
+    pub(crate) systematic_sum: [f64; 3],
     /// The tie-in station's own error when it is carried uncorrelated ([`TieOn`]).
-    tie: SixTerms,
+    pub(crate) tie: SixTerms,
+    /// A systematic term restarted at a leg boundary: `random_sum` holds its closed legs.
+    pub(crate) closed: bool,
+}
+
+impl Running {
+    /// The term's covariance at a point that adds no error of its own (a station of a leg
+    /// whose model does not have the term).
+    pub(crate) fn carried(&self, random: bool) -> SixTerms {
+        let mut c = self.tie;
+        if random || self.closed {
+            add_to(&mut c, &self.random_sum);
+        }
+        if !random {
+            add_to(&mut c, &outer(&self.systematic_sum));
+        }
+        c
+    }
+
+    /// Restarts a systematic sum: what it summed becomes independent of what follows.
+    pub(crate) fn restart(&mut self) {
+        let closed = outer(&self.systematic_sum);
+        add_to(&mut self.random_sum, &closed);
+        self.systematic_sum = [0.0; 3];
+        self.closed = true;
+    }
 }
 
 /// Evaluates `model` on `survey`: the NEV covariance at every station. `per_source`, when
@@ -71,7 +97,7 @@ pub fn propagate_kept(
     walk_down(model, field, survey, per_source, points, keep)
 }
 
-/// Stations × terms kept at most by [`propagate_kept`] (168 bytes each: 22 MB), beyond
+/// Stations × terms kept at most by [`propagate_kept`] (176 bytes each: 23 MB), beyond
 /// which points are evaluated by walking the well again.
 pub const KEEP_LIMIT: usize = 1 << 17;
 
@@ -120,6 +146,7 @@ impl Kept {
             field,
             surface_allowance: self.surface_allowance,
             running: vec![Running::default(); terms],
+            carried: None,
             points: &sorted,
             point_weights: &point_weights,
             next_point: 0,
@@ -144,7 +171,7 @@ impl Kept {
 
 /// The points in interval order (with where each came from) and their weights, in a
 /// scratch block of this thread's ([`SCRATCH`]): give it back with [`give_back`].
-fn point_weights(
+pub(crate) fn point_weights(
     bound: &[Bound],
     used: &[bool; ALL_COLUMNS],
     model: &ErrorModel,
@@ -173,13 +200,13 @@ thread_local! {
 }
 
 /// Returns a block of weights to this thread's [`SCRATCH`].
-fn give_back(weights: BlockWeights) {
+pub(crate) fn give_back(weights: BlockWeights) {
     SCRATCH.with(|s| *s.borrow_mut() = Some(weights));
 }
 
 /// The survey, field and points a walk can take: lengths that agree, a finite field, MDs
 /// that increase, points inside the survey.
-fn check(
+pub(crate) fn check(
     model: &ErrorModel,
     field: &Field,
     survey: &Survey<'_>,
@@ -251,14 +278,7 @@ fn walk_down(
     if n < 2 {
         return Ok((out, at_points, None));
     }
-    let mut used = [false; ALL_COLUMNS];
-    for b in &bound {
-        b.weights
-            .iter()
-            .chain(b.singular.iter().flatten())
-            .for_each(|n| n.columns(&mut used));
-    }
-    let given = &model.given;
+    let used = used_columns(&bound);
     let (order, sorted, point_weights) = point_weights(&bound, &used, model, field, survey, points);
     let keep = keep && n.saturating_mul(bound.len()) <= KEEP_LIMIT;
     let mut walk = Walk {
@@ -268,6 +288,7 @@ fn walk_down(
         field,
         surface_allowance,
         running: vec![Running::default(); bound.len()],
+        carried: None,
         points: &sorted,
         point_weights: &point_weights,
         next_point: 0,
@@ -279,33 +300,7 @@ fn walk_down(
             )
         }),
     };
-    let mut here = BlockWeights::new(bound.len(), given.len());
-    let mut next = BlockWeights::new(bound.len(), given.len());
-    here.evaluate(&bound, given, &used, survey, field, 0, BLOCK.min(n));
-    let mut start = 0;
-    while start < n {
-        let end = (start + BLOCK).min(n);
-        let rows = &mut out[start..end];
-        let (walked, ()) = rayon::join(
-            || walk.block(&here, start, rows, &mut per_source),
-            || {
-                if end < n {
-                    next.evaluate(
-                        &bound,
-                        given,
-                        &used,
-                        survey,
-                        field,
-                        end,
-                        (end + BLOCK).min(n),
-                    );
-                }
-            },
-        );
-        walked?;
-        std::mem::swap(&mut here, &mut next);
-        start = end;
-    }
+    walk.rows(&used, 0..n, &mut out, &mut per_source)?;
     for (j, &i) in order.iter().enumerate() {
         at_points[i] = walk.at_points[j];
     }
@@ -322,22 +317,37 @@ fn walk_down(
     Ok((out, at_points, kept))
 }
 
-/// The propagation down the well: the running sums of every term.
-struct Walk<'a> {
-    model: &'a ErrorModel,
-    bound: &'a [Bound],
-    survey: &'a Survey<'a>,
-    field: &'a Field,
-    surface_allowance: bool,
-    running: Vec<Running>,
+/// The columns the terms' weights read.
+pub(crate) fn used_columns(bound: &[Bound]) -> [bool; ALL_COLUMNS] {
+    let mut used = [false; ALL_COLUMNS];
+    for b in bound {
+        b.weights
+            .iter()
+            .chain(b.singular.iter().flatten())
+            .for_each(|n| n.columns(&mut used));
+    }
+    used
+}
+
+/// The propagation down the well (or one leg of it): the running sums of every term.
+pub(crate) struct Walk<'a> {
+    pub(crate) model: &'a ErrorModel,
+    pub(crate) bound: &'a [Bound],
+    pub(crate) survey: &'a Survey<'a>,
+    pub(crate) field: &'a Field,
+    pub(crate) surface_allowance: bool,
+    pub(crate) running: Vec<Running>,
+    /// What the terms of other legs, absent from this leg's model, add at every station
+    /// of it ([`Running::carried`]); `None` on a survey of one leg.
+    pub(crate) carried: Option<SixTerms>,
     /// Points between stations, in interval order, their weights, the next one to do.
-    points: &'a [Virtual],
-    point_weights: &'a BlockWeights,
-    next_point: usize,
-    at_points: Vec<Covariance>,
+    pub(crate) points: &'a [Virtual],
+    pub(crate) point_weights: &'a BlockWeights,
+    pub(crate) next_point: usize,
+    pub(crate) at_points: Vec<Covariance>,
     /// When kept ([`Kept`]): the running sums and weights of every term at every station
     /// reached so far.
-    kept: Option<(Vec<Running>, Vec<[f64; 6]>)>,
+    pub(crate) kept: Option<(Vec<Running>, Vec<[f64; 6]>)>,
 }
 
 /// The leg derivatives at a station (SPE 67616 Appendix A): what multiplies a term's
@@ -482,6 +492,48 @@ fn error_vectors(b: &Bound, w: [f64; 6], l: &Levers) -> Result<([f64; 3], [f64; 
 }
 
 impl Walk<'_> {
+    /// Walks the stations `rows` into `out` (the whole survey's rows), the weights of the
+    /// next block evaluated on another thread while this block is propagated.
+    pub(crate) fn rows(
+        &mut self,
+        used: &[bool; ALL_COLUMNS],
+        rows: std::ops::Range<usize>,
+        out: &mut [Covariance],
+        per_source: &mut Option<PerSource<'_>>,
+    ) -> Result<(), UncertaintyError> {
+        let (bound, given, survey, field) =
+            (self.bound, &self.model.given, self.survey, self.field);
+        let mut here = BlockWeights::new(bound.len(), given.len());
+        let mut next = BlockWeights::new(bound.len(), given.len());
+        let n = rows.end;
+        let mut start = rows.start;
+        here.evaluate(
+            bound,
+            given,
+            used,
+            survey,
+            field,
+            start,
+            (start + BLOCK).min(n),
+        );
+        while start < n {
+            let end = (start + BLOCK).min(n);
+            let block_rows = &mut out[start..end];
+            let (walked, ()) = rayon::join(
+                || self.block(&here, start, block_rows, per_source),
+                || {
+                    if end < n {
+                        next.evaluate(bound, given, used, survey, field, end, (end + BLOCK).min(n));
+                    }
+                },
+            );
+            walked?;
+            std::mem::swap(&mut here, &mut next);
+            start = end;
+        }
+        Ok(())
+    }
+
     fn fail(&self, t: usize, bad: Bad, md: f64, row: usize) -> UncertaintyError {
         let term = &self.model.terms[t];
         let (field, formula) = match bad {
@@ -564,8 +616,14 @@ impl Walk<'_> {
                     let s: [f64; 3] =
                         std::array::from_fn(|i| r.systematic_sum[i] + e_k[i] + ev_star[i]);
                     add_to(&mut total, &outer(&s));
+                    if r.closed {
+                        add_to(&mut total, &r.random_sum);
+                    }
                 }
                 add_to(&mut total, &r.tie);
+            }
+            if let Some(carried) = &self.carried {
+                add_to(&mut total, carried);
             }
             if !total.iter().all(|x| x.is_finite()) {
                 return Err(self.overflow(v.md, k));
@@ -660,7 +718,11 @@ impl Walk<'_> {
                     for (sum, x) in r.systematic_sum.iter_mut().zip(e) {
                         *sum += x;
                     }
-                    outer(&s)
+                    let mut c = outer(&s);
+                    if r.closed {
+                        add_to(&mut c, &r.random_sum);
+                    }
+                    c
                 };
                 let mut contribution = contribution;
                 if uncorrelated_tie {
@@ -676,6 +738,9 @@ impl Walk<'_> {
                         },
                     );
                 }
+            }
+            if let Some(carried) = &self.carried {
+                add_to(&mut total, carried);
             }
             // A magnitude or weight large enough to overflow is an error naming the term,
             // never an infinite covariance written out (checked once per station; the term

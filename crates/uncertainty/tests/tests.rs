@@ -1,5 +1,6 @@
 //! The engine against the published ISCWSA material (docs/model.md#position-uncertainty).
 
 mod clearance_sigmas;
+mod legs;
 mod properties;
 mod workbooks;

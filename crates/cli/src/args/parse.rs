@@ -105,14 +105,7 @@ pub fn parse_date(text: &str) -> Result<(i32, u8, u8), String> {
 }
 
 pub fn parse_station_mode(text: &str) -> Result<StationMode, String> {
-    match text.trim() {
-        "stops" => Ok(StationMode::Stops),
-        t => match t.strip_prefix("every:").map(positive) {
-            Some(Ok(m)) => Ok(StationMode::Every(m)),
-            Some(Err(e)) => Err(e),
-            None => Err("expected 'stops' or 'every:M' (M metres of depth)".into()),
-        },
-    }
+    StationMode::parse(text)
 }
 
 /// `MD,INC,AZI,TVD,NORTH,EAST`, angles in degrees.

@@ -13,3 +13,4 @@ pub mod shell;
 pub mod simulate;
 pub mod solve;
 pub mod trajectory;
+pub mod well;
