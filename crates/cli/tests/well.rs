@@ -423,3 +423,326 @@ fn an_overlap_with_an_azimuth_bias_fails_and_a_good_one_passes() {
     assert_eq!(stderr.matches(": ok").count(), 2, "{stderr}");
     assert_eq!(Csv::read(&d("d1-overlaps.csv")).rows.len(), 10);
 }
+
+/// The rows of one offset of a clearance output, its name column left out.
+fn offset_rows(csv: &Csv, name: &str) -> Vec<Vec<String>> {
+    csv.rows
+        .iter()
+        .filter(|r| r[0] == name)
+        .map(|r| r[1..].to_vec())
+        .collect()
+}
+
+fn run_clearance(dir: &Path, args: &[&str], out: &str) -> Csv {
+    boresight()
+        .current_dir(dir)
+        .arg("clearance")
+        .args(args)
+        .args(["-o", out])
+        .assert()
+        .success();
+    Csv::read(&dir.join(out))
+}
+
+/// Clearance takes well files: wells of one tool each give, row for row, what their
+/// surveys give under `--error-model`; a sidetrack named by its `parent` and `kick_off` is
+/// compared from the kick-off down exactly as a survey that starts there on the reference
+/// (no row above it); a reference of three legs is evaluated under its own tools.
+#[test]
+fn clearance_takes_well_files_each_under_its_own_program() {
+    let dir = tempfile::tempdir().expect("tempdir"); // ok: test
+    let d = |n: &str| dir.path().join(n);
+    stations(&d("ref.csv"), 0.0, 1800.0);
+    // A neighbour from a slot 15 m east, 3° more azimuth.
+    let plan = Csv::read(&d("ref.csv"));
+    let (md, inc, azi) = (plan.col("md"), plan.col("inc"), plan.col("azi"));
+    let mut text = String::from("md,inc,azi,tvd,north,east\n");
+    for k in 0..md.len() {
+        let slot = if k == 0 { "0,0,15" } else { ",," };
+        text.push_str(&format!("{},{},{},{slot}\n", md[k], inc[k], azi[k] + 3.0));
+    }
+    std::fs::write(d("nb.csv"), text).expect("written"); // ok: test
+    let mut text = String::from("md,inc,azi\n");
+    for k in 0..30 {
+        let m = 930.0 + 30.0 * f64::from(k);
+        text.push_str(&format!(
+            "{m},{},{}\n",
+            38.0 + f64::from(k) * 0.5,
+            60.0 + f64::from(k)
+        ));
+    }
+    std::fs::write(d("st.csv"), &text).expect("written"); // ok: test
+    let write = |file: &str, head: &str, body: String| {
+        std::fs::write(d(file), format!("{head}{FIELD}{body}")).expect("written"); // ok: test
+    };
+    write(
+        "r.toml",
+        "name = \"R\"\n",
+        leg("ref.csv", "A001Mc", "r", None, None),
+    );
+    write(
+        "n.toml",
+        "name = \"N\"\nslot = { north = 0.0, east = 15.0 }\n",
+        leg("nb.csv", "A001Mc", "n", None, None),
+    );
+    write(
+        "s.toml",
+        "name = \"S\"\nparent = \"r.toml\"\nkick_off = 915.0\n",
+        leg("st.csv", "A001Mc", "s", None, None),
+    );
+    let wells = run_clearance(
+        dir.path(),
+        &["r.toml", "--offset", "n.toml", "--offset", "s.toml"],
+        "wells.csv",
+    );
+    let model = [
+        "--error-model",
+        "A001Mc",
+        "--ref-b-total",
+        "50000",
+        "--ref-dip",
+        "65",
+    ];
+    let field = ["--declination", "3.5", "--latitude", "58.4"];
+    let mut args = vec!["ref.csv", "--offset", "nb.csv"];
+    args.extend(model);
+    args.extend(field);
+    let surveys = run_clearance(dir.path(), &args, "surveys.csv");
+    assert_eq!(offset_rows(&wells, "n"), offset_rows(&surveys, "nb"));
+    assert!(offset_rows(&wells, "n").len() > 60);
+    // The sidetrack as a survey that starts at the kick-off on the reference's arc.
+    let s = Csv::parse(&String::from_utf8_lossy(
+        &boresight()
+            .current_dir(dir.path())
+            .args(["well", "s.toml", "-o", "-"])
+            .output()
+            .expect("runs") // ok: test
+            .stdout,
+    ));
+    let k = s
+        .col("md")
+        .iter()
+        .position(|m| *m == 915.0)
+        .expect("a row at the kick-off"); // ok: test
+    let at = |c: &str| s.text(c)[k].clone();
+    let mut plain = format!(
+        "md,inc,azi,tvd,north,east\n915.0,{},{},{},{},{}\n",
+        at("inc"),
+        at("azi"),
+        at("tvd"),
+        at("north"),
+        at("east")
+    );
+    for line in text.lines().skip(1) {
+        plain.push_str(&format!("{line},,,\n"));
+    }
+    std::fs::write(d("st_plain.csv"), plain).expect("written"); // ok: test
+    let mut args = vec!["ref.csv", "--offset", "st_plain.csv"];
+    args.extend(model);
+    args.extend(field);
+    let guessed = run_clearance(dir.path(), &args, "guessed.csv");
+    let named = offset_rows(&wells, "s");
+    assert_eq!(named, offset_rows(&guessed, "st_plain"));
+    assert!(
+        named
+            .iter()
+            .all(|r| r[0].parse::<f64>().is_ok_and(|m| m >= 915.0))
+    );
+    // The demo well of three legs as the reference: its own tools, not one model.
+    let demo = fixture("well/D-1.toml");
+    let three = run_clearance(dir.path(), &[&demo, "--offset", "n.toml"], "three.csv");
+    let sf = |c: &Csv, name: &str| -> Vec<f64> {
+        let i = c.header.iter().position(|h| h == "sf").expect("sf"); // ok: test
+        c.rows
+            .iter()
+            .filter(|r| r[0] == name)
+            .map(|r| r[i].parse().expect("number"))
+            .collect() // ok: test
+    };
+    let (legs, one) = (sf(&three, "n"), sf(&wells, "n"));
+    assert!(legs.iter().all(|v| v.is_finite()));
+    let lowest = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(
+        lowest(&legs) != lowest(&one),
+        "{} {}",
+        lowest(&legs),
+        lowest(&one)
+    );
+}
+
+/// A field folder may hold well files: each is a well under its own program, and the
+/// files its legs name are parts of it, not wells; a well file that cannot be composed is
+/// named and, as an unreadable survey, stops the scan unless `--skip-unreadable`.
+#[test]
+fn a_field_holds_well_files_and_their_legs_are_not_wells() {
+    let dir = tempfile::tempdir().expect("tempdir"); // ok: test
+    let d = |n: &str| dir.path().join(n);
+    std::fs::create_dir(d("field")).expect("folder"); // ok: test
+    stations(&d("ref.csv"), 0.0, 1800.0);
+    let plan = Csv::read(&d("ref.csv"));
+    let (md, inc, azi) = (plan.col("md"), plan.col("inc"), plan.col("azi"));
+    for (file, east) in [("field/nb.csv", 15.0), ("field/other.csv", -25.0)] {
+        let mut text = String::from("md,inc,azi,tvd,north,east\n");
+        for k in 0..md.len() {
+            let slot = if k == 0 {
+                format!("0,0,{east}")
+            } else {
+                ",,".into()
+            };
+            text.push_str(&format!("{},{},{},{slot}\n", md[k], inc[k], azi[k] + 3.0));
+        }
+        std::fs::write(d(file), text).expect("written"); // ok: test
+    }
+    std::fs::write(
+        d("field/n.toml"),
+        format!(
+            "name = \"N\"\nslot = {{ north = 0.0, east = 15.0 }}\n{FIELD}{}",
+            leg("nb.csv", "A001Mc", "n", None, None)
+        ),
+    )
+    .expect("written"); // ok: test
+    let scan = |extra: &[&str]| {
+        boresight()
+            .current_dir(dir.path())
+            .args([
+                "scan",
+                "ref.csv",
+                "--field",
+                "field",
+                "--error-model",
+                "A001Mc",
+            ])
+            .args([
+                "--ref-b-total",
+                "50000",
+                "--ref-dip",
+                "65",
+                "--declination",
+                "3.5",
+            ])
+            .args([
+                "--latitude",
+                "58.4",
+                "-o",
+                "rows.csv",
+                "--summary",
+                "summary.csv",
+            ])
+            .args(extra)
+            .assert()
+    };
+    scan(&[]).success();
+    let summary = Csv::read(&d("summary.csv"));
+    assert_eq!(summary.text("well"), vec!["N", "other"]);
+    // The well file's rows are those of its one leg as a survey under the same model.
+    let rows = Csv::read(&d("rows.csv"));
+    let single = run_clearance(
+        dir.path(),
+        &[
+            "ref.csv",
+            "--offset",
+            "field/nb.csv",
+            "--error-model",
+            "A001Mc",
+            "--ref-b-total",
+            "50000",
+            "--ref-dip",
+            "65",
+            "--declination",
+            "3.5",
+            "--latitude",
+            "58.4",
+        ],
+        "single.csv",
+    );
+    assert_eq!(offset_rows(&rows, "N"), offset_rows(&single, "nb"));
+    // A well file that cannot be composed.
+    std::fs::write(
+        d("field/bad.toml"),
+        format!(
+            "name = \"B\"\n{FIELD}{}",
+            leg("missing.csv", "A001Mc", "b", None, None)
+        ),
+    )
+    .expect("written"); // ok: test
+    let out = scan(&[]).code(2);
+    let stderr = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(
+        stderr.contains("bad.toml: leg 1 (line 8)") && stderr.contains("missing.csv"),
+        "{stderr}"
+    );
+    scan(&["--skip-unreadable"]).success();
+    assert_eq!(
+        Csv::read(&d("summary.csv")).text("well"),
+        vec!["N", "other"]
+    );
+}
+
+/// `scan REF.toml`: the reference under its own program, a field of well files needing no
+/// `--error-model`; a field well that is the reference's sidetrack compared from its
+/// kick-off down; a survey in the field without `--error-model` is refused by name.
+#[test]
+fn a_well_file_scans_its_field() {
+    let dir = tempfile::tempdir().expect("tempdir"); // ok: test
+    let d = |n: &str| dir.path().join(n);
+    std::fs::create_dir(d("field")).expect("folder"); // ok: test
+    stations(&d("ref.csv"), 0.0, 1800.0);
+    std::fs::write(
+        d("r.toml"),
+        format!(
+            "name = \"R\"\n{FIELD}{}",
+            leg("ref.csv", "A001Mc", "r", None, None)
+        ),
+    )
+    .expect("written"); // ok: test
+    let mut text = String::from("md,inc,azi\n");
+    for k in 0..30 {
+        let m = 930.0 + 30.0 * f64::from(k);
+        text.push_str(&format!(
+            "{m},{},{}\n",
+            38.0 + f64::from(k) * 0.5,
+            60.0 + f64::from(k)
+        ));
+    }
+    std::fs::write(d("field/st.csv"), text).expect("written"); // ok: test
+    std::fs::write(
+        d("field/s.toml"),
+        format!(
+            "name = \"S\"\nparent = \"../r.toml\"\nkick_off = 915.0\n{FIELD}{}",
+            leg("st.csv", "A001Mc", "s", None, None)
+        ),
+    )
+    .expect("written"); // ok: test
+    boresight()
+        .current_dir(dir.path())
+        .args([
+            "scan",
+            "r.toml",
+            "--field",
+            "field",
+            "-o",
+            "rows.csv",
+            "--summary",
+            "summary.csv",
+        ])
+        .assert()
+        .success();
+    assert_eq!(Csv::read(&d("summary.csv")).text("well"), vec!["S"]);
+    let rows = Csv::read(&d("rows.csv"));
+    let ref_md = rows.col("ref_md");
+    assert!(
+        !ref_md.is_empty() && ref_md.iter().all(|m| *m >= 915.0),
+        "{ref_md:?}"
+    );
+    stations(&d("field/plain.csv"), 0.0, 900.0);
+    let out = boresight()
+        .current_dir(dir.path())
+        .args(["scan", "r.toml", "--field", "field", "-o", "rows.csv"])
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(
+        stderr.contains("field well plain") && stderr.contains("--error-model"),
+        "{stderr}"
+    );
+}

@@ -40,6 +40,15 @@ pub struct FieldListing {
     pub unreadable: Vec<FormatError>,
     /// Files in a field folder that are not surveys by their extension (left out).
     pub not_surveys: Vec<PathBuf>,
+    /// Well files (`.toml`: survey programs) of the field, for the caller to compose: they
+    /// need the pipeline (their legs' logs and tools), not a table reader.
+    pub well_files: Vec<PathBuf>,
+}
+
+/// Whether `path` names a well file (a survey program, `.toml`) by its extension.
+pub fn is_well_file(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("toml"))
 }
 
 /// Reads every well of the field at `path`: a folder (walked), or one file. A folder or
@@ -51,12 +60,20 @@ pub fn read_field(path: &Path) -> Result<FieldListing> {
     let mut listing = FieldListing::default();
     if meta.is_dir() {
         walk(path, 0, &mut files, &mut listing.not_surveys)?;
+        let (wells, others): (Vec<PathBuf>, Vec<PathBuf>) =
+            std::mem::take(&mut listing.not_surveys)
+                .into_iter()
+                .partition(|p| is_well_file(p));
+        listing.well_files = wells;
+        listing.not_surveys = others;
+    } else if is_well_file(path) {
+        listing.well_files.push(path.to_path_buf());
     } else {
         // A file named on its own must be a survey: nothing to leave out silently.
         TableFormat::from_path(path).map_err(|_| {
             FormatError::invalid(
                 path,
-                "not a survey file (a .csv, .parquet, .json, .xml (WITSML) or .las file, or a folder of them)",
+                "not a survey file (a .csv, .parquet, .json, .xml (WITSML) or .las file, a well file (.toml), or a folder of them)",
             )
         })?;
         files.push(path.to_path_buf());

@@ -81,7 +81,7 @@ pub use column_units::{TextOptions, column_unit};
 pub use csv::csv_table;
 pub use durable::{persist, temp_beside, write_bytes};
 pub use error::{FormatError, Result};
-pub use field::{FieldListing, FieldSurvey, field_wells_from_bytes, read_field};
+pub use field::{FieldListing, FieldSurvey, field_wells_from_bytes, is_well_file, read_field};
 pub use las::write_las;
 pub use output::{write_table, write_table_with};
 pub use read::{read_table, table_from_bytes};

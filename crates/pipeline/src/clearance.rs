@@ -13,6 +13,7 @@ use rayon::prelude::*;
 
 use crate::clearance_between::{Offset, Reference, minima_between};
 use crate::kept_uncertainty::keep_uncertainty;
+use crate::well_model::WellModel;
 use crate::{PipelineError, UncertaintySettings};
 
 /// The separation factor's terms as people give them, whatever the wells' unit: k, the
@@ -60,13 +61,32 @@ impl ClearanceSettings {
 }
 
 /// An offset well: its name (for the output's `offset` column) and its trajectory, tied in
-/// at its own slot.
+/// at its own slot; its own uncertainty model when it has one (a well file's program), and
+/// the kick-off when it is known to be a sidetrack of the reference.
 #[derive(Debug, Clone)]
 pub struct OffsetWell {
     /// The well's name.
     pub name: String,
     /// Its trajectory, in the reference's length unit.
     pub trajectory: Trajectory,
+    /// How its uncertainty is evaluated; `None`: the run's model.
+    pub model: Option<WellModel>,
+    /// It leaves the reference at this MD (a well file whose parent is the reference): its
+    /// stations above are the reference's and are not compared. `None`: a sidetrack is
+    /// recognised by a first station on the reference's path.
+    pub kick_off: Option<f64>,
+}
+
+impl OffsetWell {
+    /// A survey under the run's model, a sidetrack recognised by its first station.
+    pub fn survey(name: String, trajectory: Trajectory) -> Self {
+        OffsetWell {
+            name,
+            trajectory,
+            model: None,
+            kick_off: None,
+        }
+    }
 }
 
 /// The clearance of one offset: a row per reference station (below the kick-off, for a
@@ -180,14 +200,30 @@ pub fn clearance(
     rule: &SeparationRule,
 ) -> Result<Vec<OffsetClearance>, PipelineError> {
     let offsets: Vec<&OffsetWell> = offsets.iter().collect();
-    clearance_of(reference, &offsets, uncertainty, rule)
+    let model = WellModel::One(uncertainty.clone());
+    clearance_of(reference, &model, &offsets, &model, rule)
 }
 
-/// [`clearance`] of offsets held elsewhere (a field's candidates).
+/// [`clearance`] of wells each with its own model where it has one (a well file's
+/// program): the reference under `reference_model`, an offset without a model of its own
+/// under `run_model`.
+pub fn clearance_with(
+    reference: &Trajectory,
+    reference_model: &WellModel,
+    offsets: &[OffsetWell],
+    run_model: &WellModel,
+    rule: &SeparationRule,
+) -> Result<Vec<OffsetClearance>, PipelineError> {
+    let offsets: Vec<&OffsetWell> = offsets.iter().collect();
+    clearance_of(reference, reference_model, &offsets, run_model, rule)
+}
+
+/// [`clearance_with`] of offsets held elsewhere (a field's candidates).
 pub(crate) fn clearance_of(
     reference: &Trajectory,
+    reference_model: &WellModel,
     offsets: &[&OffsetWell],
-    uncertainty: &UncertaintySettings,
+    run_model: &WellModel,
     rule: &SeparationRule,
 ) -> Result<Vec<OffsetClearance>, PipelineError> {
     for o in offsets {
@@ -200,48 +236,61 @@ pub(crate) fn clearance_of(
         }
     }
     // Kept: the search between stations asks the reference for points, for every offset.
-    let (ref_kept, _) = keep_uncertainty(reference, uncertainty, &[])?;
+    let (ref_kept, _) = keep_uncertainty(reference, reference_model, &[])?;
     let ref_columns = Columns::of(reference, ref_kept.stations.clone());
     offsets
         .par_iter()
         .map(|offset| {
-            let o = &offset.trajectory;
+            let offset_model = offset.model.as_ref().unwrap_or(run_model);
+            // A known sidetrack (a well file whose parent is the reference) is compared
+            // from its kick-off down, where the two leave each other.
+            let cut;
+            let (o, o_model_whole) = match offset.kick_off {
+                Some(kop) => {
+                    cut = below(&offset.trajectory, kop)?;
+                    (&cut, offset_model.below(&offset.trajectory, &cut))
+                }
+                None => (&offset.trajectory, offset_model.clone()),
+            };
             // The geometry first: where the offset comes closest to each reference station.
             let o_geometry = Columns::of(o, Vec::new());
             let index = OffsetIndex::new(&o_geometry.well(o));
             let first = o.point(0);
-            let kick_off = first.and_then(|p| {
-                let r = reference.at_md(p.md).ok()?;
-                let d = ((r.north - p.north).powi(2)
-                    + (r.east - p.east).powi(2)
-                    + (r.tvd - p.tvd).powi(2))
-                .sqrt();
-                (p.md > ref_columns.md[0] && d <= ON_THE_REFERENCE).then_some(p.md)
+            let kick_off = offset.kick_off.or_else(|| {
+                first.and_then(|p| {
+                    let r = reference.at_md(p.md).ok()?;
+                    let d = ((r.north - p.north).powi(2)
+                        + (r.east - p.east).powi(2)
+                        + (r.tvd - p.tvd).powi(2))
+                    .sqrt();
+                    (p.md > ref_columns.md[0] && d <= ON_THE_REFERENCE).then_some(p.md)
+                })
             });
             // A sidetrack: both wells' uncertainty starts from zero at the kick-off
             // (ISCWSA clearance standard set). The reference's station there keeps its
             // error on the leg below (re-zeroing a well of one survey); the sidetrack's
             // tie-on, surveyed by the parent's run, is carried uncorrelated.
-            let with_tie = |tie_on| UncertaintySettings {
-                field: boresight_uncertainty::Field {
-                    tie_on,
-                    ..uncertainty.field
-                },
-                ..uncertainty.clone()
+            let offset_model = match kick_off {
+                Some(_) => o_model_whole.with_tie_on(TieOn::Uncorrelated),
+                None => o_model_whole,
             };
-            let offset_settings = match kick_off {
-                Some(_) => with_tie(TieOn::Uncorrelated),
-                None => uncertainty.clone(),
-            };
-            let sub;
             let sub_columns;
             let sub_kept;
-            let (r_traj, r_columns, r_kept) = match kick_off {
+            let (sub, r_model) = match kick_off {
                 Some(kop) => {
-                    sub = below(reference, kop)?;
-                    sub_kept = keep_uncertainty(&sub, &with_tie(TieOn::Station), &[])?.0;
-                    sub_columns = Columns::of(&sub, sub_kept.stations.clone());
-                    (&sub, &sub_columns, &sub_kept)
+                    let sub = below(reference, kop)?;
+                    let model = reference_model
+                        .below(reference, &sub)
+                        .with_tie_on(TieOn::Station);
+                    (Some(sub), model)
+                }
+                None => (None, reference_model.clone()),
+            };
+            let (r_traj, r_columns, r_kept) = match &sub {
+                Some(sub) => {
+                    sub_kept = keep_uncertainty(sub, &r_model, &[])?.0;
+                    sub_columns = Columns::of(sub, sub_kept.stations.clone());
+                    (sub, &sub_columns, &sub_kept)
                 }
                 None => (reference, &ref_columns, &ref_kept),
             };
@@ -268,7 +317,7 @@ pub(crate) fn clearance_of(
                     }
                 })
                 .collect();
-            let (o_kept, at_points) = keep_uncertainty(o, &offset_settings, &points)?;
+            let (o_kept, at_points) = keep_uncertainty(o, &offset_model, &points)?;
             let mut point_cov = vec![None; approaches.len()];
             for (&i, c) in between.iter().zip(at_points) {
                 point_cov[i] = Some(c);
@@ -290,22 +339,18 @@ pub(crate) fn clearance_of(
                 })
                 .collect::<Vec<_>>();
             // The minima between reference stations, in MD order among the stations'.
-            let r_settings = match kick_off {
-                Some(_) => with_tie(TieOn::Station),
-                None => uncertainty.clone(),
-            };
             let extra = minima_between(
                 &rows,
                 &Reference {
                     trajectory: r_traj,
-                    settings: &r_settings,
+                    model: &r_model,
                     kept: r_kept,
                 },
                 &Offset {
                     trajectory: o,
                     well: &o_geometry_well,
                     index: &index,
-                    settings: &offset_settings,
+                    model: &offset_model,
                     kept: &o_kept,
                 },
                 rule,

@@ -11,9 +11,10 @@ use boresight_uncertainty::clearance::{
 };
 use boresight_uncertainty::{Covariance, Virtual};
 
+use crate::PipelineError;
 use crate::clearance::ClearanceRow;
 use crate::kept_uncertainty::KeptUncertainty;
-use crate::{PipelineError, UncertaintySettings};
+use crate::well_model::WellModel;
 
 /// Points evaluated across each bracket first (its ends included): the grid that finds
 /// the valley the minimum lies in (a tenth of the interval apart).
@@ -30,11 +31,10 @@ const GOLDEN: f64 = 0.381_966_011_250_105_2;
 const POINTS: usize = 31;
 const ROUNDS: usize = 3;
 
-/// The reference as the search reads it: its trajectory, the settings its covariance is
-/// evaluated with, and its propagation kept for points.
+/// The reference as the search reads it: its trajectory, how its covariance is evaluated, and its propagation kept for points.
 pub(crate) struct Reference<'a> {
     pub(crate) trajectory: &'a Trajectory,
-    pub(crate) settings: &'a UncertaintySettings,
+    pub(crate) model: &'a WellModel,
     pub(crate) kept: &'a KeptUncertainty,
 }
 
@@ -44,7 +44,7 @@ pub(crate) struct Offset<'a> {
     pub(crate) trajectory: &'a Trajectory,
     pub(crate) well: &'a Well<'a>,
     pub(crate) index: &'a OffsetIndex,
-    pub(crate) settings: &'a UncertaintySettings,
+    pub(crate) model: &'a WellModel,
     pub(crate) kept: &'a KeptUncertainty,
 }
 
@@ -359,7 +359,7 @@ fn evaluate(
         path: "reference".into(),
         source,
     })?;
-    let ref_cov = reference.kept.on_arc(r, reference.settings, &points)?;
+    let ref_cov = reference.kept.on_arc(r, reference.model, &points)?;
     let station_md = r.stations().md();
     let approaches: Vec<Option<Closest>> = points
         .iter()
@@ -386,7 +386,7 @@ fn evaluate(
         .collect();
     let at_points = offset
         .kept
-        .between(offset.trajectory, offset.settings, &virtuals)?;
+        .between(offset.trajectory, offset.model, &virtuals)?;
     let mut offset_cov: Vec<Option<Covariance>> = vec![None; approaches.len()];
     for (&i, c) in between.iter().zip(at_points) {
         offset_cov[i] = Some(c);

@@ -7,7 +7,8 @@ use boresight_survey::{Point, Trajectory};
 use boresight_uncertainty::{Covariance, Kept, Virtual};
 
 use crate::uncertainty::{EngineSurvey, arc_points, walk};
-use crate::{PipelineError, PositionUncertainty, UncertaintySettings};
+use crate::well_model::WellModel;
+use crate::{PipelineError, PositionUncertainty};
 
 /// A trajectory's position uncertainty at its stations, and what the covariance at any
 /// point of its arc needs without a new walk (when the well is short enough to keep it:
@@ -19,12 +20,26 @@ pub(crate) struct KeptUncertainty {
     kept: Option<(EngineSurvey, Kept)>,
 }
 
-/// The walk down `trajectory` with `points` (each as a station there), keeping it.
+/// The walk down `trajectory` with `points` (each as a station there), keeping it (a
+/// program of several legs is walked again for later points).
 pub(crate) fn keep_uncertainty(
     trajectory: &Trajectory,
-    settings: &UncertaintySettings,
+    model: &WellModel,
     points: &[Virtual],
 ) -> Result<(KeptUncertainty, Vec<Covariance>), PipelineError> {
+    let settings = match model {
+        WellModel::One(settings) => settings,
+        WellModel::Legs(legs) => {
+            let (stations, at_points) = WellModel::walk_legs(legs, trajectory, points)?;
+            return Ok((
+                KeptUncertainty {
+                    stations,
+                    kept: None,
+                },
+                at_points,
+            ));
+        }
+    };
     let (PositionUncertainty { covariances, .. }, at_points, kept) =
         walk(trajectory, settings, points, true)?;
     Ok((
@@ -47,9 +62,15 @@ impl KeptUncertainty {
     pub(crate) fn between(
         &self,
         trajectory: &Trajectory,
-        settings: &UncertaintySettings,
+        model: &WellModel,
         points: &[Virtual],
     ) -> Result<Vec<Covariance>, PipelineError> {
+        let settings = match model {
+            WellModel::One(settings) => settings,
+            WellModel::Legs(legs) => {
+                return WellModel::walk_legs(legs, trajectory, points).map(|(_, at)| at);
+            }
+        };
         let Some((engine, kept)) = &self.kept else {
             return walk(trajectory, settings, points, false).map(|(_, at, _)| at);
         };
@@ -70,11 +91,11 @@ impl KeptUncertainty {
     pub(crate) fn on_arc(
         &self,
         trajectory: &Trajectory,
-        settings: &UncertaintySettings,
+        model: &WellModel,
         points: &[Point],
     ) -> Result<Vec<Covariance>, PipelineError> {
         let (at, between) = arc_points(trajectory, points);
-        let at_points = self.between(trajectory, settings, &between)?;
+        let at_points = self.between(trajectory, model, &between)?;
         Ok(at
             .iter()
             .map(|r| match r {

@@ -59,6 +59,7 @@ mod solve;
 mod survey_file;
 mod uncertainty;
 mod well;
+mod well_model;
 mod well_overlap;
 mod window;
 
@@ -76,7 +77,9 @@ pub use boresight_uncertainty::{
     bundled_names,
 };
 pub use calibrate::{CalibrationRun, calibrate_log};
-pub use clearance::{ClearanceRow, ClearanceSettings, OffsetClearance, OffsetWell, clearance};
+pub use clearance::{
+    ClearanceRow, ClearanceSettings, OffsetClearance, OffsetWell, clearance, clearance_with,
+};
 pub use error::PipelineError;
 pub use field_index::FieldIndex;
 pub use inspect::{Inspection, SampleSpan, inspect_log};
@@ -89,7 +92,9 @@ pub use process::{
     find_stations, process_log, solve_and_survey,
 };
 pub use run_median::RunMedian;
-pub use scan::{AlarmRule, DEFAULT_RADIUS_M, FieldScan, Status, WellAlarm, alarms, scan};
+pub use scan::{
+    AlarmRule, DEFAULT_RADIUS_M, FieldScan, Status, WellAlarm, alarms, scan, scan_with,
+};
 pub use scan_pairs::{FieldPairs, scan_pairs};
 pub use setup::{FieldValue, FieldValues, ReferenceField, SetupError, Site, UncertaintyOptions};
 pub use solve::{QcSummary, SolvedReading, solve_readings, summarize};
@@ -99,4 +104,5 @@ pub use uncertainty::{
     position_uncertainty_at, uncertainty_at_points,
 };
 pub use well::{DEFAULT_OVERLAP_K, DefinitiveLeg, WellOptions, WellSurvey, well_survey};
+pub use well_model::{ProgramLeg, WellModel};
 pub use well_overlap::OverlapRow;

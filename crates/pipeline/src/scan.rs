@@ -9,6 +9,7 @@ use boresight_survey::Trajectory;
 use boresight_uncertainty::clearance::SeparationRule;
 
 use crate::clearance::clearance_of;
+use crate::well_model::WellModel;
 use crate::{
     ClearanceRow, FieldIndex, OffsetClearance, OffsetWell, PipelineError, UncertaintySettings,
 };
@@ -37,6 +38,21 @@ pub fn scan(
     rule: &SeparationRule,
     radius: f64,
 ) -> Result<FieldScan, PipelineError> {
+    let model = WellModel::One(uncertainty.clone());
+    scan_with(reference, &model, field, &model, rule, radius)
+}
+
+/// [`scan`] of wells each with its own model where it has one (a well file's program):
+/// the reference under `reference_model`, a field well without a model of its own under
+/// `run_model`.
+pub fn scan_with(
+    reference: &Trajectory,
+    reference_model: &WellModel,
+    field: &[OffsetWell],
+    run_model: &WellModel,
+    rule: &SeparationRule,
+    radius: f64,
+) -> Result<FieldScan, PipelineError> {
     let trajectories: Vec<&Trajectory> = field.iter().map(|w| &w.trajectory).collect();
     let index = FieldIndex::new(&trajectories);
     let candidates: Vec<&OffsetWell> = index
@@ -44,7 +60,7 @@ pub fn scan(
         .into_iter()
         .map(|k| &field[k])
         .collect();
-    let all = clearance_of(reference, &candidates, uncertainty, rule)?;
+    let all = clearance_of(reference, reference_model, &candidates, run_model, rule)?;
     let wells = all.into_iter().filter(|o| within(o, radius)).collect();
     Ok(FieldScan {
         wells,

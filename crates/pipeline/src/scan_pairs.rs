@@ -10,6 +10,7 @@ use rayon::prelude::*;
 
 use crate::clearance::clearance_of;
 use crate::scan::within;
+use crate::well_model::WellModel;
 use crate::{FieldIndex, OffsetClearance, OffsetWell, PipelineError, UncertaintySettings};
 
 /// What a scan of every pair found.
@@ -70,6 +71,7 @@ pub fn scan_pairs(
         list.dedup();
     }
     let candidates = offsets.iter().map(Vec::len).sum();
+    let run_model = WellModel::One(uncertainty.clone());
     let per_reference: Vec<Result<Vec<OffsetClearance>, PipelineError>> = offsets
         .par_iter()
         .enumerate()
@@ -78,7 +80,8 @@ pub fn scan_pairs(
                 return Ok(Vec::new());
             }
             let wells: Vec<&OffsetWell> = near.iter().map(|&j| &field[j]).collect();
-            let all = clearance_of(&field[i].trajectory, &wells, uncertainty, rule)?;
+            let model = field[i].model.as_ref().unwrap_or(&run_model);
+            let all = clearance_of(&field[i].trajectory, model, &wells, &run_model, rule)?;
             Ok(all.into_iter().filter(|o| within(o, radius)).collect())
         })
         .collect();

@@ -10,13 +10,16 @@ use boresight_formats::{LegSource, WellField, WellFile, WellLeg, read_survey, re
 use boresight_solver::{QcLimits, SolveModel, Solver};
 use boresight_survey::{Method, Stations, TieIn, Trajectory};
 use boresight_types::{Share, Units};
-use boresight_uncertainty::{Covariance, ErrorModel, Leg, LoadOptions};
+use boresight_uncertainty::{Covariance, ErrorModel, LoadOptions};
 use rayon::prelude::*;
 
 use crate::setup::{FieldValues, ReferenceField, Site, UncertaintyOptions};
 use crate::uncertainty::{EngineSurvey, UncertaintySettings};
+use crate::well_model::WellModel;
 use crate::well_overlap::{LegAsRead, OverlapRow, overlaps};
-use crate::{Log, PipelineError, Settings, StationMode, load_probe, process_log};
+use crate::{
+    Log, PipelineError, Settings, StationMode, load_probe, position_uncertainty, process_log,
+};
 
 /// How a well's program is composed and evaluated.
 #[derive(Debug, Clone)]
@@ -103,9 +106,24 @@ pub struct WellSurvey {
     pub angle_sigmas: Option<Vec<[f64; 2]>>,
     /// Every overlap station: a leg's own stations above its start against the leg above.
     pub overlaps: Vec<OverlapRow>,
+    /// The well and its ancestors, nearest first, each with the MD (in this well's units)
+    /// down to which this well's path is that ancestor's: the well itself first (at
+    /// infinity), then its parent at the kick-off, the parent's parent at the parent's
+    /// kick-off, ... Files are named by their canonical paths.
+    pub lineage: Vec<(PathBuf, f64)>,
 }
 
 impl WellSurvey {
+    /// The MD down to which this well and `other` follow one path (a common ancestor's):
+    /// `None` when they have none in common.
+    pub fn shared_path_md(&self, other: &WellSurvey) -> Option<f64> {
+        self.lineage.iter().find_map(|(file, mine)| {
+            let (_, theirs) = other.lineage.iter().find(|(f, _)| f == file)?;
+            let md = mine.min(*theirs);
+            md.is_finite().then_some(md)
+        })
+    }
+
     /// The leg that gives trajectory row `row`.
     pub fn leg_of_row(&self, row: usize) -> Option<&DefinitiveLeg> {
         self.legs.iter().find(|l| l.rows.contains(&row))
@@ -123,11 +141,13 @@ struct LegStations {
     read: LegAsRead,
 }
 
-/// A program read: its legs' definitive stations, its slot, its units.
+/// A program read: its legs' definitive stations, its slot, its units, its lineage
+/// ([`WellSurvey::lineage`]).
 struct Program {
     legs: Vec<LegStations>,
     slot: [f64; 3],
     units: Units,
+    lineage: Vec<(PathBuf, f64)>,
 }
 
 /// Composes the well file at `path` into its definitive survey, and evaluates its legs'
@@ -138,6 +158,7 @@ pub fn well_survey(path: &Path, options: &WellOptions) -> Result<WellSurvey, Pip
     let mut chain = Vec::new();
     let program = program(&file, options, &mut chain)?;
     let units = program.units;
+    let lineage = program.lineage.clone();
     let (mut md, mut inc, mut azi) = (Vec::new(), Vec::new(), Vec::new());
     let mut legs = Vec::with_capacity(program.legs.len());
     let mut as_read = Vec::with_capacity(program.legs.len());
@@ -189,9 +210,9 @@ pub fn well_survey(path: &Path, options: &WellOptions) -> Result<WellSurvey, Pip
         for leg in &mut legs {
             leg.uncertainty = Some(leg_settings(leg, &reference, &options.load, &evaluation)?);
         }
-        Some(across_legs(&trajectory, &legs, path)?)
+        true
     } else {
-        None
+        false
     };
     let field = legs
         .first()
@@ -210,7 +231,7 @@ pub fn well_survey(path: &Path, options: &WellOptions) -> Result<WellSurvey, Pip
         options.method,
         1.0 / units.per_metre(),
     )?;
-    Ok(WellSurvey {
+    let mut well = WellSurvey {
         name: file.name,
         file: path.to_path_buf(),
         trajectory,
@@ -218,10 +239,32 @@ pub fn well_survey(path: &Path, options: &WellOptions) -> Result<WellSurvey, Pip
         tie_in_rows: shift,
         legs,
         reference,
-        covariances,
+        covariances: None,
         angle_sigmas,
         overlaps,
-    })
+        lineage,
+    };
+    if covariances {
+        let in_file = |e: PipelineError| PipelineError::Well {
+            file: path.to_path_buf(),
+            leg: None,
+            message: e.to_string(),
+        };
+        well.covariances = match WellModel::of_well(&well) {
+            Some(WellModel::One(settings)) => Some(
+                position_uncertainty(&well.trajectory, &settings)
+                    .map_err(in_file)?
+                    .covariances,
+            ),
+            Some(WellModel::Legs(legs)) => Some(
+                WellModel::walk_legs(&legs, &well.trajectory, &[])
+                    .map_err(in_file)?
+                    .0,
+            ),
+            None => None,
+        };
+    }
+    Ok(well)
 }
 
 /// Each row's 1σ inclination and azimuth under its leg's tool.
@@ -315,45 +358,6 @@ fn leg_settings(
         .map_err(|e| in_leg(PipelineError::Setup(e)))
 }
 
-/// The covariance of every row across the legs: consecutive legs of the same tool and run
-/// are one survey; each other tie takes its leg's share.
-fn across_legs(
-    trajectory: &Trajectory,
-    legs: &[DefinitiveLeg],
-    path: &Path,
-) -> Result<Vec<Covariance>, PipelineError> {
-    let engine = EngineSurvey::of(trajectory);
-    let mut engine_legs: Vec<Leg<'_>> = Vec::new();
-    let mut field = None;
-    for (i, leg) in legs.iter().enumerate() {
-        let Some(settings) = &leg.uncertainty else {
-            continue;
-        };
-        field.get_or_insert(settings.field);
-        let same_survey = i > 0 && legs[i - 1].tool == leg.tool && legs[i - 1].run == leg.run;
-        if same_survey || leg.rows.is_empty() {
-            continue;
-        }
-        engine_legs.push(Leg {
-            model: &settings.model,
-            start: leg.rows.start,
-            share: leg.share,
-        });
-    }
-    let Some(field) = field else {
-        return Ok(Vec::new());
-    };
-    let (mut covariances, _) =
-        boresight_uncertainty::propagate_legs(&engine_legs, &field, &engine.survey(), &[])
-            .map_err(|e| PipelineError::Well {
-                file: path.to_path_buf(),
-                leg: None,
-                message: format!("error model: {e}"),
-            })?;
-    engine.to_units(&mut covariances);
-    Ok(covariances)
-}
-
 /// The program of a well file: a sidetrack's parent's down to the kick-off, then its own
 /// legs' definitive stations. `chain`: the files above it, to refuse a cycle of parents.
 fn program(
@@ -374,7 +378,8 @@ fn program(
             ),
         });
     }
-    chain.push(me);
+    chain.push(me.clone());
+    let mut lineage = vec![(me, f64::INFINITY)];
     let (mut legs, slot, from) = match &file.parent {
         None => (Vec::new(), file.slot, None),
         Some(sidetrack) => {
@@ -384,6 +389,15 @@ fn program(
                 message: format!("parent (line {}): {e}", sidetrack.line),
             })?;
             let above = program(&parent, options, chain)?;
+            let factor = above.units.factor_to(file.units);
+            for (i, (ancestor, md)) in above.lineage.iter().enumerate() {
+                let md = if i == 0 {
+                    sidetrack.kick_off
+                } else {
+                    md * factor
+                };
+                lineage.push((ancestor.clone(), md));
+            }
             let (legs, slot) = cut_at_kick_off(above, file, sidetrack.kick_off, options)?;
             (legs, slot, Some(sidetrack.kick_off))
         }
@@ -437,6 +451,7 @@ fn program(
         legs,
         slot,
         units: file.units,
+        lineage,
     })
 }
 

@@ -45,12 +45,7 @@ pub fn run(
     let (reference, reference_name) = well(reference, units, method)?;
     let offsets = offsets
         .into_iter()
-        .map(|(name, input)| {
-            Ok(OffsetWell {
-                name,
-                trajectory: well(input, units, method)?.0,
-            })
-        })
+        .map(|(name, input)| Ok(OffsetWell::survey(name, well(input, units, method)?.0)))
         .collect::<PyResult<Vec<_>>>()?;
     let results = py
         .detach(|| clearance(&reference, &offsets, &uncertainty, &a.rule.rule(units)))

@@ -50,10 +50,7 @@ pub fn run(
                     "two wells of the field are named {name}"
                 )));
             }
-            Ok(OffsetWell {
-                name,
-                trajectory: well(input, units, method)?.0,
-            })
+            Ok(OffsetWell::survey(name, well(input, units, method)?.0))
         })
         .collect::<PyResult<Vec<_>>>()?;
     let rule = c.rule.rule(units);

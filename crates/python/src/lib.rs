@@ -19,6 +19,7 @@ mod readings;
 mod settings;
 mod survey_table;
 mod tables;
+mod well_program;
 
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -342,6 +343,20 @@ fn solve(
     Ok(table.into_pyarrow(py)?.unbind())
 }
 
+/// A well file's survey program (legs of station lists and raw logs, each with its tool) to
+/// its definitive survey, with the uncertainty across the legs, and the overlap QC of each
+/// leg against the one above: (survey, overlaps).
+#[pyfunction]
+#[pyo3(signature = (path, *, sigma=None, k=None))]
+fn well(
+    py: Python<'_>,
+    path: PathBuf,
+    sigma: Option<f64>,
+    k: Option<f64>,
+) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
+    well_program::run(py, &path, sigma, k)
+}
+
 /// A stand run (many still orientations, no depth) to the probe's calibration: the
 /// calibration file's text (TOML, for `calibration=`) and the fit's report (residuals
 /// before and after, each parameter with its standard error).
@@ -416,6 +431,7 @@ fn _boresight(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_function(wrap_pyfunction!(process_log, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory, m)?)?;
+    m.add_function(wrap_pyfunction!(well, m)?)?;
     m.add_function(wrap_pyfunction!(clearance, m)?)?;
     m.add_function(wrap_pyfunction!(scan, m)?)?;
     m.add_function(wrap_pyfunction!(solve, m)?)?;

@@ -273,3 +273,26 @@ def test_the_archive_example_runs_on_a_dask_cluster(tmp_path):
     ).fetchall()
     assert rows == [("A-1", "run1", 41, 1200.0), ("A-1", "run2", 41, 1200.0),
                     ("B-2", "run1", 41, 1200.0), ("B-2", "run2", 41, 1200.0)]
+
+
+def test_well_gives_the_command_lines_survey_and_overlaps(cli, tmp_path):
+    well = str(FIXTURES / "well" / "D-1.toml")
+    out, overlaps = tmp_path / "d1.csv", tmp_path / "overlaps.csv"
+    run_cli(cli, "well", well, "--overlaps", str(overlaps), "-o", str(out))
+    got, got_overlaps = boresight.well(well)
+    for ours, path in [(got, out), (got_overlaps, overlaps)]:
+        theirs = pacsv.read_csv(path)
+        assert ours.column_names == theirs.column_names
+        text = [c for c in ours.column_names if pa.types.is_string(ours.schema.field(c).type)]
+        for c in text:
+            # pyarrow reads `true` as a boolean and an empty cell as null.
+            want = ["" if v is None else str(v).lower() if isinstance(v, bool) else str(v)
+                    for v in theirs.column(c).to_pylist()]
+            assert [str(v) for v in ours.column(c).to_pylist()] == want, c
+        same_numbers(ours, theirs, [c for c in ours.column_names if c not in text])
+    assert got.column("leg").to_pylist()[-1] == 3
+    assert set(got_overlaps.column("ok").to_pylist()) == {"true"}
+    with pytest.raises(boresight.InputError, match="no-such.toml"):
+        boresight.well(str(tmp_path / "no-such.toml"))
+    with pytest.raises(ValueError, match="k must be"):
+        boresight.well(well, k=0)

@@ -4,8 +4,13 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Result, bail};
-use boresight_formats::{HeaderField, SurveyColumns, TableFormat, write_bytes, write_table_with};
-use boresight_pipeline::{OffsetWell, ReferenceField, UncertaintySettings, Units, clearance};
+use boresight_formats::{
+    HeaderField, SurveyColumns, TableFormat, is_well_file, write_bytes, write_table_with,
+};
+use boresight_pipeline::{
+    LoadOptions, OffsetClearance, OffsetWell, ReferenceField, UncertaintySettings, Units,
+    WellModel, WellOptions, WellSurvey, clearance, clearance_with, well_survey,
+};
 use boresight_render::{ClearanceRun, clearance_output, clearance_summary};
 use boresight_survey::Trajectory;
 
@@ -18,11 +23,12 @@ use crate::{Outcome, survey_input};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The reference well: a survey (CSV, Parquet, JSON, WITSML or LAS 2.0); a first row with tvd,
-    /// north and east ties it in there (its slot), else at --tie-in.
+    /// The reference well: a survey (CSV, Parquet, JSON, WITSML or LAS 2.0; a first row with
+    /// tvd, north and east ties it in there, its slot, else at --tie-in), or a well file
+    /// (.toml) evaluated under its own legs' tools.
     #[arg(value_name = "REF")]
     pub reference: PathBuf,
-    /// An offset well, tied in the same way (repeat for several).
+    /// An offset well, a survey or a well file as the reference (repeat for several).
     #[arg(long = "offset", value_name = "OFF", required = true)]
     pub offsets: Vec<PathBuf>,
     /// Output: one row per reference station per offset (.csv, .json, .parquet; - for CSV
@@ -174,7 +180,41 @@ pub(crate) fn run_model(
     Ok((field, uncertainty))
 }
 
+/// A well file's definitive survey, evaluated as `well` would with this run's options; its
+/// lengths must be in the run's unit.
+pub(crate) fn well_file(
+    path: &Path,
+    survey: &SurveyArgs,
+    error_model: &ErrorModelArgs,
+) -> Result<WellSurvey> {
+    let options = WellOptions {
+        method: survey.method.into(),
+        vs_azimuth: survey.vs_azimuth.map(f64::to_radians),
+        load: LoadOptions::with_xcl_tortuosity(
+            error_model.accept_modified_model,
+            error_model.xcl_tortuosity,
+        ),
+        uncertainty: error_model.options(),
+        ..WellOptions::default()
+    };
+    let well = well_survey(path, &options)?;
+    let (found, wanted) = (well.trajectory.units(), Units::from(survey.units));
+    if found != wanted {
+        bail!(
+            "{}: its lengths are in {}, the run's in {} (--units {})",
+            path.display(),
+            found.name(),
+            wanted.name(),
+            found.name()
+        );
+    }
+    Ok(well)
+}
+
 pub fn run(args: &Args) -> Result<Outcome> {
+    if is_well_file(&args.reference) || args.offsets.iter().any(|p| is_well_file(p)) {
+        return run_with_wells(args);
+    }
     let units: Units = args.survey.units.into();
     let ClearanceReference {
         trajectory: reference,
@@ -200,12 +240,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         .offsets
         .iter()
         .zip(names.iter().skip(1).cloned())
-        .map(|(path, name)| {
-            Ok(OffsetWell {
-                name,
-                trajectory: well(path, units, &args.survey)?,
-            })
-        })
+        .map(|(path, name)| Ok(OffsetWell::survey(name, well(path, units, &args.survey)?)))
         .collect::<Result<Vec<_>>>()?;
     let settings = args.separation.settings();
     let results = clearance(&reference, &offsets, &uncertainty, &settings.rule(units))?;
@@ -240,6 +275,11 @@ pub fn run(args: &Args) -> Result<Outcome> {
     }
     eprint!("{}", clearance_summary(&results, units));
     args.separation.hole_note("clearance");
+    report_min_sf(args, &results)
+}
+
+/// The offsets below `--min-sf`, said on stderr; status 3 under `--strict`.
+fn report_min_sf(args: &Args, results: &[OffsetClearance]) -> Result<Outcome> {
     let below: Vec<&str> = match args.min_sf {
         Some(limit) => results
             .iter()
@@ -260,4 +300,122 @@ pub fn run(args: &Args) -> Result<Outcome> {
         }
     }
     Ok(Outcome::Success)
+}
+
+/// `clearance` where some wells are well files: each such well evaluated under its own
+/// program (its legs' tools), the others under `--error-model`; a well file that descends
+/// from another of the run's wells (its sidetrack, or a sibling) compared from where their
+/// paths part.
+fn run_with_wells(args: &Args) -> Result<Outcome> {
+    check_outputs("clearance", &args.error_model, &[&args.output])?;
+    let units: Units = args.survey.units.into();
+    let mut files = vec![args.reference.clone()];
+    files.extend(args.offsets.iter().cloned());
+    let names = unique_stems(&files);
+    // The run's model, for the wells that are surveys (or well files without tools).
+    let header = HeaderField::default();
+    let run_model = match &args.error_model.error_model {
+        Some(_) => Some(
+            run_model(
+                "clearance",
+                &ModelArgs {
+                    error_model: &args.error_model,
+                    field: &args.field,
+                    north: &args.north,
+                },
+                &header,
+                &args.reference.display().to_string(),
+            )?
+            .1,
+        ),
+        None => None,
+    };
+    let needs_model = |path: &Path| -> Result<WellModel> {
+        match &run_model {
+            Some(settings) => Ok(WellModel::One(settings.clone())),
+            None => bail!(
+                "{}: a survey, or a well file whose legs name no tool: give --error-model for it",
+                path.display()
+            ),
+        }
+    };
+    struct Read {
+        trajectory: Trajectory,
+        model: WellModel,
+        well: Option<WellSurvey>,
+    }
+    let read = |path: &Path| -> Result<Read> {
+        if is_well_file(path) {
+            let mut w = well_file(path, &args.survey, &args.error_model)?;
+            let model = match WellModel::of_well(&w) {
+                Some(m) => m,
+                None => needs_model(path)?,
+            };
+            let trajectory = w.trajectory.clone();
+            w.covariances = None;
+            Ok(Read {
+                trajectory,
+                model,
+                well: Some(w),
+            })
+        } else {
+            Ok(Read {
+                trajectory: well(path, units, &args.survey)?,
+                model: needs_model(path)?,
+                well: None,
+            })
+        }
+    };
+    let reference = read(&args.reference)?;
+    let mut offsets = Vec::with_capacity(args.offsets.len());
+    for (path, name) in args.offsets.iter().zip(names.iter().skip(1)) {
+        let o = read(path)?;
+        let kick_off = match (&reference.well, &o.well) {
+            (Some(r), Some(w)) => r.shared_path_md(w),
+            _ => None,
+        };
+        offsets.push(OffsetWell {
+            name: name.clone(),
+            trajectory: o.trajectory,
+            model: Some(o.model),
+            kick_off,
+        });
+    }
+    let settings = args.separation.settings();
+    let results = clearance_with(
+        &reference.trajectory,
+        &reference.model,
+        &offsets,
+        &reference.model,
+        &settings.rule(units),
+    )?;
+    if let Some(path) = &args.plot {
+        let mut traces = vec![Trace::from_trajectory(&names[0], &reference.trajectory)];
+        traces.extend(
+            offsets
+                .iter()
+                .map(|o| Trace::from_trajectory(&o.name, &o.trajectory)),
+        );
+        let plot = ClearancePlot {
+            offsets: OffsetSeries::of_results(&results),
+            rule: boresight_pipeline::AlarmRule::default(),
+            north_up: args.cylinder.tc_north_up,
+            radius: args.cylinder.tc_radius,
+        };
+        let svg = render(&traces, units.name(), &Bands::default(), Some(&plot))?;
+        write_bytes(path, svg.as_bytes())?;
+    }
+    let table = clearance_output(
+        &results,
+        &ClearanceRun {
+            reference: &args.reference.display().to_string(),
+            units,
+            settings: &settings,
+            uncertainty: reference.model.first(),
+        },
+    );
+    write_table_with(table, &args.output, &args.text.options())?;
+    eprint!("{}", clearance_summary(&results, units));
+    args.separation.hole_note("clearance");
+    report_min_sf(args, &results)
 }

@@ -7,11 +7,11 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Result, bail};
 use boresight_formats::{
-    FieldSurvey, HeaderField, Table, read_field, write_bytes, write_table_with,
+    FieldSurvey, HeaderField, Table, is_well_file, read_field, write_bytes, write_table_with,
 };
 use boresight_pipeline::{
-    AlarmRule, DEFAULT_RADIUS_M, OffsetWell, ReferenceField, Status, Units, WellAlarm, alarms,
-    scan, scan_pairs, slot_tie_in,
+    AlarmRule, DEFAULT_RADIUS_M, OffsetWell, ReferenceField, Status, Units, WellAlarm, WellModel,
+    WellSurvey, alarms, scan, scan_pairs, scan_with, slot_tie_in,
 };
 use boresight_render::{
     ClearanceRun, ScanRun, pairs_output, pairs_report, pairs_summary_table, scan_output,
@@ -21,6 +21,7 @@ use rayon::prelude::*;
 
 use super::clearance::{
     ClearanceReference, ModelArgs, ReferenceArgs, check_outputs, clearance_reference, run_model,
+    well_file,
 };
 use crate::args::{
     ErrorModelArgs, FieldArgs, NorthArgs, SeparationArgs, SurveyArgs, TextArgs, parse_alarm_rule,
@@ -32,7 +33,7 @@ use crate::{Outcome, survey_input};
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// The reference well: a survey (CSV, Parquet, JSON, WITSML or LAS 2.0), tied in as for
-    /// clearance (none with --all).
+    /// clearance, or a well file (.toml) under its own legs' tools (none with --all).
     #[arg(
         value_name = "REF",
         required_unless_present = "all",
@@ -162,10 +163,7 @@ fn field_trajectory(well: FieldSurvey, units: Units, args: &SurveyArgs) -> Resul
     let tie_in = slot_tie_in(&survey).unwrap_or(args.tie_in.unwrap_or_default());
     let trajectory = survey_input::compute(&mut survey, &source, &tie_in, args)?;
     Ok(Computed {
-        well: OffsetWell {
-            name: well.name,
-            trajectory,
-        },
+        well: OffsetWell::survey(well.name, trajectory),
         converted,
         radians,
     })
@@ -176,16 +174,39 @@ fn read_wells(
     args: &Args,
     units: Units,
     reference: Option<&str>,
+    reference_well: Option<&WellSurvey>,
 ) -> Result<(Vec<OffsetWell>, Vec<String>)> {
     let mut surveys: Vec<FieldSurvey> = Vec::new();
     let mut faults: Vec<String> = Vec::new();
     let mut not_surveys: Vec<PathBuf> = Vec::new();
+    let mut well_files: Vec<PathBuf> = Vec::new();
     for path in &args.fields {
         let listing = read_field(path)?;
         surveys.extend(listing.wells);
         faults.extend(listing.unreadable.iter().map(ToString::to_string));
         not_surveys.extend(listing.not_surveys);
+        well_files.extend(listing.well_files);
     }
+    // The well files' programs, composed in parallel; the files their legs name are parts
+    // of those wells, not wells of their own.
+    let programs: Vec<Result<WellSurvey>> = well_files
+        .par_iter()
+        .map(|p| well_file(p, &args.survey, &args.error_model))
+        .collect();
+    let mut programs_read = Vec::new();
+    for p in programs {
+        match p {
+            Ok(w) => programs_read.push(w),
+            Err(e) => faults.push(crate::one_line(&e)),
+        }
+    }
+    let canonical = |p: &Path| std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf());
+    let legs: std::collections::HashSet<PathBuf> = programs_read
+        .iter()
+        .flat_map(|w| w.legs.iter().map(|l| canonical(&l.source)))
+        .collect();
+    surveys.retain(|s| !legs.contains(&canonical(&s.source)));
+    not_surveys.retain(|p| !legs.contains(&canonical(p)));
     if !not_surveys.is_empty() {
         let shown: Vec<String> = not_surveys
             .iter()
@@ -207,13 +228,21 @@ fn read_wells(
     // Two wells of one name would be one name in every report: which is which cannot be
     // told, so the scan does not go on.
     let mut seen: std::collections::HashMap<&str, &Path> = std::collections::HashMap::new();
-    for s in &surveys {
-        if let Some(first) = seen.insert(s.name.as_str(), s.source.as_path()) {
+    let named = surveys
+        .iter()
+        .map(|s| (s.name.as_str(), s.source.as_path()))
+        .chain(
+            programs_read
+                .iter()
+                .map(|w| (w.name.as_str(), w.file.as_path())),
+        );
+    for (name, source) in named {
+        if let Some(first) = seen.insert(name, source) {
             bail!(
                 "two wells named '{}' in the field: {} and {} (rename one: the reports name wells by name)",
-                s.name,
+                name,
                 first.display(),
-                s.source.display()
+                source.display()
             );
         }
     }
@@ -231,7 +260,25 @@ fn read_wells(
         .into_par_iter()
         .map(|s| field_trajectory(s, units, &args.survey))
         .collect();
-    let mut wells = Vec::with_capacity(computed.len());
+    let mut wells = Vec::with_capacity(computed.len() + programs_read.len());
+    for w in programs_read {
+        if Some(w.name.as_str()) == reference {
+            eprintln!(
+                "scan: {} (well {}) has the reference's name: taken to be the reference itself, left out",
+                w.file.display(),
+                w.name
+            );
+            continue;
+        }
+        let model = WellModel::of_well(&w);
+        let kick_off = reference_well.and_then(|r| r.shared_path_md(&w));
+        wells.push(OffsetWell {
+            name: w.name,
+            trajectory: w.trajectory,
+            model,
+            kick_off,
+        });
+    }
     let (mut converted, mut radians) = (Vec::new(), Vec::new());
     for w in computed {
         match w {
@@ -308,7 +355,7 @@ fn run_all(args: &Args, units: Units, outputs: &[&Path]) -> Result<Outcome> {
         &HeaderField::default(),
         "",
     )?;
-    let (wells, faults) = read_wells(args, units, None)?;
+    let (wells, faults) = read_wells(args, units, None, None)?;
     faults_said(&faults, args)?;
     let settings = args.separation.settings();
     let pairs = scan_pairs(
@@ -384,6 +431,9 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let Some(reference_path) = &args.reference else {
         return run_all(args, units, &outputs);
     };
+    if is_well_file(reference_path) {
+        return run_well_reference(args, reference_path, units, &outputs);
+    }
     let ClearanceReference {
         trajectory: reference,
         field: reference_field,
@@ -399,7 +449,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         },
         &outputs,
     )?;
-    let (wells, faults) = read_wells(args, units, Some(&stem(reference_path)))?;
+    let (wells, faults) = read_wells(args, units, Some(&stem(reference_path)), None)?;
     faults_said(&faults, args)?;
     let settings = args.separation.settings();
     let radius = args.radius * units.per_metre();
@@ -439,5 +489,92 @@ pub fn run(args: &Args) -> Result<Outcome> {
         scan_summary_table(&report, &run),
         &scan_report(&found, &report, &run),
         (&reference_field, &report),
+    )
+}
+
+/// `scan REF.toml`: the reference under its own program; the field's surveys (and well
+/// files without tools) under `--error-model`, which is then needed only for them; a field
+/// well file that shares the reference's path (its sidetrack, a sibling) compared from where
+/// they part.
+fn run_well_reference(
+    args: &Args,
+    reference_path: &Path,
+    units: Units,
+    outputs: &[&Path],
+) -> Result<Outcome> {
+    check_outputs("scan", &args.error_model, outputs)?;
+    let reference = well_file(reference_path, &args.survey, &args.error_model)?;
+    let Some(reference_model) = WellModel::of_well(&reference) else {
+        bail!(
+            "{}: its legs name no tool: scan needs the reference's uncertainty",
+            reference_path.display()
+        );
+    };
+    let run_model = match &args.error_model.error_model {
+        Some(_) => Some(
+            run_model(
+                "scan",
+                &ModelArgs {
+                    error_model: &args.error_model,
+                    field: &args.field,
+                    north: &args.north,
+                },
+                &HeaderField::default(),
+                "",
+            )?
+            .1,
+        ),
+        None => None,
+    };
+    let (wells, faults) = read_wells(args, units, Some(&reference.name), Some(&reference))?;
+    faults_said(&faults, args)?;
+    let run_model = match run_model {
+        Some(settings) => WellModel::One(settings),
+        None => match wells.iter().find(|w| w.model.is_none()) {
+            Some(w) => bail!(
+                "field well {}: a survey (or a well file whose legs name no tool): give --error-model for it",
+                w.name
+            ),
+            None => reference_model.clone(),
+        },
+    };
+    let settings = args.separation.settings();
+    let found = scan_with(
+        &reference.trajectory,
+        &reference_model,
+        &wells,
+        &run_model,
+        &settings.rule(units),
+        args.radius * units.per_metre(),
+    )?;
+    let report = alarms(&found.wells, &args.rule);
+    let reference_name = reference_path.display().to_string();
+    let run = ScanRun {
+        clearance: ClearanceRun {
+            reference: &reference_name,
+            units,
+            settings: &settings,
+            uncertainty: reference_model.first(),
+        },
+        radius_m: args.radius,
+        alarm: &args.rule,
+        field: found.field,
+    };
+    if let Some(path) = &args.plot {
+        draw(
+            path,
+            (&reference.name, &reference.trajectory),
+            &wells,
+            &found.wells,
+            args,
+            units,
+        )?;
+    }
+    finish(
+        args,
+        scan_output(&found, &run),
+        scan_summary_table(&report, &run),
+        &scan_report(&found, &report, &run),
+        (&reference.reference, &report),
     )
 }

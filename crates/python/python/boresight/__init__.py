@@ -36,6 +36,7 @@ from ._boresight import (
     scan,
     solve,
     trajectory,
+    well,
 )
 
 __all__ = [
@@ -52,6 +53,7 @@ __all__ = [
     "scan",
     "solve",
     "trajectory",
+    "well",
     "write_table",
 ]
 

@@ -124,6 +124,13 @@ def scan(
     of those wells and the alarm summary, one row per well, its status by stop (1.0) and
     review (1.5)."""
 
+def well(
+    path: _Path, *, sigma: float | None = None, k: float | None = None
+) -> tuple[pa.Table, pa.Table]:
+    """A well file's survey program to (its definitive survey, its overlap QC), as
+    `boresight well`: the legs joined, the covariance across them, each row's leg, tool and
+    run; the overlap limits at k σ (2 by default)."""
+
 def solve(
     path: _Path,
     *,
