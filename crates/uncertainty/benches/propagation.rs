@@ -2,6 +2,8 @@
 //! terms) along a 100,000-station deviated well (1 m course lengths, vertical to 500 m, a
 //! 3°/30 m build to 90°, then a slow turn), and the formula evaluation alone.
 //!
+//! The same well as a survey program of three legs (`propagate_legs`).
+//!
 //! Then points between the stations of a clearance-sized well (81 stations, 30 m apart):
 //! a walk given the points against points asked of a kept walk (what the search for
 //! clearance minima between stations does round after round).
@@ -12,7 +14,8 @@
 use std::hint::black_box;
 
 use boresight_uncertainty::{
-    ErrorModel, Field, Survey, Virtual, propagate, propagate_kept, propagate_with,
+    ErrorModel, Field, Leg, Share, Survey, Virtual, propagate, propagate_kept, propagate_legs,
+    propagate_with,
 };
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
@@ -91,6 +94,30 @@ fn bench(c: &mut Criterion) {
             let r = propagate(&model, &field, &survey, Some(&mut keep));
             black_box((r.map(|v| v.len()), count))
         })
+    });
+    // The same well as a survey program: MWD+IFR1 to 30,000 m, then two runs of A001Mc
+    // (the restarts and the terms carried between models at each tie).
+    let ifr = ErrorModel::bundled("A005Mc").expect("bundled");
+    let legs = [
+        Leg {
+            model: &ifr,
+            start: 0,
+            share: Share::GlobalsShared,
+        },
+        Leg {
+            model: &model,
+            start: 30_000,
+            share: Share::GlobalsShared,
+        },
+        Leg {
+            model: &model,
+            start: 65_000,
+            share: Share::GlobalsShared,
+        },
+    ];
+    group.throughput(Throughput::Elements((n * model.terms.len()) as u64));
+    group.bench_function("three legs (A005Mc, A001Mc, A001Mc)", |b| {
+        b.iter(|| propagate_legs(black_box(&legs), &field, black_box(&survey), &[]))
     });
     group.finish();
     c.bench_function("load A001Mc (parse, resolve, compile)", |b| {
