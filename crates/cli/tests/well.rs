@@ -734,6 +734,55 @@ fn a_well_file_scans_its_field() {
         !ref_md.is_empty() && ref_md.iter().all(|m| *m >= 915.0),
         "{ref_md:?}"
     );
+    // Every pair of a field of well files: the sidetrack and its parent by lineage too.
+    std::fs::copy(d("ref.csv"), d("field/ref.csv")).expect("copied"); // ok: test
+    std::fs::write(
+        d("field/r.toml"),
+        format!(
+            "name = \"R\"\n{FIELD}{}",
+            leg("ref.csv", "A001Mc", "r", None, None)
+        ),
+    )
+    .expect("written"); // ok: test
+    std::fs::write(
+        d("field/s.toml"),
+        format!(
+            "name = \"S\"\nparent = \"r.toml\"\nkick_off = 915.0\n{FIELD}{}",
+            leg("st.csv", "A001Mc", "s", None, None)
+        ),
+    )
+    .expect("written"); // ok: test
+    boresight()
+        .current_dir(dir.path())
+        .args(["scan", "--all", "--field", "field", "-o", "pairs.csv"])
+        .args([
+            "--error-model",
+            "A001Mc",
+            "--ref-b-total",
+            "50000",
+            "--ref-dip",
+            "65",
+            "--declination",
+            "3.5",
+        ])
+        .assert()
+        .success();
+    let pairs = Csv::read(&d("pairs.csv"));
+    let ref_md = pairs.col("ref_md");
+    assert!(
+        !ref_md.is_empty() && ref_md.iter().all(|m| *m >= 915.0),
+        "{ref_md:?}"
+    );
+    std::fs::remove_file(d("field/r.toml")).expect("removed"); // ok: test
+    std::fs::remove_file(d("field/ref.csv")).expect("removed"); // ok: test
+    std::fs::write(
+        d("field/s.toml"),
+        format!(
+            "name = \"S\"\nparent = \"../r.toml\"\nkick_off = 915.0\n{FIELD}{}",
+            leg("st.csv", "A001Mc", "s", None, None)
+        ),
+    )
+    .expect("written"); // ok: test
     stations(&d("field/plain.csv"), 0.0, 900.0);
     let out = boresight()
         .current_dir(dir.path())

@@ -71,10 +71,26 @@ pub struct OffsetWell {
     pub trajectory: Trajectory,
     /// How its uncertainty is evaluated; `None`: the run's model.
     pub model: Option<WellModel>,
-    /// It leaves the reference at this MD (a well file whose parent is the reference): its
-    /// stations above are the reference's and are not compared. `None`: a sidetrack is
+    /// It leaves the reference at this MD: its stations above are the reference's and are
+    /// not compared. `None`: found from the two wells' lineages, else a sidetrack is
     /// recognised by a first station on the reference's path.
     pub kick_off: Option<f64>,
+    /// The well and its ancestors with the MDs down to which it follows each
+    /// ([`crate::WellSurvey::lineage`]); empty for a survey.
+    pub lineage: Vec<(std::path::PathBuf, f64)>,
+}
+
+/// The MD down to which two wells of these lineages follow one path (a common ancestor's),
+/// `None` when they have none in common ([`crate::WellSurvey::lineage`]).
+pub fn shared_path_md(
+    a: &[(std::path::PathBuf, f64)],
+    b: &[(std::path::PathBuf, f64)],
+) -> Option<f64> {
+    a.iter().find_map(|(file, mine)| {
+        let (_, theirs) = b.iter().find(|(f, _)| f == file)?;
+        let md = mine.min(*theirs);
+        md.is_finite().then_some(md)
+    })
 }
 
 impl OffsetWell {
@@ -85,6 +101,7 @@ impl OffsetWell {
             trajectory,
             model: None,
             kick_off: None,
+            lineage: Vec::new(),
         }
     }
 }
@@ -201,27 +218,35 @@ pub fn clearance(
 ) -> Result<Vec<OffsetClearance>, PipelineError> {
     let offsets: Vec<&OffsetWell> = offsets.iter().collect();
     let model = WellModel::One(uncertainty.clone());
-    clearance_of(reference, &model, &offsets, &model, rule)
+    clearance_of(reference, (&model, &[]), &offsets, &model, rule)
 }
 
 /// [`clearance`] of wells each with its own model where it has one (a well file's
-/// program): the reference under `reference_model`, an offset without a model of its own
-/// under `run_model`.
+/// program): the reference (an [`OffsetWell`] for its model and lineage) under its model,
+/// an offset without a model of its own under `run_model`; two wells whose lineages share
+/// a path compared from where they part.
 pub fn clearance_with(
-    reference: &Trajectory,
-    reference_model: &WellModel,
+    reference: &OffsetWell,
     offsets: &[OffsetWell],
     run_model: &WellModel,
     rule: &SeparationRule,
 ) -> Result<Vec<OffsetClearance>, PipelineError> {
     let offsets: Vec<&OffsetWell> = offsets.iter().collect();
-    clearance_of(reference, reference_model, &offsets, run_model, rule)
+    let model = reference.model.as_ref().unwrap_or(run_model);
+    clearance_of(
+        &reference.trajectory,
+        (model, &reference.lineage),
+        &offsets,
+        run_model,
+        rule,
+    )
 }
 
-/// [`clearance_with`] of offsets held elsewhere (a field's candidates).
+/// [`clearance_with`] of offsets held elsewhere (a field's candidates); the reference's
+/// model and lineage.
 pub(crate) fn clearance_of(
     reference: &Trajectory,
-    reference_model: &WellModel,
+    (reference_model, reference_lineage): (&WellModel, &[(std::path::PathBuf, f64)]),
     offsets: &[&OffsetWell],
     run_model: &WellModel,
     rule: &SeparationRule,
@@ -242,10 +267,13 @@ pub(crate) fn clearance_of(
         .par_iter()
         .map(|offset| {
             let offset_model = offset.model.as_ref().unwrap_or(run_model);
-            // A known sidetrack (a well file whose parent is the reference) is compared
-            // from its kick-off down, where the two leave each other.
+            // Two wells known to share a path (a sidetrack and its parent, two sidetracks of
+            // one parent) are compared from where they part.
+            let known = offset
+                .kick_off
+                .or_else(|| shared_path_md(reference_lineage, &offset.lineage));
             let cut;
-            let (o, o_model_whole) = match offset.kick_off {
+            let (o, o_model_whole) = match known {
                 Some(kop) => {
                     cut = below(&offset.trajectory, kop)?;
                     (&cut, offset_model.below(&offset.trajectory, &cut))
@@ -256,7 +284,7 @@ pub(crate) fn clearance_of(
             let o_geometry = Columns::of(o, Vec::new());
             let index = OffsetIndex::new(&o_geometry.well(o));
             let first = o.point(0);
-            let kick_off = offset.kick_off.or_else(|| {
+            let kick_off = known.or_else(|| {
                 first.and_then(|p| {
                     let r = reference.at_md(p.md).ok()?;
                     let d = ((r.north - p.north).powi(2)

@@ -79,6 +79,7 @@ pub use boresight_uncertainty::{
 pub use calibrate::{CalibrationRun, calibrate_log};
 pub use clearance::{
     ClearanceRow, ClearanceSettings, OffsetClearance, OffsetWell, clearance, clearance_with,
+    shared_path_md,
 };
 pub use error::PipelineError;
 pub use field_index::FieldIndex;

@@ -39,20 +39,26 @@ pub fn scan(
     radius: f64,
 ) -> Result<FieldScan, PipelineError> {
     let model = WellModel::One(uncertainty.clone());
-    scan_with(reference, &model, field, &model, rule, radius)
+    let reference = OffsetWell {
+        model: Some(model.clone()),
+        ..OffsetWell::survey(String::new(), reference.clone())
+    };
+    scan_with(&reference, field, &model, rule, radius)
 }
 
 /// [`scan`] of wells each with its own model where it has one (a well file's program):
-/// the reference under `reference_model`, a field well without a model of its own under
-/// `run_model`.
+/// the reference (an [`OffsetWell`] for its model and lineage) under its model, a field
+/// well without a model of its own under `run_model`; a field well whose lineage shares the
+/// reference's path compared from where they part.
 pub fn scan_with(
-    reference: &Trajectory,
-    reference_model: &WellModel,
+    reference_well: &OffsetWell,
     field: &[OffsetWell],
     run_model: &WellModel,
     rule: &SeparationRule,
     radius: f64,
 ) -> Result<FieldScan, PipelineError> {
+    let reference = &reference_well.trajectory;
+    let reference_model = reference_well.model.as_ref().unwrap_or(run_model);
     let trajectories: Vec<&Trajectory> = field.iter().map(|w| &w.trajectory).collect();
     let index = FieldIndex::new(&trajectories);
     let candidates: Vec<&OffsetWell> = index
@@ -60,7 +66,13 @@ pub fn scan_with(
         .into_iter()
         .map(|k| &field[k])
         .collect();
-    let all = clearance_of(reference, reference_model, &candidates, run_model, rule)?;
+    let all = clearance_of(
+        reference,
+        (reference_model, &reference_well.lineage),
+        &candidates,
+        run_model,
+        rule,
+    )?;
     let wells = all.into_iter().filter(|o| within(o, radius)).collect();
     Ok(FieldScan {
         wells,

@@ -81,7 +81,13 @@ pub fn scan_pairs(
             }
             let wells: Vec<&OffsetWell> = near.iter().map(|&j| &field[j]).collect();
             let model = field[i].model.as_ref().unwrap_or(&run_model);
-            let all = clearance_of(&field[i].trajectory, model, &wells, &run_model, rule)?;
+            let all = clearance_of(
+                &field[i].trajectory,
+                (model, &field[i].lineage),
+                &wells,
+                &run_model,
+                rule,
+            )?;
             Ok(all.into_iter().filter(|o| within(o, radius)).collect())
         })
         .collect();

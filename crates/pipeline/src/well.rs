@@ -117,11 +117,7 @@ impl WellSurvey {
     /// The MD down to which this well and `other` follow one path (a common ancestor's):
     /// `None` when they have none in common.
     pub fn shared_path_md(&self, other: &WellSurvey) -> Option<f64> {
-        self.lineage.iter().find_map(|(file, mine)| {
-            let (_, theirs) = other.lineage.iter().find(|(f, _)| f == file)?;
-            let md = mine.min(*theirs);
-            md.is_finite().then_some(md)
-        })
+        crate::clearance::shared_path_md(&self.lineage, &other.lineage)
     }
 
     /// The leg that gives trajectory row `row`.

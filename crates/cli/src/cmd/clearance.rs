@@ -366,29 +366,27 @@ fn run_with_wells(args: &Args) -> Result<Outcome> {
             })
         }
     };
-    let reference = read(&args.reference)?;
+    let into_well = |name: String, r: Read| OffsetWell {
+        name,
+        trajectory: r.trajectory,
+        model: Some(r.model),
+        kick_off: None,
+        lineage: r.well.map(|w| w.lineage).unwrap_or_default(),
+    };
+    let reference = into_well(names[0].clone(), read(&args.reference)?);
     let mut offsets = Vec::with_capacity(args.offsets.len());
     for (path, name) in args.offsets.iter().zip(names.iter().skip(1)) {
-        let o = read(path)?;
-        let kick_off = match (&reference.well, &o.well) {
-            (Some(r), Some(w)) => r.shared_path_md(w),
-            _ => None,
-        };
-        offsets.push(OffsetWell {
-            name: name.clone(),
-            trajectory: o.trajectory,
-            model: Some(o.model),
-            kick_off,
-        });
+        offsets.push(into_well(name.clone(), read(path)?));
     }
     let settings = args.separation.settings();
-    let results = clearance_with(
-        &reference.trajectory,
-        &reference.model,
-        &offsets,
-        &reference.model,
-        &settings.rule(units),
-    )?;
+    // Every well read has a model of its own; the run's, when given, is named in the
+    // output's metadata for the surveys.
+    let run = run_model
+        .clone()
+        .map(WellModel::One)
+        .or_else(|| reference.model.clone())
+        .ok_or_else(|| anyhow::anyhow!("clearance needs --error-model"))?;
+    let results = clearance_with(&reference, &offsets, &run, &settings.rule(units))?;
     if let Some(path) = &args.plot {
         let mut traces = vec![Trace::from_trajectory(&names[0], &reference.trajectory)];
         traces.extend(
@@ -411,7 +409,7 @@ fn run_with_wells(args: &Args) -> Result<Outcome> {
             reference: &args.reference.display().to_string(),
             units,
             settings: &settings,
-            uncertainty: reference.model.first(),
+            uncertainty: reference.model.as_ref().unwrap_or(&run).first(),
         },
     );
     write_table_with(table, &args.output, &args.text.options())?;

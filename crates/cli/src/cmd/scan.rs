@@ -174,7 +174,6 @@ fn read_wells(
     args: &Args,
     units: Units,
     reference: Option<&str>,
-    reference_well: Option<&WellSurvey>,
 ) -> Result<(Vec<OffsetWell>, Vec<String>)> {
     let mut surveys: Vec<FieldSurvey> = Vec::new();
     let mut faults: Vec<String> = Vec::new();
@@ -271,12 +270,12 @@ fn read_wells(
             continue;
         }
         let model = WellModel::of_well(&w);
-        let kick_off = reference_well.and_then(|r| r.shared_path_md(&w));
         wells.push(OffsetWell {
             name: w.name,
             trajectory: w.trajectory,
             model,
-            kick_off,
+            kick_off: None,
+            lineage: w.lineage,
         });
     }
     let (mut converted, mut radians) = (Vec::new(), Vec::new());
@@ -355,7 +354,7 @@ fn run_all(args: &Args, units: Units, outputs: &[&Path]) -> Result<Outcome> {
         &HeaderField::default(),
         "",
     )?;
-    let (wells, faults) = read_wells(args, units, None, None)?;
+    let (wells, faults) = read_wells(args, units, None)?;
     faults_said(&faults, args)?;
     let settings = args.separation.settings();
     let pairs = scan_pairs(
@@ -449,7 +448,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         },
         &outputs,
     )?;
-    let (wells, faults) = read_wells(args, units, Some(&stem(reference_path)), None)?;
+    let (wells, faults) = read_wells(args, units, Some(&stem(reference_path)))?;
     faults_said(&faults, args)?;
     let settings = args.separation.settings();
     let radius = args.radius * units.per_metre();
@@ -526,7 +525,7 @@ fn run_well_reference(
         ),
         None => None,
     };
-    let (wells, faults) = read_wells(args, units, Some(&reference.name), Some(&reference))?;
+    let (wells, faults) = read_wells(args, units, Some(&reference.name))?;
     faults_said(&faults, args)?;
     let run_model = match run_model {
         Some(settings) => WellModel::One(settings),
@@ -539,9 +538,15 @@ fn run_well_reference(
         },
     };
     let settings = args.separation.settings();
+    let reference_well = OffsetWell {
+        name: reference.name.clone(),
+        trajectory: reference.trajectory.clone(),
+        model: Some(reference_model.clone()),
+        kick_off: None,
+        lineage: reference.lineage.clone(),
+    };
     let found = scan_with(
-        &reference.trajectory,
-        &reference_model,
+        &reference_well,
         &wells,
         &run_model,
         &settings.rule(units),
