@@ -244,15 +244,39 @@ pub fn run(args: &Args) -> Result<Outcome> {
         .collect::<Result<Vec<_>>>()?;
     let settings = args.separation.settings();
     let results = clearance(&reference, &offsets, &uncertainty, &settings.rule(units))?;
+    write_outputs(
+        args,
+        (&names[0], &reference),
+        &offsets,
+        &results,
+        (&settings, &uncertainty),
+    )?;
+    if reference_field.site.is_some() {
+        eprintln!("clearance: field: {}", reference_field.describe());
+    }
+    eprint!("{}", clearance_summary(&results, units));
+    args.separation.hole_note("clearance");
+    report_min_sf(args, &results)
+}
+
+/// The plot, when asked for, and the table of approaches.
+fn write_outputs(
+    args: &Args,
+    (name, reference): (&str, &Trajectory),
+    offsets: &[OffsetWell],
+    results: &[OffsetClearance],
+    (settings, uncertainty): (&boresight_pipeline::ClearanceSettings, &UncertaintySettings),
+) -> Result<()> {
+    let units: Units = args.survey.units.into();
     if let Some(path) = &args.plot {
-        let mut traces = vec![Trace::from_trajectory(&names[0], &reference)];
+        let mut traces = vec![Trace::from_trajectory(name, reference)];
         traces.extend(
             offsets
                 .iter()
                 .map(|o| Trace::from_trajectory(&o.name, &o.trajectory)),
         );
         let plot = ClearancePlot {
-            offsets: OffsetSeries::of_results(&results),
+            offsets: OffsetSeries::of_results(results),
             rule: boresight_pipeline::AlarmRule::default(),
             north_up: args.cylinder.tc_north_up,
             radius: args.cylinder.tc_radius,
@@ -261,21 +285,16 @@ pub fn run(args: &Args) -> Result<Outcome> {
         write_bytes(path, svg.as_bytes())?;
     }
     let table = clearance_output(
-        &results,
+        results,
         &ClearanceRun {
             reference: &args.reference.display().to_string(),
             units,
-            settings: &settings,
-            uncertainty: &uncertainty,
+            settings,
+            uncertainty,
         },
     );
     write_table_with(table, &args.output, &args.text.options())?;
-    if reference_field.site.is_some() {
-        eprintln!("clearance: field: {}", reference_field.describe());
-    }
-    eprint!("{}", clearance_summary(&results, units));
-    args.separation.hole_note("clearance");
-    report_min_sf(args, &results)
+    Ok(())
 }
 
 /// The offsets below `--min-sf`, said on stderr; status 3 under `--strict`.
@@ -387,32 +406,13 @@ fn run_with_wells(args: &Args) -> Result<Outcome> {
         .or_else(|| reference.model.clone())
         .ok_or_else(|| anyhow::anyhow!("clearance needs --error-model"))?;
     let results = clearance_with(&reference, &offsets, &run, &settings.rule(units))?;
-    if let Some(path) = &args.plot {
-        let mut traces = vec![Trace::from_trajectory(&names[0], &reference.trajectory)];
-        traces.extend(
-            offsets
-                .iter()
-                .map(|o| Trace::from_trajectory(&o.name, &o.trajectory)),
-        );
-        let plot = ClearancePlot {
-            offsets: OffsetSeries::of_results(&results),
-            rule: boresight_pipeline::AlarmRule::default(),
-            north_up: args.cylinder.tc_north_up,
-            radius: args.cylinder.tc_radius,
-        };
-        let svg = render(&traces, units.name(), &Bands::default(), Some(&plot))?;
-        write_bytes(path, svg.as_bytes())?;
-    }
-    let table = clearance_output(
+    write_outputs(
+        args,
+        (&names[0], &reference.trajectory),
+        &offsets,
         &results,
-        &ClearanceRun {
-            reference: &args.reference.display().to_string(),
-            units,
-            settings: &settings,
-            uncertainty: reference.model.as_ref().unwrap_or(&run).first(),
-        },
-    );
-    write_table_with(table, &args.output, &args.text.options())?;
+        (&settings, reference.model.as_ref().unwrap_or(&run).first()),
+    )?;
     eprint!("{}", clearance_summary(&results, units));
     args.separation.hole_note("clearance");
     report_min_sf(args, &results)
