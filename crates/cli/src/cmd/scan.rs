@@ -459,35 +459,12 @@ pub fn run(args: &Args) -> Result<Outcome> {
         &settings.rule(units),
         radius,
     )?;
-    let report = alarms(&found.wells, &args.rule);
-    let reference_name = reference_path.display().to_string();
-    let run = ScanRun {
-        clearance: ClearanceRun {
-            reference: &reference_name,
-            units,
-            settings: &settings,
-            uncertainty: &uncertainty,
-        },
-        radius_m: args.radius,
-        alarm: &args.rule,
-        field: found.field,
-    };
-    if let Some(path) = &args.plot {
-        draw(
-            path,
-            (&stem(reference_path), &reference),
-            &wells,
-            &found.wells,
-            args,
-            units,
-        )?;
-    }
-    finish(
+    report_scan(
         args,
-        scan_output(&found, &run),
-        scan_summary_table(&report, &run),
-        &scan_report(&found, &report, &run),
-        (&reference_field, &report),
+        (reference_path, (&stem(reference_path), &reference)),
+        (&wells, &found),
+        (&settings, &uncertainty),
+        &reference_field,
     )
 }
 
@@ -552,34 +529,49 @@ fn run_well_reference(
         &settings.rule(units),
         args.radius * units.per_metre(),
     )?;
+    report_scan(
+        args,
+        (reference_path, (&reference.name, &reference.trajectory)),
+        (&wells, &found),
+        (&settings, reference_model.first()),
+        &reference.reference,
+    )
+}
+
+/// The alarm report of one reference's scan: the plot when asked for, the rows and the
+/// summary written, the report said.
+fn report_scan(
+    args: &Args,
+    (reference_path, (name, reference)): (&Path, (&str, &boresight_survey::Trajectory)),
+    (wells, found): (&[OffsetWell], &boresight_pipeline::FieldScan),
+    (settings, uncertainty): (
+        &boresight_pipeline::ClearanceSettings,
+        &boresight_pipeline::UncertaintySettings,
+    ),
+    reference_field: &ReferenceField,
+) -> Result<Outcome> {
+    let units: Units = args.survey.units.into();
     let report = alarms(&found.wells, &args.rule);
     let reference_name = reference_path.display().to_string();
     let run = ScanRun {
         clearance: ClearanceRun {
             reference: &reference_name,
             units,
-            settings: &settings,
-            uncertainty: reference_model.first(),
+            settings,
+            uncertainty,
         },
         radius_m: args.radius,
         alarm: &args.rule,
         field: found.field,
     };
     if let Some(path) = &args.plot {
-        draw(
-            path,
-            (&reference.name, &reference.trajectory),
-            &wells,
-            &found.wells,
-            args,
-            units,
-        )?;
+        draw(path, (name, reference), wells, &found.wells, args, units)?;
     }
     finish(
         args,
-        scan_output(&found, &run),
+        scan_output(found, &run),
         scan_summary_table(&report, &run),
-        &scan_report(&found, &report, &run),
-        (&reference.reference, &report),
+        &scan_report(found, &report, &run),
+        (reference_field, &report),
     )
 }
