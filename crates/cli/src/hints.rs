@@ -128,6 +128,12 @@ fn uncertainty(e: &UncertaintyError) -> String {
         UncertaintyError::MissingRunValue { model, what } => {
             format!("model {model}: its formulas use {what}; give it (--latitude or --site)")
         }
+        UncertaintyError::NoToolface { model, terms } => format!(
+            "model {model}: terms {} use the toolface (TF), and a station list has none: \
+             --toolface borehole takes the toolface of the hole's own curvature (SPE 67616 \
+             Table 3), or process the log, whose stations have their own",
+            terms.join(", ")
+        ),
         e => e.to_string(),
     }
 }

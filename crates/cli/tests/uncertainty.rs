@@ -236,9 +236,10 @@ fn refusals_name_the_file_the_term_and_the_formula() {
             && e.contains("unsupported function 'Foo'"),
         "{e}"
     );
+    // A term of the toolface on a station list: refused, naming the term and the option.
     let e = refused(&model_with_library(&dir.path().join("b"), "Cos(TF)"), &[]);
     assert!(
-        e.contains("'T1'") && e.contains("Cos(TF)") && e.contains("toolface"),
+        e.contains("T1") && e.contains("toolface") && e.contains("--toolface borehole"),
         "{e}"
     );
     let e = refused(
@@ -360,4 +361,100 @@ fn rows_at_chosen_mds_are_stations_there() {
             "{name}: {a} vs {b}"
         );
     }
+}
+
+/// The ISCWSA test well #2 (feet) as a station list.
+fn well_2(dir: &Path) -> String {
+    let text =
+        std::fs::read_to_string(fixture("reference/iscwsa2_mwd_rev5_wellpath_cov.csv")).unwrap();
+    let body: String = text.lines().skip(1).collect::<Vec<_>>().join("\n");
+    survey_file(dir, &Csv::parse(&body), 1.0)
+}
+
+const FIELD_2: [&str; 8] = [
+    "--units",
+    "ft",
+    "--ref-b-total",
+    "48000",
+    "--ref-dip",
+    "58",
+    "--declination",
+    "2",
+];
+
+/// SPE 67616 Table 3 case 3 and 5 through the command line: a Rev 0 model reads the
+/// toolface, which a station list has not (exit 2 naming `--toolface borehole`); with the
+/// borehole's, the sigmas and the bias at 12,500 ft are the printed ones.
+#[test]
+fn rev0_models_take_the_borehole_toolface_and_report_the_bias() {
+    let dir = tempfile::tempdir().unwrap();
+    let survey = well_2(dir.path());
+    let out = dir.path().join("out.csv");
+    let refused = boresight()
+        .args(["trajectory", &survey, "-o", out.to_str().unwrap()])
+        .args(["--error-model", "MWD_Rev0"])
+        .args(FIELD_2)
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8_lossy(&refused.get_output().stderr).to_string();
+    assert!(
+        stderr.contains("--toolface borehole") && stderr.contains("ABX"),
+        "{stderr}"
+    );
+    let run = |model: &str| {
+        boresight()
+            .args(["trajectory", &survey, "-o", out.to_str().unwrap()])
+            .args(["--error-model", model, "--toolface", "borehole"])
+            .args(FIELD_2)
+            .assert()
+            .success();
+        Csv::parse(&std::fs::read_to_string(&out).unwrap())
+    };
+    let last = |c: &Csv, name: &str| *c.col(name).last().unwrap();
+    let within = |got: f64, want: f64| (got - want).abs() <= (0.005 * want.abs()).max(0.002);
+    let basic = run("MWD_Rev0");
+    for (name, want) in [
+        ("sigma_h", 16.185),
+        ("sigma_l", 29.551),
+        ("sigma_a", 10.057),
+    ] {
+        assert!(
+            within(last(&basic, name), want),
+            "{name}: {}",
+            last(&basic, name)
+        );
+    }
+    assert!(!basic.header.iter().any(|h| h == "bias_north"));
+    let biased = run("MWD_bias_Rev0");
+    for (name, want) in [("sigma_h", 15.71), ("sigma_l", 27.288), ("sigma_a", 8.526)] {
+        assert!(
+            within(last(&biased, name), want),
+            "{name}: {}",
+            last(&biased, name)
+        );
+    }
+    // The bias in the hole frame at 60°, 220°: Table 3 prints -6.788, -12.411, 11.698 ft.
+    let (n, e, v) = (
+        last(&biased, "bias_north"),
+        last(&biased, "bias_east"),
+        last(&biased, "bias_tvd"),
+    );
+    let (si, ci) = 60f64.to_radians().sin_cos();
+    let (sa, ca) = 220f64.to_radians().sin_cos();
+    let h = ci * ca * n + ci * sa * e - si * v;
+    let l = -sa * n + ca * e;
+    let a = si * ca * n + si * sa * e + ci * v;
+    assert!(
+        within(h, -6.788) && within(l, -12.411) && within(a, 11.698),
+        "{h} {l} {a}"
+    );
+    // Between stations a bias is not applied: refused, not dropped.
+    boresight()
+        .args(["trajectory", &survey, "-o", out.to_str().unwrap()])
+        .args(["--error-model", "MWD_bias_Rev0", "--toolface", "borehole"])
+        .args(["--step", "50"])
+        .args(FIELD_2)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("AMIB"));
 }

@@ -101,7 +101,7 @@ pub use setup::{FieldValue, FieldValues, ReferenceField, SetupError, Site, Uncer
 pub use solve::{QcSummary, SolvedReading, solve_readings, summarize};
 pub use survey_file::{SurveyOptions, slot_tie_in, survey_trajectory};
 pub use uncertainty::{
-    PositionUncertainty, SourceShare, UncertaintySettings, position_uncertainty,
+    PositionUncertainty, SourceShare, Toolface, UncertaintySettings, position_uncertainty,
     position_uncertainty_at, uncertainty_at_points,
 };
 pub use well::{DEFAULT_OVERLAP_K, DefinitiveLeg, WellOptions, WellSurvey, well_survey};

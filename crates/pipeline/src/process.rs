@@ -19,7 +19,9 @@ use crate::PipelineError;
 use crate::own_uncertainty::OwnModel;
 use crate::run_median::{RunMedian, with_run_median};
 use crate::setup::ReferenceField;
-use crate::uncertainty::{PositionUncertainty, UncertaintySettings, position_uncertainty};
+use crate::uncertainty::{
+    PositionUncertainty, Toolface, UncertaintySettings, position_uncertainty,
+};
 
 /// Where stations come from (docs/model.md#stations).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -322,19 +324,43 @@ fn run_uncertainty(
     settings: &Settings,
 ) -> Result<PositionUncertainty, PipelineError> {
     let tie_in_rows = surveyed.trajectory.len() - surveyed.stations.len();
+    // The Rev 0-2 sensor terms read each station's measured toolface, unless the settings
+    // take the borehole's.
+    let toolface = match &u.toolface {
+        Toolface::Absent => Toolface::Measured(
+            surveyed
+                .stations
+                .iter()
+                .map(|s| s.solution.angles.toolface)
+                .collect(),
+        ),
+        other => other.clone(),
+    };
+    let needs_toolface = !u
+        .model
+        .terms_using(boresight_uncertainty::StationVar::Tf)
+        .is_empty();
     match u.for_run(
         &settings.solver,
         &surveyed.stations,
         tie_in_rows,
         surveyed.msa.as_ref(),
     )? {
-        None => position_uncertainty(&surveyed.trajectory, u),
+        None if !needs_toolface => position_uncertainty(&surveyed.trajectory, u),
+        None => {
+            let run = UncertaintySettings {
+                toolface,
+                ..u.clone()
+            };
+            position_uncertainty(&surveyed.trajectory, &run)
+        }
         Some(OwnModel { model, replaced }) => {
             // The run's model moves into its settings and back: its given columns (five
             // per source per station) are not copied.
             let run = UncertaintySettings {
                 model,
                 own: None,
+                toolface,
                 ..u.clone()
             };
             let mut result = position_uncertainty(&surveyed.trajectory, &run)?;

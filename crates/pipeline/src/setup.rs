@@ -282,6 +282,9 @@ pub struct UncertaintyOptions {
     pub per_source: bool,
     /// The ellipse columns at this many σ.
     pub ellipse_sigma: f64,
+    /// The Rev 0-2 sensor terms read the borehole's toolface (its own curvature) instead of
+    /// the tool's measured one (docs/model.md#the-toolface-of-the-rev-0-2-terms).
+    pub borehole_toolface: bool,
 }
 
 impl Default for UncertaintyOptions {
@@ -293,6 +296,7 @@ impl Default for UncertaintyOptions {
             first_station_allowance: None,
             per_source: false,
             ellipse_sigma: 1.0,
+            borehole_toolface: false,
         }
     }
 }

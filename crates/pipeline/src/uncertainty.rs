@@ -4,7 +4,7 @@
 
 use boresight_survey::Trajectory;
 use boresight_types::STANDARD_GRAVITY;
-use boresight_uncertainty::{Covariance, ErrorModel, Field, RunVar, Virtual};
+use boresight_uncertainty::{Covariance, ErrorModel, Field, RunVar, StationVar, Virtual};
 
 use crate::PipelineError;
 use crate::own_uncertainty::{OwnModel, OwnUncertainty};
@@ -26,6 +26,22 @@ pub struct UncertaintySettings {
     /// The probe's own terms, built for each run's stations (alone, or replacing the
     /// model's sensor terms): docs/model.md#the-probes-own-uncertainty.
     pub own: Option<OwnUncertainty>,
+    /// The toolface the Rev 0-2 sensor terms read.
+    pub toolface: Toolface,
+}
+
+/// The toolface the Rev 0-2 sensor terms read at each station
+/// (docs/model.md#the-toolface-of-the-rev-0-2-terms).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub enum Toolface {
+    /// The input has none: a model that needs one is refused, naming its terms.
+    #[default]
+    Absent,
+    /// The borehole's own: the toolface of the hole's curvature at each station (SPE 67616
+    /// Appendix B, as its Table 3 states).
+    Borehole,
+    /// The tool's, measured: one per trajectory row, rad.
+    Measured(Vec<f64>),
 }
 
 impl UncertaintySettings {
@@ -104,6 +120,11 @@ impl UncertaintySettings {
             per_source: options.per_source,
             ellipse_sigma: options.ellipse_sigma,
             own: None,
+            toolface: if options.borehole_toolface {
+                Toolface::Borehole
+            } else {
+                Toolface::Absent
+            },
         })
     }
 }
@@ -130,6 +151,10 @@ pub struct PositionUncertainty {
     /// The model evaluated when it was built for this run (the probe's own terms); `None`:
     /// the settings' model.
     pub own: Option<OwnModel>,
+    /// The survey bias at every row (north, east, vertical, in the trajectory's units),
+    /// when the model has bias terms: from the survey to the most likely position (SPE
+    /// 67616 Eqs. ).
+    pub bias: Option<Vec<[f64; 3]>>,
 }
 
 /// Evaluates the model along the trajectory's rows (the tie-in first: its position is
@@ -159,6 +184,8 @@ pub(crate) struct EngineSurvey {
     pub(crate) inc: Vec<f64>,
     pub(crate) azi: Vec<f64>,
     pub(crate) tvd: Vec<f64>,
+    /// The toolface at each row, rad, where a model reads one.
+    pub(crate) toolface: Option<Vec<f64>>,
     /// Metres per unit of the trajectory.
     pub(crate) to_m: f64,
     /// The trajectory's units² per m².
@@ -175,9 +202,44 @@ impl EngineSurvey {
             tvd: trajectory.tvd().iter().map(|v| v * to_m).collect(),
             inc: stations.inc_radians(),
             azi: stations.azi_radians(),
+            toolface: None,
             to_m,
             area: units.per_metre() * units.per_metre(),
         }
+    }
+
+    /// The survey with `toolface` where one of `models` reads it: the borehole's, or the
+    /// measured one (the rows without one, a tie-in, take the borehole's). A measured
+    /// toolface of another length than the rows is refused.
+    pub(crate) fn with_toolface<'m>(
+        mut self,
+        toolface: &Toolface,
+        models: impl IntoIterator<Item = &'m ErrorModel>,
+    ) -> Result<Self, PipelineError> {
+        let needed = models
+            .into_iter()
+            .any(|m| !m.terms_using(StationVar::Tf).is_empty());
+        if !needed {
+            return Ok(self);
+        }
+        let borehole = || boresight_uncertainty::borehole_toolface(&self.inc, &self.azi);
+        self.toolface = match toolface {
+            Toolface::Absent => None,
+            Toolface::Borehole => Some(borehole()),
+            Toolface::Measured(tf) => {
+                let n = self.md.len();
+                if tf.len() > n {
+                    return Err(PipelineError::Uncertainty(
+                        boresight_uncertainty::UncertaintyError::Lengths,
+                    ));
+                }
+                // The measured toolfaces are the last rows' (the stations below the tie-in).
+                let mut all = borehole();
+                all[n - tf.len()..].copy_from_slice(tf);
+                Some(all)
+            }
+        };
+        Ok(self)
     }
 
     pub(crate) fn survey(&self) -> boresight_uncertainty::Survey<'_> {
@@ -186,6 +248,7 @@ impl EngineSurvey {
             inc: &self.inc,
             azi: &self.azi,
             tvd: &self.tvd,
+            toolface: self.toolface.as_deref(),
         }
     }
 
@@ -227,7 +290,8 @@ pub(crate) fn walk(
     ),
     PipelineError,
 > {
-    let engine = EngineSurvey::of(trajectory);
+    let engine =
+        EngineSurvey::of(trajectory).with_toolface(&settings.toolface, [&settings.model])?;
     let survey = engine.survey();
     let area = engine.area;
     let mut sources = Vec::new();
@@ -244,15 +308,32 @@ pub(crate) fn walk(
         None
     };
     let points_m = engine.in_metres(points);
-    let (mut covariances, mut at_points, kept) = boresight_uncertainty::propagate_kept(
-        &settings.model,
-        &settings.field,
-        &survey,
-        per_source,
-        &points_m,
-        keep,
-    )
-    .map_err(PipelineError::Uncertainty)?;
+    // A model with bias terms: its bias at the stations too (the walks that apply none
+    // refuse such a model: between stations, kept for later points).
+    let biased = !settings.model.bias_terms().is_empty() && points.is_empty() && !keep;
+    let (mut covariances, mut at_points, kept, bias) = if biased {
+        let (covariances, bias) = boresight_uncertainty::propagate_biased(
+            &settings.model,
+            &settings.field,
+            &survey,
+            per_source,
+        )
+        .map_err(PipelineError::Uncertainty)?;
+        let per_m = 1.0 / engine.to_m;
+        let bias = bias.into_iter().map(|b| b.map(|x| x * per_m)).collect();
+        (covariances, Vec::new(), None, Some(bias))
+    } else {
+        let (covariances, at_points, kept) = boresight_uncertainty::propagate_kept(
+            &settings.model,
+            &settings.field,
+            &survey,
+            per_source,
+            &points_m,
+            keep,
+        )
+        .map_err(PipelineError::Uncertainty)?;
+        (covariances, at_points, kept, None)
+    };
     engine.to_units(&mut covariances);
     engine.to_units(&mut at_points);
     Ok((
@@ -260,6 +341,7 @@ pub(crate) fn walk(
             covariances,
             sources,
             own: None,
+            bias,
         },
         at_points,
         kept.map(|k| (engine, k)),

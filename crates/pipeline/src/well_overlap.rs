@@ -264,6 +264,7 @@ impl Angles {
             inc: &self.inc,
             azi: &self.azi,
             tvd: &self.tvd,
+            toolface: None,
         }
     }
 }

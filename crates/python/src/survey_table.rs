@@ -8,7 +8,7 @@ use boresight_formats::{SurveyColumns, read_survey, survey_from_table};
 use boresight_pipeline::{
     PipelineError, SurveyOptions, position_uncertainty, slot_tie_in, survey_trajectory,
 };
-use boresight_render::{Rows, trajectory_output};
+use boresight_render::{RowUncertainty, Rows, trajectory_output};
 use boresight_survey::Trajectory;
 use pyo3::prelude::*;
 use pyo3_arrow::PyTable;
@@ -116,7 +116,12 @@ pub fn run(py: Python<'_>, input: SurveyInput, a: &TrajectoryArgs) -> PyResult<P
             };
             let with = uncertainty
                 .as_ref()
-                .zip(covariance.as_ref().map(|c| c.covariances.as_slice()));
+                .zip(covariance.as_ref())
+                .map(|(settings, c)| RowUncertainty {
+                    settings,
+                    covariances: &c.covariances,
+                    bias: c.bias.as_deref(),
+                });
             Ok::<_, PipelineError>(trajectory_output(t, rows, &tie_in, &source, with))
         })
         .map_err(errors::pipeline)?;

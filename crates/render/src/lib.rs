@@ -46,7 +46,7 @@ pub use clearance::{
 pub use inspect::{inspect_json, inspect_text};
 pub use metadata::{reference_metadata, solver_metadata};
 pub use msa::{msa_metadata, msa_report};
-pub use output::{Rows, process_output, solve_output, trajectory_output};
+pub use output::{RowUncertainty, Rows, process_output, solve_output, trajectory_output};
 pub use process::{process_table, solve_table, stations_table};
 pub use scan::{
     ScanRun, pairs_output, pairs_report, pairs_summary_table, scan_metadata, scan_output,

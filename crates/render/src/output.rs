@@ -16,7 +16,9 @@ use crate::metadata::{reference_metadata, solver_metadata};
 use crate::msa::msa_metadata;
 use crate::process::{process_table, solve_table};
 use crate::trajectory::{RowKinds, station_rows, trajectory_metadata, trajectory_table};
-use crate::uncertainty::{covariance_columns, uncertainty_columns, uncertainty_metadata};
+use crate::uncertainty::{
+    bias_columns, covariance_columns, uncertainty_columns, uncertainty_metadata,
+};
 
 /// `solve`'s table: one row per reading, and as metadata the tool, the input, the solve's
 /// settings (model, declination, calibration file) and the MSA fit when there was one.
@@ -109,15 +111,27 @@ pub enum Rows<'a> {
     Points(&'a [Point]),
 }
 
+/// The uncertainty of each row `trajectory` writes: the model evaluated, its covariance at
+/// each row and, for a model with bias terms, the survey bias at each row.
+#[derive(Debug, Clone, Copy)]
+pub struct RowUncertainty<'a> {
+    /// The model and field evaluated.
+    pub settings: &'a UncertaintySettings,
+    /// One per row.
+    pub covariances: &'a [Covariance],
+    /// One per row (north, east, vertical), when the model has bias terms.
+    pub bias: Option<&'a [[f64; 3]]>,
+}
+
 /// `trajectory`'s table: the stations (their columns moved, not copied) or points on the
-/// arc, with the covariance of each row when an error model was evaluated (`covariances`,
-/// one per row), and the metadata.
+/// arc, with the covariance of each row when an error model was evaluated (and the bias of
+/// a model with bias terms), and the metadata.
 pub fn trajectory_output(
     t: Trajectory,
     rows: Rows<'_>,
     tie_in: &TieIn,
     input: &str,
-    uncertainty: Option<(&UncertaintySettings, &[Covariance])>,
+    uncertainty: Option<RowUncertainty<'_>>,
 ) -> Table {
     let kinds = RowKinds {
         tie_in_rows: match rows {
@@ -127,8 +141,9 @@ pub fn trajectory_output(
         station_type: "unknown",
     };
     let mut metadata = trajectory_metadata(&t, tie_in, input, kinds);
-    let covariance = uncertainty.map(|(u, covariances)| {
-        let columns = match rows {
+    let covariance = uncertainty.map(|r| {
+        let (u, covariances) = (r.settings, r.covariances);
+        let mut columns = match rows {
             Rows::Points(points) => {
                 let inc: Vec<f64> = points.iter().map(|p| p.inc).collect();
                 let azi: Vec<f64> = points.iter().map(|p| p.azi).collect();
@@ -144,6 +159,9 @@ pub fn trajectory_output(
                 )
             }
         };
+        if let Some(bias) = r.bias {
+            columns.columns.extend(bias_columns(bias).columns);
+        }
         metadata.extend(uncertainty_metadata(&u.model, &u.field, u.ellipse_sigma));
         columns
     });

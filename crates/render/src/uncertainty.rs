@@ -9,14 +9,33 @@ use boresight_survey::Trajectory;
 /// trajectory, to append to its table: `nn ee vv ne nv ev` (NEV), `hh ll aa hl ha la`
 /// (hole frame), `sigma_h sigma_l sigma_a` (1σ) and the horizontal ellipse at `sigma` σ
 /// (`ellipse_azi` in degrees from the survey's north).
+/// A model with bias terms adds `bias_north bias_east bias_tvd`: the survey bias, from the
+/// surveyed position to the most likely one (docs/reference/columns.md).
 pub fn uncertainty_columns(t: &Trajectory, u: &PositionUncertainty, sigma: f64) -> Table {
     let stations = t.stations();
-    covariance_columns(
+    let mut table = covariance_columns(
         &u.covariances,
         &stations.inc_radians(),
         &stations.azi_radians(),
         sigma,
-    )
+    );
+    if let Some(bias) = &u.bias {
+        table.columns.extend(bias_columns(bias).columns);
+    }
+    table
+}
+
+/// `bias_north bias_east bias_tvd`: the survey bias of each row, from the surveyed
+/// position to the most likely one.
+pub fn bias_columns(bias: &[[f64; 3]]) -> Table {
+    let mut table = Table::default();
+    for (i, name) in ["bias_north", "bias_east", "bias_tvd"]
+        .into_iter()
+        .enumerate()
+    {
+        table.push(name, Values::F64(bias.iter().map(|b| b[i]).collect()));
+    }
+    table
 }
 
 /// [`uncertainty_columns`] for any rows: their covariances and directions (radians).

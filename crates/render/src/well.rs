@@ -5,7 +5,7 @@
 use boresight_formats::{Table, Values};
 use boresight_pipeline::{DefinitiveLeg, OverlapRow, WellSurvey};
 
-use crate::output::{Rows, trajectory_output};
+use crate::output::{RowUncertainty, Rows, trajectory_output};
 
 /// The definitive survey as a table; `input` names the well file in the metadata.
 pub fn well_output(w: WellSurvey, input: &str) -> Table {
@@ -21,7 +21,13 @@ pub fn well_output(w: WellSurvey, input: &str) -> Table {
     } = w;
     let rows = trajectory.len();
     let first = legs.first().and_then(|l| l.uncertainty.as_ref());
-    let uncertainty = first.zip(covariances.as_deref());
+    let uncertainty = first
+        .zip(covariances.as_deref())
+        .map(|(settings, covariances)| RowUncertainty {
+            settings,
+            covariances,
+            bias: None,
+        });
     let mut table = trajectory_output(
         trajectory,
         Rows::Stations { tie_in_rows },

@@ -74,6 +74,7 @@ fn bench(c: &mut Criterion) {
         inc: &w.inc,
         azi: &w.azi,
         tvd: &w.tvd,
+        toolface: None,
     };
     let mut group = c.benchmark_group("propagate_100k");
     group.sample_size(10);
@@ -143,6 +144,7 @@ fn points_between(c: &mut Criterion, model: &ErrorModel, field: &Field) {
         inc: &inc,
         azi: &azi,
         tvd: &tvd,
+        toolface: None,
     };
     let point = |k: usize, f: f64| Virtual {
         interval: k,

@@ -116,14 +116,14 @@ impl AngleErrors {
     }
 
     /// The rows of a block of weights: magnitude times weight, NaN where a weight is not
-    /// finite, nothing for a position-direct term.
+    /// finite, nothing for a position-direct term or a bias (which adds no uncertainty).
     fn add_rows(&mut self, bound: &[Bound], weights: &BlockWeights, rows: usize) {
         let times = |sigma: f64, w: f64| if w.is_finite() { sigma * w } else { f64::NAN };
         for j in 0..rows {
             let (row_inc, row_azi) = bound
                 .iter()
                 .enumerate()
-                .map(|(t, b)| match b.position_direct {
+                .map(|(t, b)| match b.position_direct || b.bias {
                     true => (0.0, 0.0),
                     false => (
                         times(b.sigma, weights.w[t][1][j]),

@@ -250,6 +250,99 @@ pub(crate) static MODELS: &[(&str, &str)] = &[
         include_str!("../models/generic_iscwsa/B022Ua.json"),
     ),
     (
+        "MWD_AX_Rev0",
+        include_str!("../models/iscwsa/MWD_AX_Rev0.json"),
+    ),
+    (
+        "MWD_AX_Rev1",
+        include_str!("../models/iscwsa/MWD_AX_Rev1.json"),
+    ),
+    (
+        "MWD_AX_Rev2",
+        include_str!("../models/iscwsa/MWD_AX_Rev2.json"),
+    ),
+    (
+        "MWD_AX_Rev3",
+        include_str!("../models/iscwsa/MWD_AX_Rev3.json"),
+    ),
+    (
+        "MWD_AX_Rev4",
+        include_str!("../models/iscwsa/MWD_AX_Rev4.json"),
+    ),
+    (
+        "MWD_AX_SAG_Rev0",
+        include_str!("../models/iscwsa/MWD_AX_SAG_Rev0.json"),
+    ),
+    (
+        "MWD_AX_SAG_Rev1",
+        include_str!("../models/iscwsa/MWD_AX_SAG_Rev1.json"),
+    ),
+    (
+        "MWD_AX_SAG_Rev2",
+        include_str!("../models/iscwsa/MWD_AX_SAG_Rev2.json"),
+    ),
+    (
+        "MWD_AX_SAG_Rev3",
+        include_str!("../models/iscwsa/MWD_AX_SAG_Rev3.json"),
+    ),
+    ("MWD_Rev0", include_str!("../models/iscwsa/MWD_Rev0.json")),
+    ("MWD_Rev1", include_str!("../models/iscwsa/MWD_Rev1.json")),
+    ("MWD_Rev2", include_str!("../models/iscwsa/MWD_Rev2.json")),
+    ("MWD_Rev3", include_str!("../models/iscwsa/MWD_Rev3.json")),
+    ("MWD_Rev4", include_str!("../models/iscwsa/MWD_Rev4.json")),
+    (
+        "MWD_SAG_Rev0",
+        include_str!("../models/iscwsa/MWD_SAG_Rev0.json"),
+    ),
+    (
+        "MWD_SAG_Rev1",
+        include_str!("../models/iscwsa/MWD_SAG_Rev1.json"),
+    ),
+    (
+        "MWD_SAG_Rev2",
+        include_str!("../models/iscwsa/MWD_SAG_Rev2.json"),
+    ),
+    (
+        "MWD_SAG_Rev3",
+        include_str!("../models/iscwsa/MWD_SAG_Rev3.json"),
+    ),
+    (
+        "MWD_bias_Rev0",
+        include_str!("../models/iscwsa/MWD_bias_Rev0.json"),
+    ),
+    (
+        "MWD_bias_Rev1",
+        include_str!("../models/iscwsa/MWD_bias_Rev1.json"),
+    ),
+    (
+        "MWD_bias_Rev2",
+        include_str!("../models/iscwsa/MWD_bias_Rev2.json"),
+    ),
+    (
+        "SPE90408_Ex1",
+        include_str!("../models/iscwsa/SPE90408_Ex1.json"),
+    ),
+    (
+        "SPE90408_Ex2",
+        include_str!("../models/iscwsa/SPE90408_Ex2.json"),
+    ),
+    (
+        "SPE90408_Ex3",
+        include_str!("../models/iscwsa/SPE90408_Ex3.json"),
+    ),
+    (
+        "SPE90408_Ex4",
+        include_str!("../models/iscwsa/SPE90408_Ex4.json"),
+    ),
+    (
+        "SPE90408_Ex5",
+        include_str!("../models/iscwsa/SPE90408_Ex5.json"),
+    ),
+    (
+        "SPE90408_Ex6",
+        include_str!("../models/iscwsa/SPE90408_Ex6.json"),
+    ),
+    (
         "iscwsa-mwd-rev4",
         include_str!("../models/boresight/iscwsa-mwd-rev4.json"),
     ),

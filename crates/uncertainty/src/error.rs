@@ -209,6 +209,33 @@ pub enum UncertaintyError {
         /// The row it starts at.
         start: usize,
     },
+    /// A model whose terms read the toolface, on a survey that has none.
+    #[error(
+        "model {model}: terms {} use the toolface (TF), and the survey has none: give each station's measured toolface, or take the borehole's (its own curvature)", terms.join(", ")
+    )]
+    NoToolface {
+        /// The model's id.
+        model: String,
+        /// The terms that read it.
+        terms: Vec<String>,
+    },
+    /// A model with bias terms where no bias is applied: a bias moves the most likely
+    /// position (it is no covariance), so leaving it out would understate the error.
+    #[error(
+        "model {model}: terms {} are survey biases (they move the most likely position, SPE 67616 Eqs. A-17 to A-19): a bias is applied at survey stations only, not between stations, across legs or in clearance", terms.join(", ")
+    )]
+    BiasNotApplied {
+        /// The model's id.
+        model: String,
+        /// Its bias terms.
+        terms: Vec<String>,
+    },
+    /// A toolface that is not a finite number.
+    #[error("row {row}: the toolface is not a finite number")]
+    Toolface {
+        /// The row.
+        row: usize,
+    },
     #[error("row {row}: MD {} m does not increase from the row before", Shortest(*md))]
     /// An MD that does not increase.
     MdNotIncreasing {

@@ -26,6 +26,20 @@ pub struct Field {
     /// later), `Some` to force it on or off (the ISCWSA clearance standard set lists Rev 4
     /// covariances made with it).
     pub first_station_allowance: Option<bool>,
+    /// Where each station's uncertainty is reckoned along the hole.
+    pub depth_at: DepthAt,
+}
+
+/// Where along the hole a station's uncertainty (and bias) is reckoned: SPE 67616 Table 3's
+/// "S" and "D" options (docs/model.md#uncertainty-at-an-assigned-depth).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DepthAt {
+    /// At the point where the survey was taken (the usual).
+    #[default]
+    Survey,
+    /// At the along-hole depth assigned to the station: its own depth error does not move
+    /// it along the hole (Eqs. ), only the errors above it do.
+    Assigned,
 }
 
 /// What the survey's first row (its tie-in) contributes to the uncertainty below it.
@@ -60,6 +74,7 @@ impl Field {
             vertical_inc_limit: 0.0001f64.to_radians(),
             tie_on: TieOn::Exact,
             first_station_allowance: None,
+            depth_at: DepthAt::Survey,
         }
     }
 }

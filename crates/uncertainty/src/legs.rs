@@ -18,7 +18,7 @@ pub fn restarts(share: Share, propagation: Propagation) -> bool {
     match (share, propagation) {
         (_, Propagation::Random) | (Share::GlobalsAndSystematicShared, _) => false,
         (Share::AllIndependent, _) => true,
-        (Share::GlobalsShared, p) => p == Propagation::Systematic,
+        (Share::GlobalsShared, p) => matches!(p, Propagation::Systematic | Propagation::Bias),
     }
 }
 
@@ -97,6 +97,7 @@ pub fn propagate_legs(
     let sources = leg_terms(legs)?;
     for leg in legs {
         check(leg.model, field, survey, points)?;
+        crate::propagate::refuse_bias(leg.model)?;
     }
     let mut out = vec![Covariance::default(); n];
     let mut at_points = vec![Covariance::default(); points.len()];
@@ -122,7 +123,8 @@ pub fn propagate_legs(
             .collect();
         let mut carried = [0.0; 6];
         for (u, (s, source)) in state.iter().zip(&sources).enumerate() {
-            if !map.contains(&u) {
+            // A bias term adds no covariance (its sum is a bias, not an error).
+            if !map.contains(&u) && source.propagation != Propagation::Bias {
                 add_to(
                     &mut carried,
                     &s.carried(source.propagation == Propagation::Random),
@@ -153,6 +155,7 @@ pub fn propagate_legs(
             next_point: 0,
             at_points: vec![Covariance::default(); sorted.len()],
             kept: None,
+            bias: None,
         };
         walk.rows(&used, leg.start..end, &mut out, &mut None)?;
         for (t, &u) in map.iter().enumerate() {

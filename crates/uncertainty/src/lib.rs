@@ -19,7 +19,7 @@
 //! let inc = [0.0, 0.0, d(30.0), d(30.0)];
 //! let azi = [0.0, 0.0, d(90.0), d(90.0)];
 //! let tvd = [0.0, 500.0, 500.87, 932.0];
-//! let survey = Survey { md: &md, inc: &inc, azi: &azi, tvd: &tvd };
+//! let survey = Survey { md: &md, inc: &inc, azi: &azi, tvd: &tvd, toolface: None };
 //! let covariances = propagate(&model, &field, &survey, None)?;
 //! let [nn, ee, vv, ..] = covariances[3].nev_terms();
 //! // Errors grow down the well, and none is negative.
@@ -43,16 +43,20 @@ mod legs;
 mod model;
 mod propagate;
 mod survey;
+mod toolface;
 mod weights;
 
 pub use angles::{AngleErrors, angle_errors, angle_errors_at};
 pub use covariance::{Covariance, SixTerms};
 pub use error::{ModelError, UncertaintyError};
-pub use field::{Field, TieOn};
+pub use field::{DepthAt, Field, TieOn};
 pub use legs::{Leg, LegTerm, Share, leg_terms, propagate_legs, restarts};
 pub use model::{
     AssumedParameter, BundledModel, ErrorModel, HashCheck, LoadOptions, Propagation, RunVar,
     StationVar, Term, Var, Weights, XCL_TORTUOSITY_DEG_PER_100FT, bundled_models, bundled_names,
 };
-pub use propagate::{KEEP_LIMIT, Kept, PerSource, propagate, propagate_kept, propagate_with};
+pub use propagate::{
+    KEEP_LIMIT, Kept, PerSource, propagate, propagate_biased, propagate_kept, propagate_with,
+};
 pub use survey::{Survey, Virtual};
+pub use toolface::borehole_toolface;

@@ -23,6 +23,10 @@ pub enum Propagation {
     Well,
     /// The same in every well.
     Global,
+    /// A survey bias (SPE 67616 Eqs. A-17 to A-19): the magnitude is the error's mean, and
+    /// the term moves the most likely position instead of adding covariance. Summed as a
+    /// systematic term is.
+    Bias,
 }
 
 impl Propagation {
@@ -32,6 +36,7 @@ impl Propagation {
             "systematic" => Propagation::Systematic,
             "well" | "per well" => Propagation::Well,
             "global" => Propagation::Global,
+            "bias" => Propagation::Bias,
             _ => return None,
         })
     }
@@ -43,6 +48,7 @@ impl Propagation {
             Propagation::Systematic => "systematic",
             Propagation::Well => "well",
             Propagation::Global => "global",
+            Propagation::Bias => "bias",
         }
     }
 }
@@ -72,6 +78,10 @@ pub enum StationVar {
     /// this station's, so that `AzT - AzPrev` is the change of azimuth (the libraries'
     /// "Az difference < 180 deg").
     AzPrev,
+    /// The gravity toolface (rad) of the Rev 0-2 sensor terms: the survey's own
+    /// ([`crate::Survey::toolface`]), measured by the tool or the borehole's
+    /// (docs/model.md#the-toolface-of-the-rev-0-2-terms).
+    Tf,
 }
 
 /// A name in a formula that holds one value for the run (the reference field).
@@ -114,6 +124,18 @@ pub struct Weights {
     pub azimuth: Expr<Var>,
     /// The north, east and vertical limit forms at vertical, when the term has them.
     pub singular: Option<[Expr<Var>; 3]>,
+}
+
+impl Weights {
+    /// Every name the weights read (the singular forms' too), in order.
+    pub fn leaves(&self, out: &mut Vec<Var>) {
+        self.depth.leaves(out);
+        self.inclination.leaves(out);
+        self.azimuth.leaves(out);
+        if let Some(s) = &self.singular {
+            s.iter().for_each(|e| e.leaves(out));
+        }
+    }
 }
 
 /// One error source of a model, ready to evaluate.
@@ -269,7 +291,7 @@ impl HashCheck {
 }
 
 /// Library capabilities the engine evaluates (a term's `requires`).
-const SUPPORTED_CAPABILITIES: &[&str] = &["xcl_position_direct"];
+const SUPPORTED_CAPABILITIES: &[&str] = &["xcl_position_direct", "bias_terms"];
 
 impl Term {
     /// Whether the term's weights are given per station ([`Term::given`]) rather than by
@@ -507,7 +529,13 @@ impl ErrorModel {
                         file: file.to_string(),
                         id: id.clone(),
                     })?,
-                None => first,
+                // A term without its library is the first library's that has it (the SPE
+                // 90408 example models name `iscwsa:rev5` first and take most terms from
+                // `iscwsa:spe90408`); the first library's own refusal names it otherwise.
+                None => libraries
+                    .iter()
+                    .find(|l| l.terms.contains_key(&picked.term))
+                    .unwrap_or(first),
             };
             terms.push(resolve_term(
                 file,
@@ -559,13 +587,30 @@ impl ErrorModel {
 
     /// Whether a formula uses the magnetic azimuth (so the declination matters).
     pub fn uses_magnetic_azimuth(&self) -> bool {
-        let mut leaves = Vec::new();
-        for t in &self.terms {
-            t.weights.depth.leaves(&mut leaves);
-            t.weights.inclination.leaves(&mut leaves);
-            t.weights.azimuth.leaves(&mut leaves);
-        }
-        leaves.contains(&Var::Station(StationVar::AzM))
+        !self.terms_using(StationVar::AzM).is_empty()
+    }
+
+    /// The names of the model's bias terms (propagation [`Propagation::Bias`]).
+    pub fn bias_terms(&self) -> Vec<String> {
+        self.terms
+            .iter()
+            .filter(|t| t.propagation == Propagation::Bias)
+            .map(|t| t.name.clone())
+            .collect()
+    }
+
+    /// The names of the terms whose weights read `var` (`TF`: the terms that need a
+    /// toolface).
+    pub fn terms_using(&self, var: StationVar) -> Vec<String> {
+        self.terms
+            .iter()
+            .filter(|t| {
+                let mut leaves = Vec::new();
+                t.weights.leaves(&mut leaves);
+                leaves.contains(&Var::Station(var))
+            })
+            .map(|t| t.name.clone())
+            .collect()
     }
 
     /// The names of the run values the model's formulas use (so a caller can say which
@@ -573,13 +618,7 @@ impl ErrorModel {
     pub fn run_vars(&self) -> Vec<RunVar> {
         let mut leaves = Vec::new();
         for t in &self.terms {
-            let w = &t.weights;
-            w.depth.leaves(&mut leaves);
-            w.inclination.leaves(&mut leaves);
-            w.azimuth.leaves(&mut leaves);
-            if let Some(s) = &w.singular {
-                s.iter().for_each(|e| e.leaves(&mut leaves));
-            }
+            t.weights.leaves(&mut leaves);
         }
         let mut out: Vec<RunVar> = Vec::new();
         for v in leaves {
@@ -926,7 +965,7 @@ fn resolve_in_file(name: &str, model: &ModelFile) -> Result<Expr<Var>, String> {
         "EarthRate" => run(RunVar::EarthRate),
         "Pi" => Ok(Expr::Num(std::f64::consts::PI)),
         "RAD" => Ok(Expr::Num(std::f64::consts::PI / 180.0)),
-        "TF" => Err("variable 'TF' (toolface) is not known from a survey listing".into()),
+        "TF" => station(S::Tf),
         _ => match model.parameters.get(name) {
             Some(p) => {
                 let value = p
@@ -969,7 +1008,12 @@ mod tests {
             match ErrorModel::bundled(&id) {
                 Ok(m) => {
                     assert!(!m.terms.is_empty() || id == "A030Ua", "{id}");
-                    assert_eq!(ErrorModel::bundled(&short).unwrap().id, m.id); // ok: test
+                    // A short name two files share (`ISCWSA MWD Rev4`: the published
+                    // model and the project's copy of it) names the first.
+                    let shared = bundled_names().iter().filter(|(_, s)| *s == short).count();
+                    if shared == 1 {
+                        assert_eq!(ErrorModel::bundled(&short).unwrap().id, m.id); // ok: test
+                    }
                 }
                 Err(e) => {
                     // Gyro tools only: the inclination-only codes read with the default
@@ -1035,7 +1079,7 @@ mod tests {
     fn every_file_of_the_models_folder_is_bundled() {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
         let mut files = Vec::new();
-        for dir in ["generic_iscwsa", "boresight", "library/iscwsa"] {
+        for dir in ["generic_iscwsa", "iscwsa", "boresight", "library/iscwsa"] {
             let entries = std::fs::read_dir(root.join(dir)).unwrap(); // ok: test
             for entry in entries {
                 let path = entry.unwrap().path(); // ok: test
@@ -1134,11 +1178,22 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.starts_with("bad.json"), "{e}");
-        // Rev 0 terms use the toolface.
-        let rev0 = r#"{"metadata":{"model_id":"t:x"},"libraries":[{"id":"iscwsa:rev0"}],"terms":[{"term":"ABX","magnitude":1}]}"#;
-        let e = ErrorModel::from_json(rev0, "r.json", "", None)
+        // Rev 0 terms use the toolface: a survey without one is refused, naming them.
+        let rev0 = r#"{"metadata":{"model_id":"t:x"},"libraries":[{"id":"iscwsa:rev0"}],"terms":[{"term":"ABX","magnitude":1},{"term":"DRFR","magnitude":1}]}"#;
+        let m = ErrorModel::from_json(rev0, "r.json", "", None).unwrap(); // ok: test
+        assert_eq!(m.terms_using(StationVar::Tf), vec!["ABX".to_string()]);
+        let (md, inc, azi) = ([0.0, 100.0], [0.0, 0.5], [0.0, 0.5]);
+        let survey = crate::Survey::new(&md, &inc, &azi, &md);
+        let field = crate::Field::new(9.8, 50_000.0, 1.0);
+        let e = crate::propagate(&m, &field, &survey, None)
             .unwrap_err()
             .to_string();
-        assert!(e.contains("r.json") && e.contains("ABX"), "{e}");
+        assert!(
+            e.contains("t:x") && e.contains("ABX") && !e.contains("DRFR"),
+            "{e}"
+        );
+        let tf = [0.0, f64::NAN];
+        let e = crate::propagate(&m, &field, &survey.with_toolface(&tf), None).unwrap_err();
+        assert!(e.to_string().contains("row 1"), "{e}");
     }
 }

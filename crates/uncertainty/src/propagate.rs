@@ -8,7 +8,7 @@
 
 use crate::UncertaintyError;
 use crate::covariance::{Covariance, SixTerms, add_to, outer, to_matrix};
-use crate::field::{Field, TieOn};
+use crate::field::{DepthAt, Field, TieOn};
 use crate::model::ErrorModel;
 use crate::survey::{Survey, Virtual};
 use crate::weights::{
@@ -80,7 +80,20 @@ pub fn propagate_with(
     per_source: Option<PerSource<'_>>,
     points: &[Virtual],
 ) -> Result<(Vec<Covariance>, Vec<Covariance>), UncertaintyError> {
-    walk_down(model, field, survey, per_source, points, false).map(|(s, p, _)| (s, p))
+    walk_down(model, field, survey, per_source, points, false, false).map(|w| (w.0, w.1))
+}
+
+/// [`propagate`] (which refuses a model with bias terms, as every walk that applies no bias
+/// does), and the survey bias at every station: the sum of the model's bias terms
+/// (SPE 67616 Eqs. ), north, east and vertical in metres, from the survey to the
+/// most likely position. Zero at every station for a model without bias terms.
+pub fn propagate_biased(
+    model: &ErrorModel,
+    field: &Field,
+    survey: &Survey<'_>,
+    per_source: Option<PerSource<'_>>,
+) -> Result<(Vec<Covariance>, Vec<[f64; 3]>), UncertaintyError> {
+    walk_down(model, field, survey, per_source, &[], false, true).map(|w| (w.0, w.3))
 }
 
 /// [`propagate_with`], keeping what later points need ([`Kept`]) when `keep` is set and the
@@ -94,7 +107,7 @@ pub fn propagate_kept(
     points: &[Virtual],
     keep: bool,
 ) -> Result<(Vec<Covariance>, Vec<Covariance>, Option<Kept>), UncertaintyError> {
-    walk_down(model, field, survey, per_source, points, keep)
+    walk_down(model, field, survey, per_source, points, keep, false).map(|w| (w.0, w.1, w.2))
 }
 
 /// Stations × terms kept at most by [`propagate_kept`] (176 bytes each: 23 MB), beyond
@@ -152,6 +165,7 @@ impl Kept {
             next_point: 0,
             at_points: vec![Covariance::default(); sorted.len()],
             kept: None,
+            bias: None,
         };
         while let Some(v) = sorted.get(walk.next_point) {
             let k = v.interval;
@@ -216,6 +230,23 @@ pub(crate) fn check(
     if survey.inc.len() != n || survey.azi.len() != n || survey.tvd.len() != n {
         return Err(UncertaintyError::Lengths);
     }
+    match survey.toolface {
+        Some(tf) if tf.len() != n => return Err(UncertaintyError::Lengths),
+        Some(tf) => {
+            if let Some(row) = tf.iter().position(|t| !t.is_finite()) {
+                return Err(UncertaintyError::Toolface { row });
+            }
+        }
+        None => {
+            let terms = model.terms_using(crate::StationVar::Tf);
+            if !terms.is_empty() {
+                return Err(UncertaintyError::NoToolface {
+                    model: model.id.clone(),
+                    terms,
+                });
+            }
+        }
+    }
     for (what, value) in [
         ("gravity", field.gravity),
         ("total field", field.b_total),
@@ -256,8 +287,17 @@ pub(crate) fn check(
     Ok(())
 }
 
-/// The walk down the well, keeping [`Kept`] when asked and short enough.
-#[allow(clippy::type_complexity)] // the three results of one walk
+/// What one walk down the well gives: the covariances at the stations and the points, what
+/// later points need ([`Kept`]), and the bias at the stations (when asked).
+type Walked = (
+    Vec<Covariance>,
+    Vec<Covariance>,
+    Option<Kept>,
+    Vec<[f64; 3]>,
+);
+
+/// The walk down the well, keeping [`Kept`] when asked and short enough, and summing the
+/// bias terms when `bias`.
 fn walk_down(
     model: &ErrorModel,
     field: &Field,
@@ -265,9 +305,13 @@ fn walk_down(
     mut per_source: Option<PerSource<'_>>,
     points: &[Virtual],
     keep: bool,
-) -> Result<(Vec<Covariance>, Vec<Covariance>, Option<Kept>), UncertaintyError> {
+    bias: bool,
+) -> Result<Walked, UncertaintyError> {
     let n = survey.md.len();
     check(model, field, survey, points)?;
+    if !bias {
+        refuse_bias(model)?;
+    }
     let bound = bind(model, field)?;
     let surface_allowance = field
         .first_station_allowance
@@ -276,7 +320,7 @@ fn walk_down(
     let mut out = vec![Covariance::default(); n];
     let mut at_points = vec![Covariance::default(); points.len()];
     if n < 2 {
-        return Ok((out, at_points, None));
+        return Ok((out, at_points, None, vec![[0.0; 3]; n]));
     }
     let used = used_columns(&bound);
     let (order, sorted, point_weights) = point_weights(&bound, &used, model, field, survey, points);
@@ -299,12 +343,14 @@ fn walk_down(
                 Vec::with_capacity(n * bound.len()),
             )
         }),
+        bias: bias.then(|| vec![[0.0; 3]; n]),
     };
     walk.rows(&used, 0..n, &mut out, &mut per_source)?;
     for (j, &i) in order.iter().enumerate() {
         at_points[i] = walk.at_points[j];
     }
     let kept = walk.kept.take();
+    let biases = walk.bias.take().unwrap_or_default();
     drop(walk); // its borrow of `bound`
     let kept = kept.map(|(running, weights)| Kept {
         bound,
@@ -314,7 +360,19 @@ fn walk_down(
         running,
         weights,
     });
-    Ok((out, at_points, kept))
+    Ok((out, at_points, kept, biases))
+}
+
+/// A model with bias terms is refused where its bias is not applied.
+pub(crate) fn refuse_bias(model: &ErrorModel) -> Result<(), UncertaintyError> {
+    let terms = model.bias_terms();
+    if terms.is_empty() {
+        return Ok(());
+    }
+    Err(UncertaintyError::BiasNotApplied {
+        model: model.id.clone(),
+        terms,
+    })
 }
 
 /// The columns the terms' weights read.
@@ -348,6 +406,8 @@ pub(crate) struct Walk<'a> {
     /// When kept ([`Kept`]): the running sums and weights of every term at every station
     /// reached so far.
     pub(crate) kept: Option<(Vec<Running>, Vec<[f64; 6]>)>,
+    /// When asked: the bias terms' sum at every station of the survey.
+    pub(crate) bias: Option<Vec<[f64; 3]>>,
 }
 
 /// The leg derivatives at a station (SPE 67616 Appendix A): what multiplies a term's
@@ -368,6 +428,10 @@ struct Levers {
     /// The leg that ends here.
     d_md: f64,
     vertical: bool,
+    /// The along-hole direction here, and whether this station's uncertainty is at its
+    /// assigned depth ([`DepthAt::Assigned`]: its own depth error then does not count).
+    t_here: [f64; 3],
+    assigned: bool,
 }
 
 fn direction(inc: f64, azi: f64) -> ([f64; 3], [f64; 3], [f64; 3]) {
@@ -396,6 +460,8 @@ impl Levers {
             half_both: 0.5 * leg,
             d_md: 0.0,
             vertical: inc < field.vertical_inc_limit,
+            t_here: [0.0; 3],
+            assigned: false,
         }
     }
 
@@ -444,6 +510,8 @@ impl Levers {
             half_both: 0.5 * (arm + d_md_next),
             d_md,
             vertical,
+            t_here,
+            assigned: field.depth_at == DepthAt::Assigned,
         }
     }
 }
@@ -486,7 +554,11 @@ fn error_vectors(b: &Bound, w: [f64; 6], l: &Levers) -> Result<([f64; 3], [f64; 
         std::array::from_fn(|i| wi * l.dt_di[i] + wa * l.dt_da[i])
     };
     let sd = b.sigma * wd;
-    let e_star = std::array::from_fn(|i| sd * l.a_depth[i] + b.sigma * l.half_arm * turn[i]);
+    // At an assigned depth the station's own depth error is not along the hole.
+    let own_depth = if l.assigned { sd } else { 0.0 };
+    let e_star = std::array::from_fn(|i| {
+        sd * l.a_depth[i] + b.sigma * l.half_arm * turn[i] - own_depth * l.t_here[i]
+    });
     let e = std::array::from_fn(|i| sd * l.ab_depth[i] + b.sigma * l.half_both * turn[i]);
     Ok((e_star, e))
 }
@@ -590,6 +662,9 @@ impl Walk<'_> {
             );
             let mut total = [0.0; 6];
             for (t, b) in self.bound.iter().enumerate() {
+                if b.bias {
+                    continue; // a bias, not an error
+                }
                 let r = &self.running[t];
                 let pw = &self.point_weights.w[t];
                 let wv = std::array::from_fn(|f| pw[f][j]);
@@ -708,6 +783,18 @@ impl Walk<'_> {
                 let (e_star, e) = error_vectors(b, w_k(t), &l)
                     .map_err(|bad| self.fail(t, bad, self.survey.md[k], k))?;
                 let r = &mut self.running[t];
+                if b.bias {
+                    let s: [f64; 3] = std::array::from_fn(|i| r.systematic_sum[i] + e_star[i]);
+                    for (sum, x) in r.systematic_sum.iter_mut().zip(e) {
+                        *sum += x;
+                    }
+                    if let Some(bias) = self.bias.as_mut() {
+                        for (sum, x) in bias[k].iter_mut().zip(s) {
+                            *sum += x;
+                        }
+                    }
+                    continue;
+                }
                 let contribution = if b.random {
                     let mut c = outer(&e_star);
                     add_to(&mut c, &r.random_sum);
@@ -828,6 +915,7 @@ mod tests {
             inc: &inc,
             azi: &azi,
             tvd: &tvd,
+            toolface: None,
         };
         let field = Field::new(9.80665, 50_000.0, d(65.0));
         // Columns: ∂I, ∂A, then ∂t (north, east, vertical) = ∂I ∂t/∂I.

@@ -13,6 +13,32 @@ pub struct Survey<'a> {
     pub azi: &'a [f64],
     /// TVDs, m.
     pub tvd: &'a [f64],
+    /// The gravity toolface at each station, rad, where the Rev 0-2 sensor terms need
+    /// one: the tool's measured toolface, or the borehole's ([`crate::borehole_toolface`],
+    /// docs/model.md#the-toolface-of-the-rev-0-2-terms). A model that needs it is refused
+    /// on a survey without it.
+    pub toolface: Option<&'a [f64]>,
+}
+
+impl<'a> Survey<'a> {
+    /// A survey of these columns, without a toolface.
+    pub fn new(md: &'a [f64], inc: &'a [f64], azi: &'a [f64], tvd: &'a [f64]) -> Self {
+        Self {
+            md,
+            inc,
+            azi,
+            tvd,
+            toolface: None,
+        }
+    }
+
+    /// The same survey with `toolface` at its stations.
+    pub fn with_toolface(self, toolface: &'a [f64]) -> Self {
+        Self {
+            toolface: Some(toolface),
+            ..self
+        }
+    }
 }
 
 /// A point between two stations of the survey (the closest approach of an offset well):

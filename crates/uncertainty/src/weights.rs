@@ -23,10 +23,10 @@ pub(crate) const POSITION_DIRECT_VERTICAL_INC: f64 = 1e-12;
 
 /// The block's columns: one per [`StationVar`] (at `StationVar as usize`), then
 /// [`INC_NEAR_VERTICAL`].
-const INC_NEAR_VERTICAL: usize = 9;
-const _: () = assert!(StationVar::AzPrev as usize + 1 == INC_NEAR_VERTICAL);
+const INC_NEAR_VERTICAL: usize = 10;
+const _: () = assert!(StationVar::Tf as usize + 1 == INC_NEAR_VERTICAL);
 
-const COLUMNS: usize = 10;
+const COLUMNS: usize = 11;
 
 /// Columns with the sine, cosine and tangent of each station column after them: the
 /// formulas take `Sin(Inc)`, `Cos(AzM)`, ... dozens of times over, and each is worked out
@@ -193,8 +193,11 @@ fn map2(f: Fun2, out: &mut [f64], y: impl Fn(usize) -> f64) {
 /// One term bound to a run.
 #[derive(Debug)]
 pub(crate) struct Bound {
+    /// 1σ, or the mean of a bias term.
     pub(crate) sigma: f64,
     pub(crate) random: bool,
+    /// A bias term: summed as a systematic one, adding no covariance.
+    pub(crate) bias: bool,
     pub(crate) position_direct: bool,
     pub(crate) weights: [Node; 3],
     pub(crate) singular: Option<[Node; 3]>,
@@ -310,6 +313,7 @@ pub(crate) fn bind(model: &ErrorModel, field: &Field) -> Result<Vec<Bound>, Unce
             Ok(Bound {
                 sigma: t.magnitude,
                 random: t.propagation == Propagation::Random,
+                bias: t.propagation == Propagation::Bias,
                 position_direct: pd,
                 weights,
                 singular,
@@ -318,10 +322,11 @@ pub(crate) fn bind(model: &ErrorModel, field: &Field) -> Result<Vec<Bound>, Unce
         .collect()
 }
 
-/// One row of the columns: a station at (md, inc, azi, tvd) whose previous station is
-/// `prev` (md, inc, azi).
-fn push_row(cols: &mut [Vec<f64>], field: &Field, here: [f64; 4], prev: [f64; 3]) {
-    let [md, inc, azi, tvd] = here;
+/// One row of the columns: a station at (md, inc, azi, tvd, toolface) whose previous
+/// station is `prev` (md, inc, azi).
+fn push_row(cols: &mut [Vec<f64>], field: &Field, here: [f64; 5], prev: [f64; 3]) {
+    let [md, inc, azi, tvd, tf] = here;
+    cols[StationVar::Tf as usize].push(tf);
     let azt = wrap_tau(azi + field.convergence);
     let azt_prev = wrap_tau(prev[2] + field.convergence);
     cols[StationVar::Inc as usize].push(inc);
@@ -367,7 +372,13 @@ pub(crate) fn fill_columns(
             }
             _ => [s.md[k - 1], s.inc[k - 1], s.azi[k - 1]],
         };
-        push_row(cols, field, [s.md[k], s.inc[k], s.azi[k], s.tvd[k]], prev);
+        let tf = s.toolface.map_or(0.0, |t| t[k]);
+        push_row(
+            cols,
+            field,
+            [s.md[k], s.inc[k], s.azi[k], s.tvd[k], tf],
+            prev,
+        );
     }
 }
 
@@ -399,10 +410,20 @@ pub(crate) fn fill_virtual_columns(
     }
     for v in points {
         let k = v.interval;
+        let tf = s.toolface.map_or(0.0, |t| {
+            let span = s.md[k + 1] - s.md[k];
+            let f = if span > 0.0 {
+                (v.md - s.md[k]) / span
+            } else {
+                0.0
+            };
+            // The shorter way round between the interval's two toolfaces.
+            t[k] + f * wrap_pi_upper(t[k + 1] - t[k])
+        });
         push_row(
             cols,
             field,
-            [v.md, v.inc, v.azi, v.tvd],
+            [v.md, v.inc, v.azi, v.tvd, tf],
             [s.md[k], s.inc[k], s.azi[k]],
         );
     }

@@ -73,6 +73,7 @@ fn rev4_sigmas_of_every_standard_set_well() {
             inc: &w.inc,
             azi: &w.azi,
             tvd: &w.tvd,
+            toolface: None,
         };
         // The set's convention: the slot allowance at the surface; the sidetrack's tie-on
         // (offset 10, on the reference at 900 m) carried uncorrelated.

@@ -108,6 +108,7 @@ fn legs_of_one_tool_sharing_everything_are_one_survey() {
         inc: &inc,
         azi: &azi,
         tvd: &tvd,
+        toolface: None,
     };
     let pts = points(&md, &inc, &azi, &tvd);
     for name in ["A001Mc", "A013Mc", "MWD+SRGM+AX", "iscwsa-mwd-rev4"] {
@@ -141,6 +142,7 @@ fn a_restarted_term_is_the_sum_of_its_legs_alone() {
         inc: &inc,
         azi: &azi,
         tvd: &tvd,
+        toolface: None,
     };
     let pts = points(&md, &inc, &azi, &tvd);
     let full = model("A001Mc");
@@ -191,6 +193,7 @@ fn a_term_absent_below_keeps_its_sum() {
         inc: &inc,
         azi: &azi,
         tvd: &tvd,
+        toolface: None,
     };
     let top = model("A001Mc");
     let none = empty();
@@ -222,6 +225,7 @@ fn a_name_with_two_modes_and_legs_out_of_order_are_refused() {
         inc: &inc,
         azi: &azi,
         tvd: &tvd,
+        toolface: None,
     };
     let a = model("A001Mc");
     let mut b = a.clone();

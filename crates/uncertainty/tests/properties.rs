@@ -5,7 +5,10 @@
 
 use boresight_uncertainty::clearance::{OffsetIndex, Well, closest};
 use boresight_uncertainty::expr::{self, Expr, Fun1, Fun2};
-use boresight_uncertainty::{Covariance, ErrorModel, Field, Survey, bundled_names, propagate};
+use boresight_uncertainty::{
+    Covariance, ErrorModel, Field, Survey, borehole_toolface, bundled_names, propagate,
+    propagate_biased,
+};
 use proptest::prelude::*;
 
 /// A random formula over one variable `x`.
@@ -135,7 +138,29 @@ fn readable_models() -> &'static [ErrorModel] {
 #[test]
 fn every_readable_model_propagates_to_95_degrees() {
     let models = readable_models();
-    assert!(models.len() >= 47, "{} models read", models.len());
+    // Every bundled model but the gyro ones (survey modes, not evaluated yet) reads.
+    let refused: Vec<String> = bundled_names()
+        .into_iter()
+        .map(|(id, _)| id)
+        .filter(|id| ErrorModel::bundled(id).is_err())
+        .collect();
+    assert_eq!(
+        refused,
+        [
+            "A019Gb",
+            "A020Gb",
+            "A021Gc",
+            "A022Gb",
+            "A023Gb",
+            "SPE90408_Ex1",
+            "SPE90408_Ex2",
+            "SPE90408_Ex3",
+            "SPE90408_Ex4",
+            "SPE90408_Ex5",
+            "SPE90408_Ex6"
+        ]
+    );
+    assert_eq!(models.len(), 69);
     let (mut md, mut inc, mut azi) = (Vec::new(), Vec::new(), Vec::new());
     for k in 0..160 {
         let m = 30.0 * k as f64;
@@ -150,18 +175,16 @@ fn every_readable_model_propagates_to_95_degrees() {
     let t = tvd(&md, &inc);
     let mut f = field();
     f.latitude = Some(60f64.to_radians());
-    let survey = Survey {
-        md: &md,
-        inc: &inc,
-        azi: &azi,
-        tvd: &t,
-    };
+    // The Rev 0-2 sensor terms read the toolface: the borehole's.
+    let tf = borehole_toolface(&inc, &azi);
+    let survey = Survey::new(&md, &inc, &azi, &t).with_toolface(&tf);
     for model in models {
-        let cov =
-            propagate(model, &f, &survey, None).unwrap_or_else(|e| panic!("{}: {e}", model.id));
+        // The walk that applies the bias (the others refuse a model with bias terms).
+        let (cov, bias) = propagate_biased(model, &f, &survey, None)
+            .unwrap_or_else(|e| panic!("{}: {e}", model.id));
         for (k, c) in cov.iter().enumerate() {
             assert!(
-                c.nev.iter().all(|x| x.is_finite()),
+                c.nev.iter().all(|x| x.is_finite()) && bias[k].iter().all(|x| x.is_finite()),
                 "{} at station {k}",
                 model.id
             );
@@ -177,11 +200,13 @@ proptest! {
         let t = tvd(&md, &inc);
         let mut f = field();
         f.latitude = Some(60f64.to_radians());
-        let survey = Survey { md: &md, inc: &inc, azi: &azi, tvd: &t };
+        let tf = borehole_toolface(&inc, &azi);
+        let survey = Survey::new(&md, &inc, &azi, &t).with_toolface(&tf);
         for model in readable_models() {
-            let cov = propagate(model, &f, &survey, None)
+            let (cov, bias) = propagate_biased(model, &f, &survey, None)
                 .map_err(|e| TestCaseError::fail(format!("{}: {e}", model.id)))?;
             prop_assert!(cov.iter().all(|c| c.nev.iter().all(|x| x.is_finite())), "{}", model.id);
+            prop_assert!(bias.iter().flatten().all(|x| x.is_finite()), "{}", model.id);
         }
     }
 
@@ -198,7 +223,7 @@ proptest! {
     fn covariances_are_symmetric_positive_semi_definite((md, inc, azi) in well()) {
         let t = tvd(&md, &inc);
         let model = ErrorModel::bundled("A001Mc").unwrap();
-        let cov = propagate(&model, &field(), &Survey { md: &md, inc: &inc, azi: &azi, tvd: &t }, None).unwrap();
+        let cov = propagate(&model, &field(), &Survey { md: &md, inc: &inc, azi: &azi, tvd: &t, toolface: None }, None).unwrap();
         for c in &cov {
             prop_assert!((c.nev - c.nev.transpose()).abs().max() == 0.0);
             let eig = c.nev.symmetric_eigenvalues();
@@ -215,7 +240,7 @@ proptest! {
         for term in &mut scaled.terms {
             term.magnitude *= k;
         }
-        let survey = Survey { md: &md, inc: &inc, azi: &azi, tvd: &t };
+        let survey = Survey { md: &md, inc: &inc, azi: &azi, tvd: &t, toolface: None };
         let a = propagate(&model, &field(), &survey, None).unwrap();
         let b = propagate(&scaled, &field(), &survey, None).unwrap();
         for (x, y) in a.iter().zip(&b) {

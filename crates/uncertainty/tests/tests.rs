@@ -3,4 +3,5 @@
 mod clearance_sigmas;
 mod legs;
 mod properties;
+mod spe67616;
 mod workbooks;

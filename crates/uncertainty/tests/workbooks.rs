@@ -18,14 +18,14 @@ fn fixture(name: &str) -> PathBuf {
 
 /// A workbook listing: its header field and rows.
 pub(crate) struct Workbook {
-    field: Field,
-    feet: bool,
-    md: Vec<f64>,
-    inc: Vec<f64>,
-    azi: Vec<f64>,
-    tvd: Vec<f64>,
+    pub(crate) field: Field,
+    pub(crate) feet: bool,
+    pub(crate) md: Vec<f64>,
+    pub(crate) inc: Vec<f64>,
+    pub(crate) azi: Vec<f64>,
+    pub(crate) tvd: Vec<f64>,
     /// NN EE VV NE NV EV HH LL AA HL HA LA, m².
-    expected: Vec<[f64; 12]>,
+    pub(crate) expected: Vec<[f64; 12]>,
 }
 
 fn header_value(header: &str, key: &str) -> f64 {
@@ -94,6 +94,7 @@ fn compute(w: &Workbook, model: &ErrorModel) -> Vec<Covariance> {
         inc: &w.inc,
         azi: &w.azi,
         tvd: &w.tvd,
+        toolface: None,
     };
     propagate(model, &w.field, &survey, None).unwrap()
 }
@@ -236,6 +237,7 @@ fn per_source_sheets() {
             inc: &w.inc,
             azi: &w.azi,
             tvd: &w.tvd,
+            toolface: None,
         };
         let mut by_source: BTreeMap<(usize, String), [f64; 6]> = BTreeMap::new();
         let mut cb = |k: usize, t: usize, c: &Covariance| {
@@ -307,6 +309,7 @@ fn a_point_between_stations_is_a_station_there() {
         inc: &w.inc,
         azi: &w.azi,
         tvd: &w.tvd,
+        toolface: None,
     };
     let mut points = Vec::new();
     for k in [0usize, 1, 5, 40, 77, 120, 140] {
@@ -335,6 +338,7 @@ fn a_point_between_stations_is_a_station_there() {
             inc: &inc,
             azi: &azi,
             tvd: &tvd,
+            toolface: None,
         };
         let want = propagate(&model, &w.field, &cut, None).unwrap();
         let want = want.last().unwrap();
@@ -360,6 +364,7 @@ fn points_of_a_kept_propagation_are_those_of_the_walk() {
         inc: &w.inc,
         azi: &w.azi,
         tvd: &w.tvd,
+        toolface: None,
     };
     let n = w.md.len();
     // Two points in every interval, given out of order.

@@ -435,6 +435,20 @@ pub struct ErrorModelArgs {
     #[arg(long, value_name = "DEG/100FT", value_parser = non_negative,
           default_value_t = XCL_TORTUOSITY_DEG_PER_100FT)]
     pub xcl_tortuosity: f64,
+    /// The toolface the Rev 0-2 sensor terms (the ISCWSA MWD Rev0-Rev2 models) read:
+    /// measured = each station's own, as process solves it (a station list has none, and
+    /// such a model is refused on it); borehole = the toolface of the hole's own curvature
+    /// at each station, as SPE 67616 Table 3 takes it.
+    #[arg(long, value_enum, default_value_t = ToolfaceArg::Measured)]
+    pub toolface: ToolfaceArg,
+}
+
+/// `--toolface`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum ToolfaceArg {
+    #[default]
+    Measured,
+    Borehole,
 }
 
 /// `--first-station-allowance`.
@@ -495,6 +509,7 @@ impl ErrorModelArgs {
             },
             per_source: self.error_sources.is_some(),
             ellipse_sigma: self.sigma,
+            borehole_toolface: self.toolface == ToolfaceArg::Borehole,
         }
     }
 }

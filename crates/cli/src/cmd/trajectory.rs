@@ -6,7 +6,9 @@ use std::path::PathBuf;
 use anyhow::{Result, anyhow};
 use boresight_formats::write_table_with;
 use boresight_pipeline::{Units, position_uncertainty, uncertainty_at_points};
-use boresight_render::{Rows, error_sources_table, trajectory_output, trajectory_summary};
+use boresight_render::{
+    RowUncertainty, Rows, error_sources_table, trajectory_output, trajectory_summary,
+};
 
 use crate::args::{ErrorModelArgs, FieldArgs, NorthArgs, SurveyArgs, TextArgs, finite, positive};
 use crate::{Outcome, survey_input};
@@ -117,17 +119,19 @@ pub fn run(args: &Args) -> Result<Outcome> {
             tie_in_rows: t.len() - stations,
         },
     };
-    let row_covariances = covariance.as_ref().map(|(all, at_rows)| match points {
-        Some(_) => at_rows.as_slice(),
-        None => all.covariances.as_slice(),
-    });
-    let table = trajectory_output(
-        t,
-        rows,
-        &tie_in,
-        &source,
-        uncertainty.as_ref().zip(row_covariances),
-    );
+    let row_uncertainty =
+        uncertainty
+            .as_ref()
+            .zip(covariance.as_ref())
+            .map(|(settings, (all, at_rows))| RowUncertainty {
+                settings,
+                covariances: match points {
+                    Some(_) => at_rows.as_slice(),
+                    None => all.covariances.as_slice(),
+                },
+                bias: all.bias.as_deref(),
+            });
+    let table = trajectory_output(t, rows, &tie_in, &source, row_uncertainty);
     write_table_with(table, &args.output, &args.text.options())?;
     if let Some(w) = radians {
         eprintln!("{w}");
