@@ -458,3 +458,36 @@ fn rev0_models_take_the_borehole_toolface_and_report_the_bias() {
         .code(2)
         .stderr(predicates::str::contains("AMIB"));
 }
+
+/// `process` gives the Rev 0 sensor terms each station's solved toolface: the run reads,
+/// every sigma is finite, and it differs from the same run under the borehole's toolface
+/// (the demo probe turns at every station; the hole's curvature does not).
+#[test]
+fn process_gives_rev0_models_the_measured_toolface() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |extra: &[&str]| {
+        let out = dir.path().join("run.csv");
+        boresight()
+            .args(["process", &fixture("logs/demo_ros2.mcap")])
+            .args(["--calibration", &fixture("solve/probe.toml")])
+            .args([
+                "--declination",
+                "3.5",
+                "--ref-b-total",
+                "50000",
+                "--ref-dip",
+                "65",
+            ])
+            .args(["--error-model", "MWD_Rev0", "-o", out.to_str().unwrap()])
+            .args(extra)
+            .assert()
+            .success();
+        Csv::read(&out).col("sigma_l")
+    };
+    let measured = run(&[]);
+    let borehole = run(&["--toolface", "borehole"]);
+    assert!(measured.iter().chain(&borehole).all(|s| s.is_finite()));
+    let last = measured.len() - 1;
+    assert!(measured[last] > 0.0 && borehole[last] > 0.0);
+    assert_ne!(measured[last], borehole[last]);
+}
