@@ -795,3 +795,38 @@ fn a_well_file_scans_its_field() {
         "{stderr}"
     );
 }
+
+/// A Rev 0 tool in a well file reads the toolface: refused without one (naming the leg and
+/// the terms), and with the borehole's the well runs under it.
+#[test]
+fn a_rev0_tool_in_a_well_takes_the_borehole_toolface() {
+    let dir = tempfile::tempdir().unwrap();
+    let gyro = fixture("well/gyro_top.csv");
+    let well = dir.path().join("W.toml");
+    std::fs::write(
+        &well,
+        format!(
+            "name = \"W\"\nunits = \"m\"\nslot = {{ tvd = 0.0, north = 0.0, east = 0.0 }}\n\
+             [field]\nb_total = 50000.0\ndip = 65.0\ndeclination = 3.5\n\
+             [[leg]]\nsurvey = {gyro:?}\ntool = \"MWD_Rev0\"\nrun = \"r1\"\n"
+        ),
+    )
+    .unwrap();
+    let out = dir.path().join("out.csv");
+    let refused = boresight()
+        .args(["well", well.to_str().unwrap(), "-o", out.to_str().unwrap()])
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8_lossy(&refused.get_output().stderr).to_string();
+    assert!(
+        stderr.contains("leg 1") && stderr.contains("toolface") && stderr.contains("ABX"),
+        "{stderr}"
+    );
+    boresight()
+        .args(["well", well.to_str().unwrap(), "-o", out.to_str().unwrap()])
+        .args(["--toolface", "borehole"])
+        .assert()
+        .success();
+    let sigma = Csv::read(&out).col("sigma_l");
+    assert!(sigma.iter().all(|s| s.is_finite()) && *sigma.last().unwrap() > 0.0);
+}

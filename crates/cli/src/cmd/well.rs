@@ -11,7 +11,7 @@ use boresight_pipeline::{
 use boresight_render::{overlap_summary, overlaps_table, trajectory_summary, well_output};
 
 use crate::Outcome;
-use crate::args::{MethodArg, TextArgs, finite, non_negative, positive};
+use crate::args::{MethodArg, TextArgs, ToolfaceArg, finite, non_negative, positive};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -42,6 +42,11 @@ pub struct Args {
     #[arg(long, value_name = "DEG/100FT", value_parser = non_negative,
           default_value_t = boresight_pipeline::XCL_TORTUOSITY_DEG_PER_100FT)]
     pub xcl_tortuosity: f64,
+    /// The toolface a Rev 0-2 tool's sensor terms read: borehole = the toolface of the
+    /// hole's own curvature (as `trajectory --toolface`); measured refuses such a tool (the
+    /// joined well carries no run's own toolface).
+    #[arg(long, value_enum, default_value_t = ToolfaceArg::Measured)]
+    pub toolface: ToolfaceArg,
     /// Write the overlap QC (each leg's own stations above its start against the leg
     /// above): leg, md, d_inc, d_azi, lim_inc, lim_azi, ok.
     #[arg(long, value_name = "FILE")]
@@ -64,6 +69,7 @@ pub fn run(args: &Args) -> Result<Outcome> {
         uncertainty: UncertaintyOptions {
             gravity_mps2: args.gravity_mps2,
             ellipse_sigma: args.sigma,
+            borehole_toolface: args.toolface == ToolfaceArg::Borehole,
             ..UncertaintyOptions::default()
         },
         overlap_k: args.k,
