@@ -326,8 +326,12 @@ fn run_uncertainty(
     let tie_in_rows = surveyed.trajectory.len() - surveyed.stations.len();
     // The Rev 0-2 sensor terms read each station's measured toolface, unless the settings
     // take the borehole's.
+    let needs_toolface = !u
+        .model
+        .terms_using(boresight_uncertainty::StationVar::Tf)
+        .is_empty();
     let toolface = match &u.toolface {
-        Toolface::Absent => Toolface::Measured(
+        Toolface::Absent if needs_toolface => Toolface::Measured(
             surveyed
                 .stations
                 .iter()
@@ -336,10 +340,6 @@ fn run_uncertainty(
         ),
         other => other.clone(),
     };
-    let needs_toolface = !u
-        .model
-        .terms_using(boresight_uncertainty::StationVar::Tf)
-        .is_empty();
     match u.for_run(
         &settings.solver,
         &surveyed.stations,

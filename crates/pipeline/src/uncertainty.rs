@@ -242,6 +242,19 @@ impl EngineSurvey {
         Ok(self)
     }
 
+    /// The survey of a well under several tools' settings: the borehole's toolface where
+    /// one of them asks for it (a joined well carries no run's measured toolface).
+    pub(crate) fn for_legs<'s>(
+        trajectory: &Trajectory,
+        settings: impl Iterator<Item = &'s UncertaintySettings> + Clone,
+    ) -> Result<Self, PipelineError> {
+        let toolface = match settings.clone().any(|u| u.toolface == Toolface::Borehole) {
+            true => Toolface::Borehole,
+            false => Toolface::Absent,
+        };
+        Self::of(trajectory).with_toolface(&toolface, settings.map(|u| &u.model))
+    }
+
     pub(crate) fn survey(&self) -> boresight_uncertainty::Survey<'_> {
         boresight_uncertainty::Survey {
             md: &self.md,

@@ -14,7 +14,7 @@ use boresight_uncertainty::{Covariance, ErrorModel, LoadOptions};
 use rayon::prelude::*;
 
 use crate::setup::{FieldValues, ReferenceField, Site, UncertaintyOptions};
-use crate::uncertainty::{EngineSurvey, Toolface, UncertaintySettings};
+use crate::uncertainty::{EngineSurvey, UncertaintySettings};
 use crate::well_model::WellModel;
 use crate::well_overlap::{LegAsRead, OverlapRow, overlaps};
 use crate::{
@@ -270,18 +270,9 @@ fn row_angle_sigmas(
     field: &boresight_uncertainty::Field,
     path: &Path,
 ) -> Result<Vec<[f64; 2]>, PipelineError> {
-    let toolface = match legs
-        .iter()
-        .filter_map(|l| l.uncertainty.as_ref())
-        .any(|u| u.toolface == Toolface::Borehole)
-    {
-        true => Toolface::Borehole,
-        false => Toolface::Absent,
-    };
-    let engine = EngineSurvey::of(trajectory).with_toolface(
-        &toolface,
-        legs.iter()
-            .filter_map(|l| l.uncertainty.as_ref().map(|u| &u.model)),
+    let engine = EngineSurvey::for_legs(
+        trajectory,
+        legs.iter().filter_map(|l| l.uncertainty.as_ref()),
     )?;
     let mut sigmas = vec![[0.0; 2]; trajectory.len()];
     for leg in legs {

@@ -6,7 +6,7 @@ use boresight_survey::Trajectory;
 use boresight_types::Share;
 use boresight_uncertainty::{Covariance, Leg, TieOn, Virtual};
 
-use crate::uncertainty::{EngineSurvey, Toolface, UncertaintySettings};
+use crate::uncertainty::{EngineSurvey, UncertaintySettings};
 use crate::{PipelineError, WellSurvey};
 
 /// One leg of a program as the evaluation reads it.
@@ -130,17 +130,7 @@ impl WellModel {
         trajectory: &Trajectory,
         points: &[Virtual],
     ) -> Result<(Vec<Covariance>, Vec<Covariance>), PipelineError> {
-        // The legs' toolface: the borehole's where a leg asks for it (a measured one is a
-        // run's, not the joined well's).
-        let toolface = match legs
-            .iter()
-            .any(|l| l.settings.toolface == Toolface::Borehole)
-        {
-            true => Toolface::Borehole,
-            false => Toolface::Absent,
-        };
-        let engine = EngineSurvey::of(trajectory)
-            .with_toolface(&toolface, legs.iter().map(|l| &l.settings.model))?;
+        let engine = EngineSurvey::for_legs(trajectory, legs.iter().map(|l| &l.settings))?;
         let engine_legs: Vec<Leg<'_>> = legs
             .iter()
             .map(|l| Leg {
