@@ -34,6 +34,12 @@ BIN = sys.argv[1]
 WELLS = int(sys.argv[2]) if len(sys.argv) > 2 else 10
 FIELD = dict(b_total=50000.0, dip=72.0, declination=-4.0)
 TOOLS = [("A005Mc", "MWD+IFR1"), ("A001Mc", "MWD+SRGM"), ("A001Mc", "MWD+SRGM")]
+# A third argument names the top leg's tool (id:welleng name), e.g. A020Gb:GYRO-NS, a
+# north-seeking gyro in the top hole.
+if len(sys.argv) > 3:
+    TOOLS[0] = tuple(sys.argv[3].split(":", 1))
+# welleng refuses a well past a model's limit anywhere along it (89 degrees for GYRO-NS).
+MAX_INC = 85.0 if len(sys.argv) > 3 else 90.0
 
 
 def random_well(rng):
@@ -45,10 +51,10 @@ def random_well(rng):
         inc.append(0.0)
         azi.append(0.0)
     a0 = rng.uniform(0, 360)
-    target = rng.uniform(20, 90)
+    target = rng.uniform(20, MAX_INC)
     for _ in range(int(rng.integers(60, 150))):
         md.append(md[-1] + 30.0)
-        inc.append(float(np.clip(inc[-1] + np.clip(target - inc[-1], -2, 2), 0.5, 90.0)))
+        inc.append(float(np.clip(inc[-1] + np.clip(target - inc[-1], -2, 2), 0.5, MAX_INC)))
         azi.append(float(((azi[-1] if inc[-2] > 0 else a0) + rng.normal(0, 1.0)) % 360))
     return np.array(md), np.array(inc), np.array(azi)
 
@@ -66,7 +72,7 @@ def boresight_sigma(md, inc, azi, cuts, tmp):
         legs.append('[[leg]]\nsurvey = "%s"\ntool = "%s"\nrun = "r%d"\n%s' % (path, tool, i, to))
     well = os.path.join(tmp, "w.toml")
     with open(well, "w") as f:
-        f.write('name = "W"\n[field]\nb_total = %r\ndip = %r\ndeclination = %r\n\n%s'
+        f.write('name = "W"\n[field]\nb_total = %r\ndip = %r\ndeclination = %r\nlatitude = 60.0\n\n%s'
                 % (FIELD["b_total"], FIELD["dip"], FIELD["declination"], "\n".join(legs)))
     out = os.path.join(tmp, "o.csv")
     run = subprocess.run([BIN, "well", well, "-o", out], capture_output=True, text=True)

@@ -1,12 +1,14 @@
 //! ISCWSA error-model files (`--error-model FILE.json`) and weighting-function formulas: a
 //! model file is read against the bundled libraries and, when it reads, evaluated along a
 //! short survey with vertical, horizontal and turning stations (with the borehole's
-//! toolface, and without one), its survey bias too; every line of the input is
-//! also parsed as a formula. Errors are fine; a panic, a hang or a huge allocation is not.
+//! toolface, and without one), its survey bias too, and at a point between stations (which
+//! a gyro model with continuous ranges evaluates as the last station of the survey cut
+//! there); every line of the input is also parsed as a formula. Errors are fine; a panic, a hang or a huge allocation is not.
 #![no_main]
 
 use boresight_uncertainty::{
-    ErrorModel, Field, Survey, borehole_toolface, expr, propagate, propagate_biased,
+    ErrorModel, Field, Survey, Virtual, borehole_toolface, expr, propagate, propagate_biased,
+    propagate_with,
 };
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
@@ -34,4 +36,12 @@ libfuzzer_sys::fuzz_target!(|data: &[u8]| {
     };
     let _ = propagate(&model, &field, &survey, None);
     let _ = propagate_biased(&model, &field, &survey.with_toolface(&toolface), None);
+    let point = Virtual {
+        interval: 4,
+        md: 200.0,
+        inc: 2.0,
+        azi: 3.5,
+        tvd: 90.0,
+    };
+    let _ = propagate_with(&model, &field, &survey.with_toolface(&toolface), None, &[point]);
 });

@@ -260,7 +260,8 @@ fn refusals_name_the_file_the_term_and_the_formula() {
         "{e}"
     );
     let e = refused("A019Gb", &[]);
-    assert!(e.contains("A019Gb") && e.contains("gyro_modes"), "{e}");
+    // A gyro model reads; without the latitude its gyrocompass terms cannot be evaluated.
+    assert!(e.contains("A019Gb") && e.contains("latitude"), "{e}");
     let e = refused("NOT-A-MODEL", &[]);
     assert!(
         e.contains("no bundled error model 'NOT-A-MODEL'") && e.contains("A001Mc"),

@@ -830,3 +830,97 @@ fn a_rev0_tool_in_a_well_takes_the_borehole_toolface() {
     let sigma = Csv::read(&out).col("sigma_l");
     assert!(sigma.iter().all(|s| s.is_finite()) && *sigma.last().unwrap() > 0.0);
 }
+
+/// `trajectory` and `plot` take a well file: `trajectory WELL.toml` writes what `well`
+/// writes, bit for bit, and refuses the options the well file answers itself; `plot` draws
+/// the well's definitive survey under its name.
+#[test]
+fn trajectory_and_plot_take_a_well_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a.csv"), dir.path().join("b.csv"));
+    let demo = fixture("well/D-1.toml");
+    boresight()
+        .args(["well", &demo, "-o", a.to_str().unwrap()])
+        .assert()
+        .success();
+    boresight()
+        .args(["trajectory", &demo, "-o", b.to_str().unwrap()])
+        .assert()
+        .success();
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+    let refused = boresight()
+        .args(["trajectory", &demo, "-o", b.to_str().unwrap()])
+        .args(["--error-model", "A001Mc"])
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8_lossy(&refused.get_output().stderr).to_string();
+    assert!(
+        stderr.contains("--error-model") && stderr.contains("D-1.toml"),
+        "{stderr}"
+    );
+    let svg = dir.path().join("w.svg");
+    boresight()
+        .args([
+            "plot",
+            &demo,
+            a.to_str().unwrap(),
+            "-o",
+            svg.to_str().unwrap(),
+        ])
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.contains("<svg") && text.contains("D-1"),
+        "the well's name in the legend"
+    );
+}
+
+/// A north-seeking gyro leg in a well (GYRO-NS, A020Gb, whose gyrocompass terms need the
+/// latitude: the well file's field gives it): its covariances are those `trajectory
+/// --error-model A020Gb` gives the same stations.
+#[test]
+fn a_north_seeking_gyro_tops_a_well() {
+    let dir = tempfile::tempdir().unwrap();
+    let gyro = fixture("well/gyro_top.csv");
+    let well = dir.path().join("W.toml");
+    std::fs::write(
+        &well,
+        format!(
+            "name = \"W\"\nunits = \"m\"\nslot = {{ tvd = 0.0, north = 0.0, east = 0.0 }}\n\
+             [field]\nb_total = 50000.0\ndip = 65.0\ndeclination = 3.5\nlatitude = 58.4\n\
+             [[leg]]\nsurvey = {gyro:?}\ntool = \"A020Gb\"\nrun = \"g1\"\n"
+        ),
+    )
+    .unwrap();
+    let (a, b) = (dir.path().join("a.csv"), dir.path().join("b.csv"));
+    boresight()
+        .args(["well", well.to_str().unwrap(), "-o", a.to_str().unwrap()])
+        .assert()
+        .success();
+    boresight()
+        .args(["trajectory", &gyro, "-o", b.to_str().unwrap()])
+        .args(["--error-model", "A020Gb", "--latitude", "58.4"])
+        .args([
+            "--ref-b-total",
+            "50000",
+            "--ref-dip",
+            "65",
+            "--declination",
+            "3.5",
+        ])
+        .assert()
+        .success();
+    let (w, t) = (Csv::read(&a), Csv::read(&b));
+    for col in ["nn", "ee", "vv"] {
+        let (x, y) = (w.col(col), t.col(col));
+        assert_eq!(x.len(), y.len());
+        for (p, q) in x.iter().zip(&y) {
+            assert!(
+                (p - q).abs() <= 1e-12 * q.abs().max(1e-9),
+                "{col}: {p} vs {q}"
+            );
+        }
+    }
+    assert!(*w.col("nn").last().unwrap() > 0.0);
+}

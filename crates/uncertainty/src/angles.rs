@@ -5,6 +5,7 @@
 
 use crate::UncertaintyError;
 use crate::field::Field;
+use crate::gyro_weights::GyroWeights;
 use crate::model::{ErrorModel, Propagation};
 use crate::propagate::{check, used_columns};
 use crate::survey::{Survey, Virtual};
@@ -50,10 +51,15 @@ pub fn angle_errors(
     let n = survey.md.len();
     let mut weights = BlockWeights::new(bound.len(), model.given.len());
     let mut errors = AngleErrors::of(model, n);
+    let gyro = GyroWeights::new(model, field, survey, 0..n)?;
+    let mut acc = gyro.as_ref().map(GyroWeights::start);
     let mut start = 0;
     while start < n {
         let end = (start + BLOCK).min(n);
         weights.evaluate(&bound, &model.given, &used, survey, field, start, end);
+        if let (Some(g), Some(a)) = (&gyro, acc.as_mut()) {
+            g.apply(&bound, &mut weights, survey, start, end, a);
+        }
         errors.add_rows(&bound, &weights, end - start);
         start = end;
     }
@@ -69,6 +75,19 @@ pub fn angle_errors_at(
     points: &[Virtual],
 ) -> Result<AngleErrors, UncertaintyError> {
     check(model, field, survey, points)?;
+    if GyroWeights::has_continuous(model) {
+        // Each point as the last station of the survey cut there.
+        let rows = crate::propagate::at_points_as_stations(survey, points, |sub| {
+            let e = angle_errors(model, field, sub)?;
+            Ok(e.inc.into_iter().zip(e.azi).collect())
+        })?;
+        let (inc, azi) = rows.into_iter().unzip();
+        return Ok(AngleErrors {
+            inc,
+            azi,
+            ..AngleErrors::of(model, 0)
+        });
+    }
     let bound = bind(model, field)?;
     let used = used_columns(&bound);
     let mut weights = BlockWeights::new(bound.len(), model.given.len());

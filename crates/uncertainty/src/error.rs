@@ -97,6 +97,14 @@ pub enum ModelError {
         /// What it uses.
         what: String,
     },
+    #[error("{file}: gyro block: {message}")]
+    /// A gyro block SPE 90408 Table 11 does not allow (docs/model.md#gyro-survey-modes).
+    Gyro {
+        /// The file.
+        file: String,
+        /// What is wrong.
+        message: String,
+    },
     #[error("{file}: term '{term}': magnitude {} is not a finite number >= 0", Shortest(*value))]
     /// A magnitude that is not a finite number ≥ 0.
     Magnitude {
@@ -208,6 +216,39 @@ pub enum UncertaintyError {
         leg: usize,
         /// The row it starts at.
         start: usize,
+    },
+    /// A station outside every survey range of a gyro model: its gyro terms are undefined
+    /// there (SPE 90408 Table 11).
+    #[error(
+        "model {model}: row {row} (MD {} m, inclination {}°) is outside every survey range of the gyro model, where its terms are undefined", Shortest(*md), Shortest(inc.to_degrees())
+    )]
+    GyroOutside {
+        /// The model's id.
+        model: String,
+        /// The row.
+        row: usize,
+        /// Its MD, m.
+        md: f64,
+        /// Its inclination, rad.
+        inc: f64,
+    },
+    /// A gyro term with no value at or past 90° of inclination: its weight divides by the
+    /// cosine of the inclination or takes its tangent (SPE 90408 Tables E1-E3 print none
+    /// there; the models say "Tool model fails at 90 deg inclination").
+    #[error(
+        "model {model}: term '{term}' has no value at row {row} (MD {} m, inclination {}°): it divides by the cosine of the inclination or takes its tangent, and the tool model fails at 90°", Shortest(*md), Shortest(inc.to_degrees())
+    )]
+    GyroPole {
+        /// The model's id.
+        model: String,
+        /// The term.
+        term: String,
+        /// The MD, m.
+        md: f64,
+        /// The row.
+        row: usize,
+        /// Its inclination, rad.
+        inc: f64,
     },
     /// A model whose terms read the toolface, on a survey that has none.
     #[error(

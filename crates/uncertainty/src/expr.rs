@@ -52,6 +52,9 @@ pub enum Fun1 {
     Exp,
     /// Natural logarithm.
     Ln,
+    /// 1 up to 90°, −1 beyond: SPE 90408 Table 2's k for a tool whose canted accelerometers
+    /// turn 180° above horizontal. Not a function of the grammar: built only for `IncCant`.
+    TurnSign,
 }
 
 impl Fun1 {
@@ -70,6 +73,13 @@ impl Fun1 {
             Fun1::Sqrt => x.sqrt(),
             Fun1::Exp => x.exp(),
             Fun1::Ln => x.ln(),
+            Fun1::TurnSign => {
+                if x > std::f64::consts::FRAC_PI_2 {
+                    -1.0
+                } else {
+                    1.0
+                }
+            }
         }
     }
 }

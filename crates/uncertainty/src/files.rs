@@ -67,6 +67,9 @@ pub struct LibraryTermFile {
     /// Gyro survey mode ("stationary", "continuous") of gyro terms.
     #[serde(default)]
     pub mode: Option<String>,
+    /// A stationary gyro term held from an initialisation in continuous mode.
+    #[serde(default)]
+    pub init: Option<bool>,
 }
 
 /// A model (an OWSG tool code): the libraries it draws on, its parameters, and the terms
@@ -82,7 +85,7 @@ pub struct ModelFile {
     pub parameters: BTreeMap<String, ParameterFile>,
     /// The terms it picks, with their magnitudes.
     pub terms: Vec<ModelTermFile>,
-    /// Gyro tools' survey modes and running speeds: not evaluated (refused by name).
+    /// Gyro tools' survey modes and running speeds (docs/model.md#gyro-survey-modes).
     #[serde(default)]
     pub gyro: Option<serde_json::Value>,
     #[serde(default)]

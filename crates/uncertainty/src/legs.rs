@@ -99,6 +99,25 @@ pub fn propagate_legs(
         check(leg.model, field, survey, points)?;
         crate::propagate::refuse_bias(leg.model)?;
     }
+    if !points.is_empty()
+        && legs
+            .iter()
+            .any(|l| crate::gyro_weights::GyroWeights::has_continuous(l.model))
+    {
+        // A gyro leg with continuous ranges: each point as the last station of the well cut
+        // there (docs/model.md#gyro-survey-modes).
+        let at_points = crate::propagate::at_points_as_stations(survey, points, |sub| {
+            let rows = sub.md.len();
+            let kept: Vec<Leg<'_>> = legs
+                .iter()
+                .filter(|l| l.start < rows - 1 || l.start == 0)
+                .copied()
+                .collect();
+            propagate_legs(&kept, field, sub, &[]).map(|r| r.0)
+        })?;
+        let (stations, _) = propagate_legs(legs, field, survey, &[])?;
+        return Ok((stations, at_points));
+    }
     let mut out = vec![Covariance::default(); n];
     let mut at_points = vec![Covariance::default(); points.len()];
     if n < 2 {

@@ -39,6 +39,8 @@ mod error;
 pub mod expr;
 mod field;
 pub mod files;
+mod gyro;
+mod gyro_weights;
 mod legs;
 mod model;
 mod propagate;
@@ -50,6 +52,7 @@ pub use angles::{AngleErrors, angle_errors, angle_errors_at};
 pub use covariance::{Covariance, SixTerms};
 pub use error::{ModelError, UncertaintyError};
 pub use field::{DepthAt, Field, TieOn};
+pub use gyro::{GyroAxes, GyroMode, GyroModes, GyroRange, GyroRole};
 pub use legs::{Leg, LegTerm, Share, leg_terms, propagate_legs, restarts};
 pub use model::{
     AssumedParameter, BundledModel, ErrorModel, HashCheck, LoadOptions, Propagation, RunVar,

@@ -9,8 +9,9 @@ use sha2::{Digest, Sha256};
 
 use crate::ModelError;
 use crate::bundled_files::{LIBRARIES, MODELS};
-use crate::expr::{self, Expr};
+use crate::expr::{self, Expr, Fun1, Fun2};
 use crate::files::{LibraryFile, LibraryRef, ModelFile, WeightingFunctionFile};
+use crate::gyro::{GyroAxes, GyroModes, GyroRole};
 
 /// How the errors of one source at different stations relate (docs/model.md#position-uncertainty).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -97,6 +98,14 @@ pub enum RunVar {
     Lat,
     /// Earth's rotation rate (rad/h, the unit of the gyro terms' magnitudes).
     EarthRate,
+    /// The gyro stationary terms' noise reduction factor: 1 at a station in stationary
+    /// mode, the model's `init_factor` where a term is held from an initialisation
+    /// (docs/model.md#gyro-survey-modes).
+    NoiseReduction,
+    /// A continuous gyro term's own value at the previous station (`XY_Gyro_Drift`, ...):
+    /// only read while the term is loaded, which takes it out of the formula
+    /// ([`GyroRole::Continuous`]).
+    Accumulator(GyroAxes, bool),
 }
 
 /// What a name in a formula is.
@@ -160,6 +169,13 @@ pub struct Term {
     /// XCLA/XCLH: the weights act on the survey leg's position directly (a tangential
     /// step), not through the leg derivatives of two legs.
     pub position_direct: bool,
+    /// What the term is in a gyro model's survey modes (docs/model.md#gyro-survey-modes);
+    /// `None` for a term evaluated the same at every station.
+    pub gyro: Option<GyroRole>,
+    /// In a gyro model, the arguments of the cosines its weights divide by and of its
+    /// tangents: the term has no value where one of them reaches 90° (SPE 90408 Tables
+    /// E1-E3 print none there; docs/model.md#gyro-survey-modes).
+    pub poles: Vec<Expr<Var>>,
 }
 
 /// A model read, resolved against its library and checked.
@@ -199,6 +215,8 @@ pub struct ErrorModel {
     /// Parameters the model's formulas use that its file does not give, taken from the
     /// loading options ([`LoadOptions::defaults`]): to be said wherever the model is used.
     pub assumed: Vec<AssumedParameter>,
+    /// A gyro model's survey modes (its `gyro` block), when its terms use them.
+    pub gyro: Option<GyroModes>,
 }
 
 /// A parameter a model's formulas use that the file does not give, and the value taken.
@@ -291,7 +309,7 @@ impl HashCheck {
 }
 
 /// Library capabilities the engine evaluates (a term's `requires`).
-const SUPPORTED_CAPABILITIES: &[&str] = &["xcl_position_direct", "bias_terms"];
+const SUPPORTED_CAPABILITIES: &[&str] = &["xcl_position_direct", "bias_terms", "gyro_modes"];
 
 impl Term {
     /// Whether the term's weights are given per station ([`Term::given`]) rather than by
@@ -334,6 +352,8 @@ impl Term {
                 singular: Some([leaf(columns[2]), leaf(columns[3]), leaf(columns[4])]),
             },
             position_direct: false,
+            gyro: None,
+            poles: Vec::new(),
         }
     }
 }
@@ -364,6 +384,7 @@ impl ErrorModel {
             surface_allowance: false,
             given,
             assumed: Vec::new(),
+            gyro: None,
         }
     }
 
@@ -510,6 +531,10 @@ impl ErrorModel {
             });
         };
         let library_id = first.library_id.clone();
+        let gyro = match &model.gyro {
+            Some(g) if !g.is_null() => Some(GyroModes::from_json(g, file)?),
+            _ => None,
+        };
         let mut terms = Vec::with_capacity(model.terms.len());
         let assumed_names = std::cell::RefCell::new(std::collections::BTreeSet::new());
         let mut seen = std::collections::HashSet::new();
@@ -542,14 +567,16 @@ impl ErrorModel {
                 library,
                 &picked.term,
                 picked.magnitude,
-                (&model, &options.defaults, &assumed_names),
+                (&model, &options.defaults, &assumed_names, gyro.as_ref()),
             )?);
         }
-        if model.gyro.is_some() {
+        if gyro.is_none()
+            && let Some(t) = terms.iter().find(|t| t.gyro.is_some())
+        {
             return Err(ModelError::Unsupported {
                 file: file.to_string(),
-                term: model.metadata.model_id.clone(),
-                what: "a gyro section (survey modes and running speeds)".into(),
+                term: t.name.clone(),
+                what: "gyro survey modes, and the model has no gyro block".into(),
             });
         }
         let file_sha256 = Sha256::digest(text.as_bytes())
@@ -582,6 +609,7 @@ impl ErrorModel {
                     unit: unit.clone(),
                 })
                 .collect(),
+            gyro,
         })
     }
 
@@ -808,6 +836,7 @@ type Parameters<'a> = (
     &'a ModelFile,
     &'a [(String, f64, String)],
     &'a std::cell::RefCell<std::collections::BTreeSet<String>>,
+    Option<&'a GyroModes>,
 );
 
 fn resolve_term(
@@ -817,7 +846,7 @@ fn resolve_term(
     magnitude: f64,
     parameters: Parameters<'_>,
 ) -> Result<Term, ModelError> {
-    let (model, defaults, assumed) = parameters;
+    let (model, defaults, assumed, gyro) = parameters;
     let unknown = || ModelError::UnknownTerm {
         file: file.to_string(),
         term: name.to_string(),
@@ -862,7 +891,7 @@ fn resolve_term(
     let position_direct = def.requires.iter().any(|r| r == "xcl_position_direct");
     let parse = |field: &str, formula: &str| -> Result<Expr<Var>, ModelError> {
         expr::parse(formula, &mut |n| {
-            resolve_name(n, model, defaults).map(|(e, default)| {
+            resolve_name(n, model, defaults, gyro).map(|(e, default)| {
                 if default {
                     assumed.borrow_mut().insert(n.to_string());
                 }
@@ -880,7 +909,58 @@ fn resolve_term(
     };
     let depth = parse("depth", &wf.depth)?;
     let inclination = parse("inclination", &wf.inclination)?;
-    let azimuth = parse("azimuth", &wf.azimuth)?;
+    let mut azimuth = parse("azimuth", &wf.azimuth)?;
+    let unsupported = |what: String| ModelError::Unsupported {
+        file: file.to_string(),
+        term: name.to_string(),
+        what,
+    };
+    let role = match def.mode.as_deref() {
+        None => None,
+        Some("stationary") => Some(GyroRole::Stationary {
+            init: def.init.unwrap_or(true),
+        }),
+        Some("continuous") => {
+            let (axes, walk, increment) = continuous_increment(&azimuth).ok_or_else(|| {
+                unsupported(format!(
+                    "a continuous gyro formula not of the form 'Acc + x' or \
+                     'Sqrt(Acc ^ 2 + x)' (azimuth '{}')",
+                    wf.azimuth
+                ))
+            })?;
+            if !(depth.is_zero() && inclination.is_zero()) {
+                return Err(unsupported(
+                    "a continuous gyro term with a depth or inclination weight".into(),
+                ));
+            }
+            azimuth = increment;
+            Some(GyroRole::Continuous { axes, walk })
+        }
+        Some(other) => return Err(unsupported(format!("gyro mode '{other}'"))),
+    };
+    let mut leaves = Vec::new();
+    for e in [&depth, &inclination, &azimuth] {
+        e.leaves(&mut leaves);
+    }
+    if leaves
+        .iter()
+        .any(|v| matches!(v, Var::Run(RunVar::Accumulator(..))))
+    {
+        return Err(unsupported(
+            "a continuous gyro accumulator outside a continuous term's azimuth".into(),
+        ));
+    }
+    let mut poles = Vec::new();
+    if gyro.is_some() {
+        for e in [&depth, &inclination, &azimuth] {
+            collect_poles(e, false, &mut poles);
+        }
+    }
+    if role.is_some() && gyro.is_none() {
+        return Err(unsupported(
+            "gyro survey modes, and the model has no gyro block".into(),
+        ));
+    }
     let singular = match (
         &wf.singularity_north,
         &wf.singularity_east,
@@ -911,13 +991,81 @@ fn resolve_term(
         },
         formulas: [wf.depth.clone(), wf.inclination.clone(), wf.azimuth.clone()],
         position_direct,
+        gyro: role,
+        poles,
     })
+}
+
+/// The arguments of the cosines `e` divides by and of its tangents (`below`: `e` is in a
+/// denominator).
+fn collect_poles(e: &Expr<Var>, below: bool, out: &mut Vec<Expr<Var>>) {
+    match e {
+        Expr::Num(_) | Expr::Leaf(_) => {}
+        Expr::Call1(Fun1::Tan, a) => {
+            out.push((**a).clone());
+            collect_poles(a, below, out);
+        }
+        Expr::Call1(Fun1::Cos, a) => {
+            if below {
+                out.push((**a).clone());
+            }
+            collect_poles(a, below, out);
+        }
+        Expr::Call1(_, a) => collect_poles(a, below, out),
+        Expr::Call2(Fun2::Div, a, b) => {
+            collect_poles(a, below, out);
+            collect_poles(b, true, out);
+        }
+        Expr::Call2(Fun2::Pow, a, b) => {
+            collect_poles(a, below, out);
+            collect_poles(b, false, out);
+        }
+        Expr::Call2(_, a, b) => {
+            collect_poles(a, below, out);
+            collect_poles(b, below, out);
+        }
+    }
+}
+
+/// A continuous gyro term's azimuth formula split into its accumulator and the interval's
+/// increment x: `Acc + x` (a drift) or `Sqrt(Acc ^ 2 + x)` (a random walk), x free of the
+/// accumulator (the published forms, SPE 90408 Tables 6-8).
+fn continuous_increment(e: &Expr<Var>) -> Option<(GyroAxes, bool, Expr<Var>)> {
+    let acc = |e: &Expr<Var>| match e {
+        Expr::Leaf(Var::Run(RunVar::Accumulator(axes, walk))) => Some((*axes, *walk)),
+        _ => None,
+    };
+    let free = |e: &Expr<Var>| {
+        let mut leaves = Vec::new();
+        e.leaves(&mut leaves);
+        !leaves
+            .iter()
+            .any(|v| matches!(v, Var::Run(RunVar::Accumulator(..))))
+    };
+    match e {
+        Expr::Call2(Fun2::Add, a, x) => {
+            let (axes, walk) = acc(a)?;
+            (!walk && free(x)).then(|| (axes, false, (**x).clone()))
+        }
+        Expr::Call1(Fun1::Sqrt, inner) => match &**inner {
+            Expr::Call2(Fun2::Add, sq, x) => match &**sq {
+                Expr::Call2(Fun2::Pow, a, two) if **two == Expr::Num(2.0) => {
+                    let (axes, walk) = acc(a)?;
+                    (walk && free(x)).then(|| (axes, true, (**x).clone()))
+                }
+                _ => None,
+            },
+            _ => None,
+        },
+        _ => None,
+    }
 }
 
 /// Factor from a term's magnitude unit to the SI unit the formulas work in.
 fn unit_to_si(unit: &str) -> Option<f64> {
     Some(match unit {
-        "deg" | "deg.nT" => std::f64::consts::PI / 180.0,
+        // The gyro rates stay per hour: `EarthRate` is in rad/h.
+        "deg" | "deg.nT" | "deg/hr" | "deg/sqr(hr)" => std::f64::consts::PI / 180.0,
         "-" | "m" | "1/m" | "nT" | "m/s2" => 1.0,
         _ => return None,
     })
@@ -930,6 +1078,7 @@ fn resolve_name(
     name: &str,
     model: &ModelFile,
     defaults: &[(String, f64, String)],
+    gyro: Option<&GyroModes>,
 ) -> Result<(Expr<Var>, bool), String> {
     let default = defaults.iter().find(|(n, _, _)| n == name);
     match default {
@@ -939,12 +1088,16 @@ fn resolve_name(
                 .ok_or_else(|| format!("parameter '{name}': unit '{unit}' is not known"))?;
             Ok((Expr::Num(value * scale), true))
         }
-        _ => resolve_in_file(name, model).map(|e| (e, false)),
+        _ => resolve_in_file(name, model, gyro).map(|e| (e, false)),
     }
 }
 
 /// [`resolve_name`] from the file alone.
-fn resolve_in_file(name: &str, model: &ModelFile) -> Result<Expr<Var>, String> {
+fn resolve_in_file(
+    name: &str,
+    model: &ModelFile,
+    gyro: Option<&GyroModes>,
+) -> Result<Expr<Var>, String> {
     use StationVar as S;
     let station = |v| Ok(Expr::Leaf(Var::Station(v)));
     let run = |v| Ok(Expr::Leaf(Var::Run(v)));
@@ -966,6 +1119,49 @@ fn resolve_in_file(name: &str, model: &ModelFile) -> Result<Expr<Var>, String> {
         "Pi" => Ok(Expr::Num(std::f64::consts::PI)),
         "RAD" => Ok(Expr::Num(std::f64::consts::PI / 180.0)),
         "TF" => station(S::Tf),
+        "NoiseReductionFactor" => run(RunVar::NoiseReduction),
+        "XY_Gyro_Drift" => run(RunVar::Accumulator(GyroAxes::Xy, false)),
+        "XY_Gyro_Random_Walk" => run(RunVar::Accumulator(GyroAxes::Xy, true)),
+        "Z_Gyro_Drift" => run(RunVar::Accumulator(GyroAxes::Z, false)),
+        "Z_Gyro_Random_Walk" => run(RunVar::Accumulator(GyroAxes::Z, true)),
+        "XYZ_Gyro_Drift" => run(RunVar::Accumulator(GyroAxes::Xyz, false)),
+        "XYZ_Gyro_Random_Walk" => run(RunVar::Accumulator(GyroAxes::Xyz, true)),
+        "GXYRunningSpeed" | "GZRunningSpeed" | "GXYZRunningSpeed" => {
+            let axes = match name {
+                "GXYRunningSpeed" => GyroAxes::Xy,
+                "GZRunningSpeed" => GyroAxes::Z,
+                _ => GyroAxes::Xyz,
+            };
+            gyro.and_then(|g| g.speed(axes))
+                .map(Expr::Num)
+                .ok_or_else(|| {
+                    format!(
+                        "'{name}': the model has no continuous gyro range on the {} axes",
+                        axes.name()
+                    )
+                })
+        }
+        // SPE 90408 Table 2: Inc - k Cant, k = -1 beyond 90° on a tool that turns.
+        "IncCant" => Ok(match gyro.and_then(|g| g.cant) {
+            None => Expr::Leaf(Var::Station(S::Inc)),
+            Some((cant, false)) => Expr::Call2(
+                Fun2::Sub,
+                Box::new(Expr::Leaf(Var::Station(S::Inc))),
+                Box::new(Expr::Num(cant)),
+            ),
+            Some((cant, true)) => Expr::Call2(
+                Fun2::Sub,
+                Box::new(Expr::Leaf(Var::Station(S::Inc))),
+                Box::new(Expr::Call2(
+                    Fun2::Mul,
+                    Box::new(Expr::Num(cant)),
+                    Box::new(Expr::Call1(
+                        Fun1::TurnSign,
+                        Box::new(Expr::Leaf(Var::Station(S::Inc))),
+                    )),
+                )),
+            ),
+        }),
         _ => match model.parameters.get(name) {
             Some(p) => {
                 let value = p
@@ -1015,12 +1211,9 @@ mod tests {
                         assert_eq!(ErrorModel::bundled(&short).unwrap().id, m.id); // ok: test
                     }
                 }
-                Err(e) => {
-                    // Gyro tools only: the inclination-only codes read with the default
-                    // tortuosity.
-                    let text = e.to_string();
-                    assert!(text.contains("gyro"), "{id}: {text}");
-                }
+                // Every bundled model reads: the gyro tools with their survey modes, the
+                // inclination-only codes with the default tortuosity.
+                Err(e) => panic!("{id}: {e}"),
             }
         }
     }
@@ -1142,7 +1335,10 @@ mod tests {
             None,
         )
         .unwrap_err();
-        assert!(e.to_string().contains("gyro_modes"), "{e}");
+        assert!(
+            e.to_string().contains("GXY-B1R") && e.to_string().contains("no gyro block"),
+            "{e}"
+        );
         // XCLA without the tortuosity parameter and no default for it: the formula names
         // what it lacks.
         let no_defaults = LoadOptions {

@@ -9,6 +9,7 @@
 use crate::UncertaintyError;
 use crate::covariance::{Covariance, SixTerms, add_to, outer, to_matrix};
 use crate::field::{DepthAt, Field, TieOn};
+use crate::gyro_weights::GyroWeights;
 use crate::model::ErrorModel;
 use crate::survey::{Survey, Virtual};
 use crate::weights::{
@@ -312,6 +313,17 @@ fn walk_down(
     if !bias {
         refuse_bias(model)?;
     }
+    if !points.is_empty() && GyroWeights::has_continuous(model) {
+        // The points of a gyro model with continuous ranges, each as the last station of
+        // the survey cut there (its terms accumulate along the stations above).
+        let at_points = at_points_as_stations(survey, points, |sub| {
+            walk_down(model, field, sub, None, &[], false, false).map(|w| w.0)
+        })?;
+        let (stations, _, _, biases) =
+            walk_down(model, field, survey, per_source, &[], false, bias)?;
+        return Ok((stations, at_points, None, biases));
+    }
+    let keep = keep && !GyroWeights::has_continuous(model);
     let bound = bind(model, field)?;
     let surface_allowance = field
         .first_station_allowance
@@ -373,6 +385,53 @@ pub(crate) fn refuse_bias(model: &ErrorModel) -> Result<(), UncertaintyError> {
         model: model.id.clone(),
         terms,
     })
+}
+
+/// The covariance at each of `points` evaluated as the last station of the survey cut
+/// there: the stations down to the point's interval, then the point (docs/model.md#gyro-survey-modes).
+/// `walk` gives the covariances of a survey. For the models whose terms at a point depend
+/// on how the run came there (the gyro models with continuous ranges: an initialisation can
+/// happen at the point, the accumulated terms carry on from the station above).
+pub(crate) fn at_points_as_stations<T: Send>(
+    survey: &Survey<'_>,
+    points: &[Virtual],
+    walk: impl Fn(&Survey<'_>) -> Result<Vec<T>, UncertaintyError> + Sync,
+) -> Result<Vec<T>, UncertaintyError> {
+    use rayon::prelude::*;
+    points
+        .par_iter()
+        .map(|v| {
+            let k = v.interval;
+            let cut = |column: &[f64], at: f64| -> Vec<f64> {
+                column[..=k].iter().copied().chain([at]).collect()
+            };
+            let md = cut(survey.md, v.md);
+            let inc = cut(survey.inc, v.inc);
+            let azi = cut(survey.azi, v.azi);
+            let tvd = cut(survey.tvd, v.tvd);
+            let toolface = survey.toolface.map(|t| {
+                let span = survey.md[k + 1] - survey.md[k];
+                let f = if span > 0.0 {
+                    (v.md - survey.md[k]) / span
+                } else {
+                    0.0
+                };
+                cut(
+                    t,
+                    t[k] + f * boresight_types::angle::wrap_pi_upper(t[k + 1] - t[k]),
+                )
+            });
+            let sub = Survey {
+                md: &md,
+                inc: &inc,
+                azi: &azi,
+                tvd: &tvd,
+                toolface: toolface.as_deref(),
+            };
+            let mut rows = walk(&sub)?;
+            rows.pop().ok_or(UncertaintyError::Lengths)
+        })
+        .collect()
 }
 
 /// The columns the terms' weights read.
@@ -579,23 +638,26 @@ impl Walk<'_> {
         let mut next = BlockWeights::new(bound.len(), given.len());
         let n = rows.end;
         let mut start = rows.start;
-        here.evaluate(
-            bound,
-            given,
-            used,
-            survey,
-            field,
-            start,
-            (start + BLOCK).min(n),
-        );
+        // A gyro model's run: its modes, held terms and accumulators (crate::gyro_weights).
+        let gyro = GyroWeights::new(self.model, field, survey, rows.clone())?;
+        let mut acc = gyro.as_ref().map(GyroWeights::start);
+        let first_end = (start + BLOCK).min(n);
+        here.evaluate(bound, given, used, survey, field, start, first_end);
+        if let (Some(g), Some(a)) = (&gyro, acc.as_mut()) {
+            g.apply(bound, &mut here, survey, start, first_end, a);
+        }
         while start < n {
             let end = (start + BLOCK).min(n);
             let block_rows = &mut out[start..end];
             let (walked, ()) = rayon::join(
-                || self.block(&here, start, block_rows, per_source),
+                || self.block(&here, start, block_rows, per_source, gyro.as_ref()),
                 || {
                     if end < n {
-                        next.evaluate(bound, given, used, survey, field, end, (end + BLOCK).min(n));
+                        let next_end = (end + BLOCK).min(n);
+                        next.evaluate(bound, given, used, survey, field, end, next_end);
+                        if let (Some(g), Some(a)) = (&gyro, acc.as_mut()) {
+                            g.apply(bound, &mut next, survey, end, next_end, a);
+                        }
                     }
                 },
             );
@@ -608,6 +670,17 @@ impl Walk<'_> {
 
     fn fail(&self, t: usize, bad: Bad, md: f64, row: usize) -> UncertaintyError {
         let term = &self.model.terms[t];
+        // A gyro term at or past its pole (docs/model.md#gyro-survey-modes).
+        let inc = self.survey.inc.get(row).copied().unwrap_or(f64::NAN);
+        if !term.poles.is_empty() && inc >= std::f64::consts::FRAC_PI_2 - 1e-9 {
+            return UncertaintyError::GyroPole {
+                model: self.model.id.clone(),
+                term: term.name.clone(),
+                md,
+                row,
+                inc,
+            };
+        }
         let (field, formula) = match bad {
             Bad::Field(f) => (WEIGHT_FIELDS[f], term.formulas[f].clone()),
             Bad::Singular => ("singularity", "(singular forms)".to_string()),
@@ -751,6 +824,7 @@ impl Walk<'_> {
         start: usize,
         rows: &mut [Covariance],
         per_source: &mut Option<PerSource<'_>>,
+        gyro: Option<&GyroWeights>,
     ) -> Result<(), UncertaintyError> {
         let n = self.survey.md.len();
         for (j, row) in rows.iter_mut().enumerate() {
@@ -783,6 +857,15 @@ impl Walk<'_> {
                 let (e_star, e) = error_vectors(b, w_k(t), &l)
                     .map_err(|bad| self.fail(t, bad, self.survey.md[k], k))?;
                 let r = &mut self.running[t];
+                let random = match gyro {
+                    Some(g) => {
+                        if g.restarts(t, k) {
+                            r.restart();
+                        }
+                        g.random(t, k)
+                    }
+                    None => b.random,
+                };
                 if b.bias {
                     let s: [f64; 3] = std::array::from_fn(|i| r.systematic_sum[i] + e_star[i]);
                     for (sum, x) in r.systematic_sum.iter_mut().zip(e) {
@@ -795,7 +878,7 @@ impl Walk<'_> {
                     }
                     continue;
                 }
-                let contribution = if b.random {
+                let contribution = if random {
                     let mut c = outer(&e_star);
                     add_to(&mut c, &r.random_sum);
                     add_to(&mut r.random_sum, &outer(&e));

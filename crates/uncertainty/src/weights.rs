@@ -14,7 +14,7 @@ use crate::survey::{Survey, Virtual};
 pub(crate) const BLOCK: usize = 2048;
 
 /// Earth's rotation rate, 15.041 °/h, in rad/h (the gyro terms' `EarthRate`).
-const EARTH_RATE: f64 = 15.041_067 * std::f64::consts::PI / 180.0;
+pub(crate) const EARTH_RATE: f64 = 15.041_067 * std::f64::consts::PI / 180.0;
 
 /// The inclination a position-direct term is evaluated at on a vertical station: its
 /// weight's limit there (the libraries' singular text for XCLA is marked unreliable, and
@@ -67,6 +67,14 @@ impl Node {
                     RunVar::GField => field.gravity,
                     RunVar::BField => field.b_total,
                     RunVar::EarthRate => EARTH_RATE,
+                    // 1 at a station; a term held from an initialisation is evaluated
+                    // apart (crate::gyro_weights).
+                    RunVar::NoiseReduction => 1.0,
+                    // Taken out of the formula when the model is read.
+                    RunVar::Accumulator(..) => {
+                        missing = Some("a gyro accumulator");
+                        f64::NAN
+                    }
                     RunVar::Lat => match field.latitude {
                         Some(l) => l,
                         None => {
@@ -127,7 +135,7 @@ impl Node {
     }
 
     /// Evaluates over a block: `out[j]` for row j of `cols`. `pool` lends scratch buffers.
-    fn eval(&self, cols: &[Vec<f64>], out: &mut [f64], pool: &mut Vec<Vec<f64>>) {
+    pub(crate) fn eval(&self, cols: &[Vec<f64>], out: &mut [f64], pool: &mut Vec<Vec<f64>>) {
         match self {
             Node::Num(x) => out.fill(*x),
             Node::Col(c) => out.copy_from_slice(&cols[*c][..out.len()]),
@@ -201,6 +209,8 @@ pub(crate) struct Bound {
     pub(crate) position_direct: bool,
     pub(crate) weights: [Node; 3],
     pub(crate) singular: Option<[Node; 3]>,
+    /// A gyro model's term: the angles at which it has no value ([`crate::Term::poles`]).
+    pub(crate) poles: Vec<Node>,
 }
 
 /// The field names of a term's weights, for messages.
@@ -310,7 +320,13 @@ pub(crate) fn bind(model: &ErrorModel, field: &Field) -> Result<Vec<Bound>, Unce
                 ]),
                 _ => None,
             };
+            let poles = t
+                .poles
+                .iter()
+                .map(|p| Node::bind(p, field, false).map_err(missing))
+                .collect::<Result<Vec<_>, _>>()?;
             Ok(Bound {
+                poles,
                 sigma: t.magnitude,
                 random: t.propagation == Propagation::Random,
                 bias: t.propagation == Propagation::Bias,

@@ -122,45 +122,48 @@ fn field() -> Field {
     }
 }
 
-/// Every bundled model that reads (all but the gyro tools, refused by name), read once.
+/// Every bundled model, read once.
 fn readable_models() -> &'static [ErrorModel] {
     static MODELS: std::sync::OnceLock<Vec<ErrorModel>> = std::sync::OnceLock::new();
     MODELS.get_or_init(|| {
         bundled_names()
             .into_iter()
-            .filter_map(|(id, _)| ErrorModel::bundled(&id).ok())
+            .map(|(id, _)| ErrorModel::bundled(&id).unwrap_or_else(|e| panic!("{id}: {e}")))
             .collect()
     })
 }
 
-/// Every model that reads, along a well built at 3°/30 m from vertical to 95° and held
-/// there: finite covariances at every station, the vertical and horizontal ones included.
+/// Whether `model` is a gyro model with a term that has no value from 90° (SPE 90408
+/// Tables E1-E3; docs/model.md#gyro-survey-modes), and `e` is the refusal of its walk at
+/// a station at or past 90°, naming such a term.
+fn undefined_past_90(
+    model: &ErrorModel,
+    e: &boresight_uncertainty::UncertaintyError,
+    inc: &[f64],
+) -> bool {
+    match e {
+        boresight_uncertainty::UncertaintyError::GyroPole { term, row, .. } => {
+            model.gyro.is_some()
+                && inc[*row] >= 90f64.to_radians() - 1e-12
+                && model
+                    .terms
+                    .iter()
+                    .any(|t| &t.name == term && !t.poles.is_empty())
+        }
+        _ => false,
+    }
+}
+
+/// Every model, along a well built at 3°/30 m from vertical to 95° and held there: finite
+/// covariances at every station, the vertical and horizontal ones included; a gyro model
+/// whose terms have no value from 90° on is refused there, naming the term, and is finite
+/// above.
 #[test]
-fn every_readable_model_propagates_to_95_degrees() {
+fn every_model_propagates_to_95_degrees() {
     let models = readable_models();
-    // Every bundled model but the gyro ones (survey modes, not evaluated yet) reads.
-    let refused: Vec<String> = bundled_names()
-        .into_iter()
-        .map(|(id, _)| id)
-        .filter(|id| ErrorModel::bundled(id).is_err())
-        .collect();
-    assert_eq!(
-        refused,
-        [
-            "A019Gb",
-            "A020Gb",
-            "A021Gc",
-            "A022Gb",
-            "A023Gb",
-            "SPE90408_Ex1",
-            "SPE90408_Ex2",
-            "SPE90408_Ex3",
-            "SPE90408_Ex4",
-            "SPE90408_Ex5",
-            "SPE90408_Ex6"
-        ]
-    );
-    assert_eq!(models.len(), 69);
+    // All 79 bundled models read: the 52 OWSG codes, the ISCWSA Rev 0-4 MWD models, the
+    // SPE 90408 examples and the project's Rev 4 copy.
+    assert_eq!(models.len(), 80);
     let (mut md, mut inc, mut azi) = (Vec::new(), Vec::new(), Vec::new());
     for k in 0..160 {
         let m = 30.0 * k as f64;
@@ -178,10 +181,27 @@ fn every_readable_model_propagates_to_95_degrees() {
     // The Rev 0-2 sensor terms read the toolface: the borehole's.
     let tf = borehole_toolface(&inc, &azi);
     let survey = Survey::new(&md, &inc, &azi, &t).with_toolface(&tf);
+    let mut stop_at_90 = Vec::new();
     for model in models {
         // The walk that applies the bias (the others refuse a model with bias terms).
-        let (cov, bias) = propagate_biased(model, &f, &survey, None)
-            .unwrap_or_else(|e| panic!("{}: {e}", model.id));
+        let (cov, bias) = match propagate_biased(model, &f, &survey, None) {
+            Ok(r) => r,
+            Err(e) if undefined_past_90(model, &e, &inc) => {
+                stop_at_90.push(model.id.clone());
+                // Above 90° the model is finite.
+                let k = inc
+                    .iter()
+                    .position(|&i| i >= 90f64.to_radians() - 1e-12)
+                    .unwrap();
+                let above = Survey::new(&md[..k], &inc[..k], &azi[..k], &t[..k]);
+                propagate(model, &f, &above, None)
+                    .unwrap_or_else(|e| panic!("{}: {e}", model.id))
+                    .iter()
+                    .for_each(|c| assert!(c.nev.iter().all(|x| x.is_finite()), "{}", model.id));
+                continue;
+            }
+            Err(e) => panic!("{}: {e}", model.id),
+        };
         for (k, c) in cov.iter().enumerate() {
             assert!(
                 c.nev.iter().all(|x| x.is_finite()) && bias[k].iter().all(|x| x.is_finite()),
@@ -190,6 +210,18 @@ fn every_readable_model_propagates_to_95_degrees() {
             );
         }
     }
+    eprintln!("refused from 90°: {stop_at_90:?}");
+    assert_eq!(
+        stop_at_90,
+        [
+            "generic_iscwsa:A019Gb",
+            "generic_iscwsa:A020Gb",
+            "generic_iscwsa:A022Gb",
+            "generic_iscwsa:A023Gb",
+            "iscwsa:SPE90408_Ex1",
+            "iscwsa:SPE90408_Ex2"
+        ]
+    );
 }
 
 proptest! {
@@ -203,8 +235,11 @@ proptest! {
         let tf = borehole_toolface(&inc, &azi);
         let survey = Survey::new(&md, &inc, &azi, &t).with_toolface(&tf);
         for model in readable_models() {
-            let (cov, bias) = propagate_biased(model, &f, &survey, None)
-                .map_err(|e| TestCaseError::fail(format!("{}: {e}", model.id)))?;
+            let (cov, bias) = match propagate_biased(model, &f, &survey, None) {
+                Ok(r) => r,
+                Err(e) if undefined_past_90(model, &e, &inc) => continue,
+                Err(e) => return Err(TestCaseError::fail(format!("{}: {e}", model.id))),
+            };
             prop_assert!(cov.iter().all(|c| c.nev.iter().all(|x| x.is_finite())), "{}", model.id);
             prop_assert!(bias.iter().flatten().all(|x| x.is_finite()), "{}", model.id);
         }

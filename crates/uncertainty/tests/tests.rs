@@ -4,4 +4,5 @@ mod clearance_sigmas;
 mod legs;
 mod properties;
 mod spe67616;
+mod spe90408;
 mod workbooks;

@@ -14,7 +14,8 @@ use crate::plot::{Bands, ClearancePlot, CylinderArgs, Trace, offset_series, rend
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Trajectories (the output of process or trajectory: CSV, Parquet or JSON).
+    /// Trajectories (the output of process or trajectory: CSV, Parquet or JSON), or well
+    /// files (.toml), each drawn as its definitive survey.
     #[arg(value_name = "TRAJ", required = true)]
     pub trajectories: Vec<PathBuf>,
     /// The SVG to write.
@@ -42,7 +43,18 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let mut traces = Vec::new();
     let mut units = args.units.map(|u| Units::from(u).name().to_string());
     for path in &args.trajectories {
-        let table = read_table(path)?;
+        // A well file is drawn as its definitive survey (as `well` writes it).
+        let (table, well_name) = if boresight_formats::is_well_file(path) {
+            let well =
+                boresight_pipeline::well_survey(path, &boresight_pipeline::WellOptions::default())?;
+            let name = well.name.clone();
+            (
+                boresight_render::well_output(well, &path.display().to_string()),
+                Some(name),
+            )
+        } else {
+            (read_table(path)?, None)
+        };
         if units.is_none() {
             units = table
                 .metadata
@@ -50,10 +62,12 @@ pub fn run(args: &Args) -> Result<Outcome> {
                 .find(|(k, _)| k == "units")
                 .map(|(_, v)| v.clone());
         }
-        let name = path.file_stem().map_or_else(
-            || path.display().to_string(),
-            |s| s.to_string_lossy().to_string(),
-        );
+        let name = well_name.unwrap_or_else(|| {
+            path.file_stem().map_or_else(
+                || path.display().to_string(),
+                |s| s.to_string_lossy().to_string(),
+            )
+        });
         traces.push(
             Trace::from_table(&name, &table).map_err(|e| anyhow!("{}: {e}", path.display()))?,
         );

@@ -52,6 +52,9 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<Outcome> {
+    if boresight_formats::is_well_file(&args.survey) {
+        return of_well(args);
+    }
     let source = args.survey.display().to_string();
     let units: Units = args.survey_args.units.into();
     let mut survey = survey_input::read(&args.survey, units)?;
@@ -140,5 +143,49 @@ pub fn run(args: &Args) -> Result<Outcome> {
         eprintln!("trajectory: field: {}", reference.describe());
     }
     eprintln!("trajectory: {summary}");
+    Ok(Outcome::Success)
+}
+
+/// `trajectory WELL.toml`: the well's definitive survey, as `well` writes it, with the
+/// options of `trajectory` that apply to a well. Those that do not (the well file names
+/// each leg's tool, its field and its slot) are refused, naming the option.
+fn of_well(args: &Args) -> Result<Outcome> {
+    let e = &args.error_model;
+    let refused = [
+        ("--error-model", e.error_model.is_some()),
+        ("--error-sources", e.error_sources.is_some()),
+        ("--latitude", e.latitude.is_some()),
+        ("--at", args.at.is_some()),
+        ("--step", args.step.is_some()),
+        ("--tie-in", args.survey_args.tie_in.is_some()),
+        ("--ref-b-total", args.field.ref_b_total.is_some()),
+        ("--ref-dip", args.field.ref_dip.is_some()),
+        (
+            "--units",
+            args.survey_args.units != crate::args::UnitsArg::M,
+        ),
+    ];
+    if let Some((option, _)) = refused.iter().find(|(_, given)| *given) {
+        return Err(anyhow!(
+            "{}: a well file names its own tools, field, slot and units: {option} is not taken with one (run `boresight well` for its overlap QC)",
+            args.survey.display()
+        ));
+    }
+    let options = boresight_pipeline::WellOptions {
+        method: args.survey_args.method.into(),
+        vs_azimuth: args.survey_args.vs_azimuth.map(f64::to_radians),
+        load: boresight_pipeline::LoadOptions::with_xcl_tortuosity(
+            e.accept_modified_model,
+            e.xcl_tortuosity,
+        ),
+        uncertainty: boresight_pipeline::UncertaintyOptions {
+            gravity_mps2: e.gravity_mps2,
+            ellipse_sigma: e.sigma,
+            borehole_toolface: e.toolface == crate::args::ToolfaceArg::Borehole,
+            ..boresight_pipeline::UncertaintyOptions::default()
+        },
+        overlap_k: boresight_pipeline::DEFAULT_OVERLAP_K,
+    };
+    super::well::write_well(&args.survey, &options, &args.output, None, &args.text)?;
     Ok(Outcome::Success)
 }

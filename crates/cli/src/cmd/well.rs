@@ -74,7 +74,31 @@ pub fn run(args: &Args) -> Result<Outcome> {
         },
         overlap_k: args.k,
     };
-    let mut well = well_survey(&args.well, &options)?;
+    let failed = write_well(
+        &args.well,
+        &options,
+        &args.output,
+        args.overlaps.as_deref(),
+        &args.text,
+    )?;
+    Ok(if args.strict && failed {
+        Outcome::Flagged
+    } else {
+        Outcome::Success
+    })
+}
+
+/// The definitive survey of the well file at `path` written to `output` (and its overlap
+/// QC to `overlaps`), the legs, overlaps and summary on stderr: whether an overlap failed.
+/// Shared by `well` and `trajectory WELL.toml`.
+pub fn write_well(
+    path: &std::path::Path,
+    options: &WellOptions,
+    output: &std::path::Path,
+    overlaps_to: Option<&std::path::Path>,
+    text: &TextArgs,
+) -> Result<bool> {
+    let mut well = well_survey(path, options)?;
     let summary = trajectory_summary(&well.trajectory);
     let legs: Vec<String> = well
         .legs
@@ -96,11 +120,11 @@ pub fn run(args: &Args) -> Result<Outcome> {
     let name = well.name.clone();
     let with_uncertainty = well.covariances.is_some();
     let overlaps = std::mem::take(&mut well.overlaps);
-    let table = well_output(well, &args.well.display().to_string());
-    if let Some(path) = &args.overlaps {
-        write_table_with(overlaps_table(&overlaps), path, &args.text.options())?;
+    let table = well_output(well, &path.display().to_string());
+    if let Some(to) = overlaps_to {
+        write_table_with(overlaps_table(&overlaps), to, &text.options())?;
     }
-    write_table_with(table, &args.output, &args.text.options())?;
+    write_table_with(table, output, &text.options())?;
     for l in &legs {
         eprintln!("well {name}: {l}");
     }
@@ -111,10 +135,5 @@ pub fn run(args: &Args) -> Result<Outcome> {
         eprintln!("well {name}: no covariance columns (the legs name no tool)");
     }
     eprintln!("well {name}: {summary}");
-    let failed = overlaps.iter().any(|r| r.ok == Some(false));
-    Ok(if args.strict && failed {
-        Outcome::Flagged
-    } else {
-        Outcome::Success
-    })
+    Ok(overlaps.iter().any(|r| r.ok == Some(false)))
 }
