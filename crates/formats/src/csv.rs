@@ -76,7 +76,7 @@ impl Table {
             }
             match values {
                 Values::F64(v) if precision.is_none() && v[i].is_finite() => {
-                    line.push_str(ryu::Buffer::new().format_finite(v[i]));
+                    crate::shortest::push_shortest(line, v[i]);
                 }
                 Values::Str(v) => push_csv_text(line, &v[i]),
                 _ => line.push_str(&values.text(i, precision)),

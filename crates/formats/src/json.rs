@@ -24,7 +24,7 @@ impl Table {
                 let number = |x: Option<f64>| match x {
                     Some(x) if x.is_finite() => match precision {
                         Some(p) => format!("{x:.p$}"),
-                        None => ryu::Buffer::new().format_finite(x).to_string(),
+                        None => crate::shortest::shortest(x),
                     },
                     _ => "null".to_string(),
                 };

@@ -57,9 +57,9 @@ fn description(column: &str) -> &str {
 
 fn number(x: f64) -> String {
     if x.is_finite() {
-        ryu::Buffer::new().format_finite(x).to_string()
+        crate::shortest::shortest(x)
     } else {
-        ryu::Buffer::new().format_finite(NULL).to_string()
+        crate::shortest::shortest(NULL)
     }
 }
 

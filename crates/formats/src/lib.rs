@@ -71,6 +71,7 @@ mod parquet_table {
 }
 mod read;
 mod readings;
+mod shortest;
 mod survey;
 mod table;
 mod well_file;

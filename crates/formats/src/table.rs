@@ -79,7 +79,7 @@ impl Values {
                     _ => text,
                 }
             }
-            None => ryu::Buffer::new().format_finite(x).to_string(),
+            None => crate::shortest::shortest(x),
         };
         match self {
             Values::F64(v) => number(v[i]),

@@ -39,7 +39,7 @@ fn meta_number(table: &Table, key: &str) -> Option<f64> {
 
 /// The shortest text that reads back to the same f64 (xsd:double).
 fn number(x: f64) -> String {
-    ryu::Buffer::new().format_finite(x).to_string()
+    crate::shortest::shortest(x)
 }
 
 struct Doc<W: Write> {
