@@ -924,3 +924,77 @@ fn a_north_seeking_gyro_tops_a_well() {
     }
     assert!(*w.col("nn").last().unwrap() > 0.0);
 }
+
+/// A Rev 0-2 tool on a log leg reads each station's measured toolface (the solved φ, as
+/// `process` gives it); a station-list leg under such a tool has none and is refused,
+/// naming the leg, unless the borehole's is asked for; and the two toolfaces give
+/// different sigmas.
+#[test]
+fn a_rev0_tool_on_a_log_leg_reads_its_measured_toolface() {
+    let dir = tempfile::tempdir().unwrap();
+    let well = |name: &str, top_tool: &str| {
+        let path = dir.path().join(name);
+        std::fs::write(
+            &path,
+            format!(
+                "name = \"W\"\nunits = \"m\"\nslot = {{ tvd = 0.0, north = 0.0, east = 0.0 }}\n\
+                 [field]\nb_total = 50000.0\ndip = 65.0\ndeclination = 3.5\n\
+                 [[leg]]\nsurvey = {:?}\ntool = \"{top_tool}\"\nrun = \"g\"\nto = 600.0\n\
+                 [[leg]]\nlog = {:?}\ncalibration = {:?}\ntool = \"MWD_Rev0\"\nrun = \"r1\"\n",
+                fixture("well/gyro_top.csv"),
+                fixture("well/run1.mcap"),
+                fixture("solve/probe.toml"),
+            ),
+        )
+        .unwrap();
+        path
+    };
+    let (measured, borehole) = (dir.path().join("m.csv"), dir.path().join("b.csv"));
+    let ok = well("ok.toml", "B021Ga");
+    boresight()
+        .args([
+            "well",
+            ok.to_str().unwrap(),
+            "-o",
+            measured.to_str().unwrap(),
+        ])
+        .assert()
+        .success();
+    boresight()
+        .args([
+            "well",
+            ok.to_str().unwrap(),
+            "-o",
+            borehole.to_str().unwrap(),
+        ])
+        .args(["--toolface", "borehole"])
+        .assert()
+        .success();
+    let (m, b) = (Csv::read(&measured), Csv::read(&borehole));
+    let (sm, sb) = (m.col("sigma_l"), b.col("sigma_l"));
+    assert!(sm.iter().chain(&sb).all(|s| s.is_finite()));
+    let (tm, tb) = (*sm.last().unwrap(), *sb.last().unwrap());
+    assert!(
+        (tm - tb).abs() > 1e-6 * tb,
+        "measured {tm} against borehole {tb}"
+    );
+    // The gyro leg (B021Ga reads no toolface) is the same under both.
+    let rows = m.col("md").iter().filter(|&&x| x <= 600.0).count();
+    assert_eq!(sm[..rows], sb[..rows]);
+    // A station list under a Rev 0 tool has no toolface of its own.
+    let bad = well("bad.toml", "MWD_Rev0");
+    let refused = boresight()
+        .args([
+            "well",
+            bad.to_str().unwrap(),
+            "-o",
+            measured.to_str().unwrap(),
+        ])
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8_lossy(&refused.get_output().stderr).to_string();
+    assert!(
+        stderr.contains("leg 1") && stderr.contains("toolface") && stderr.contains("bad.toml"),
+        "{stderr}"
+    );
+}

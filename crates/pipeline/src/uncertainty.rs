@@ -243,14 +243,22 @@ impl EngineSurvey {
     }
 
     /// The survey of a well under several tools' settings: the borehole's toolface where
-    /// one of them asks for it (a joined well carries no run's measured toolface).
+    /// one of them asks for it, else the well's measured one where they carry it (a log
+    /// leg's stations, the borehole's at the others' rows).
     pub(crate) fn for_legs<'s>(
         trajectory: &Trajectory,
         settings: impl Iterator<Item = &'s UncertaintySettings> + Clone,
     ) -> Result<Self, PipelineError> {
-        let toolface = match settings.clone().any(|u| u.toolface == Toolface::Borehole) {
-            true => Toolface::Borehole,
-            false => Toolface::Absent,
+        let toolface = if settings.clone().any(|u| u.toolface == Toolface::Borehole) {
+            Toolface::Borehole
+        } else {
+            settings
+                .clone()
+                .find_map(|u| match &u.toolface {
+                    Toolface::Measured(tf) => Some(Toolface::Measured(tf.clone())),
+                    _ => None,
+                })
+                .unwrap_or(Toolface::Absent)
         };
         Self::of(trajectory).with_toolface(&toolface, settings.map(|u| &u.model))
     }

@@ -14,7 +14,7 @@ use boresight_uncertainty::{Covariance, ErrorModel, LoadOptions};
 use rayon::prelude::*;
 
 use crate::setup::{FieldValues, ReferenceField, Site, UncertaintyOptions};
-use crate::uncertainty::{EngineSurvey, UncertaintySettings};
+use crate::uncertainty::{EngineSurvey, Toolface, UncertaintySettings};
 use crate::well_model::WellModel;
 use crate::well_overlap::{LegAsRead, OverlapRow, overlaps};
 use crate::{
@@ -133,6 +133,9 @@ struct LegStations {
     md: Vec<f64>,
     inc: Vec<f64>,
     azi: Vec<f64>,
+    /// Each station's measured toolface, rad: a processed log's solved φ, NaN where there
+    /// is none (a station list, a kick-off station put on the parent's arc).
+    toolface: Vec<f64>,
     /// All its stations, as read.
     read: LegAsRead,
 }
@@ -156,6 +159,7 @@ pub fn well_survey(path: &Path, options: &WellOptions) -> Result<WellSurvey, Pip
     let units = program.units;
     let lineage = program.lineage.clone();
     let (mut md, mut inc, mut azi) = (Vec::new(), Vec::new(), Vec::new());
+    let mut measured = Vec::new();
     let mut legs = Vec::with_capacity(program.legs.len());
     let mut as_read = Vec::with_capacity(program.legs.len());
     for (i, mut leg) in program.legs.into_iter().enumerate() {
@@ -163,6 +167,8 @@ pub fn well_survey(path: &Path, options: &WellOptions) -> Result<WellSurvey, Pip
         md.append(&mut leg.md);
         inc.append(&mut leg.inc);
         azi.append(&mut leg.azi);
+        leg.toolface.resize(md.len() - start, f64::NAN);
+        measured.append(&mut leg.toolface);
         leg.meta.number = i + 1;
         leg.meta.rows = start..md.len();
         legs.push(leg.meta);
@@ -206,6 +212,7 @@ pub fn well_survey(path: &Path, options: &WellOptions) -> Result<WellSurvey, Pip
         for leg in &mut legs {
             leg.uncertainty = Some(leg_settings(leg, &reference, &options.load, &evaluation)?);
         }
+        measured_toolface(&mut legs, &trajectory, &measured, shift)?;
         true
     } else {
         false
@@ -261,6 +268,69 @@ pub fn well_survey(path: &Path, options: &WellOptions) -> Result<WellSurvey, Pip
         };
     }
     Ok(well)
+}
+
+/// The Rev 0-2 tools' toolface in a well (docs/model.md#the-toolface-of-the-rev-0-2-terms):
+/// unless the borehole's is asked for, a log leg's stations read their measured toolface
+/// (`measured`, one per station row, NaN where there is none). A leg whose tool reads the
+/// toolface and whose stations have none (a station list) is refused, naming it. The
+/// other rows (read by no tool) take the borehole's.
+fn measured_toolface(
+    legs: &mut [DefinitiveLeg],
+    trajectory: &Trajectory,
+    measured: &[f64],
+    tie_in_rows: usize,
+) -> Result<(), PipelineError> {
+    let reads = |l: &DefinitiveLeg| {
+        l.uncertainty.as_ref().is_some_and(|u| {
+            u.toolface == Toolface::Absent
+                && !u
+                    .model
+                    .terms_using(boresight_uncertainty::StationVar::Tf)
+                    .is_empty()
+        })
+    };
+    if !legs.iter().any(reads) {
+        return Ok(());
+    }
+    for leg in legs.iter().filter(|l| reads(l)) {
+        let rows = leg.rows.start.max(tie_in_rows) - tie_in_rows..leg.rows.end - tie_in_rows;
+        if measured[rows].iter().any(|t| !t.is_finite()) {
+            let model = &leg.uncertainty.as_ref().map(|u| &u.model);
+            let (id, terms) = model.map_or((String::new(), Vec::new()), |m| {
+                (
+                    m.id.clone(),
+                    m.terms_using(boresight_uncertainty::StationVar::Tf),
+                )
+            });
+            return Err(PipelineError::WellLeg {
+                file: leg.file.clone(),
+                leg: leg.number_in_file,
+                line: leg.line,
+                source: Box::new(PipelineError::Uncertainty(
+                    boresight_uncertainty::UncertaintyError::NoToolface { model: id, terms },
+                )),
+            });
+        }
+    }
+    let stations = trajectory.stations();
+    let borehole = boresight_uncertainty::borehole_toolface(
+        &stations.inc_radians()[tie_in_rows..],
+        &stations.azi_radians()[tie_in_rows..],
+    );
+    let column: Vec<f64> = measured
+        .iter()
+        .zip(&borehole)
+        .map(|(m, b)| if m.is_finite() { *m } else { *b })
+        .collect();
+    for leg in legs.iter_mut() {
+        if let Some(u) = leg.uncertainty.as_mut()
+            && u.toolface == Toolface::Absent
+        {
+            u.toolface = Toolface::Measured(column.clone());
+        }
+    }
+    Ok(())
 }
 
 /// Each row's 1σ inclination and azimuth under its leg's tool.
@@ -439,9 +509,18 @@ fn program(
             md: stations.md.clone(),
             inc: stations.inc.clone(),
             azi: stations.azi.clone(),
+            toolface: stations.toolface.clone(),
         };
-        for column in [&mut stations.md, &mut stations.inc, &mut stations.azi] {
-            *column = keep.iter().map(|&k| column[k]).collect();
+        for column in [
+            &mut stations.md,
+            &mut stations.inc,
+            &mut stations.azi,
+            &mut stations.toolface,
+        ] {
+            *column = keep
+                .iter()
+                .map(|&k| column.get(k).copied().unwrap_or(f64::NAN))
+                .collect();
         }
         above_to = Some(to);
         legs.push(stations);
@@ -507,6 +586,7 @@ fn cut_at_kick_off(
         leg.md.truncate(keep);
         leg.inc.truncate(keep);
         leg.azi.truncate(keep);
+        leg.toolface.truncate(keep);
     }
     legs.retain(|l| !l.md.is_empty());
     match legs.last_mut() {
@@ -514,6 +594,7 @@ fn cut_at_kick_off(
             last.md.push(kick_off);
             last.inc.push(at.inc.to_degrees());
             last.azi.push(at.azi.to_degrees());
+            last.toolface.push(f64::NAN);
         }
         None => return Err(fault("the kick-off is the parent's first station".into())),
     }
@@ -530,11 +611,12 @@ fn read_leg(file: &WellFile, leg: &WellLeg) -> Result<LegStations, PipelineError
         source: Box::new(source),
     };
     let from_log = matches!(leg.source, LegSource::Log { .. });
-    let (source, md, inc, azi) = match &leg.source {
+    let (source, md, inc, azi, toolface) = match &leg.source {
         LegSource::Survey(path) => {
             let mut survey = read_survey(path).map_err(|e| in_leg(e.into()))?;
             survey.convert_to(file.units);
-            (path.clone(), survey.md, survey.inc, survey.azi)
+            let none = vec![f64::NAN; survey.md.len()];
+            (path.clone(), survey.md, survey.inc, survey.azi, none)
         }
         LegSource::Log {
             path,
@@ -554,6 +636,10 @@ fn read_leg(file: &WellFile, leg: &WellLeg) -> Result<LegStations, PipelineError
                 s.md()[rows..].to_vec(),
                 degrees(s.inc_radians()),
                 degrees(s.azi_radians()),
+                run.stations
+                    .iter()
+                    .map(|s| s.solution.angles.toolface)
+                    .collect(),
             )
         }
     };
@@ -575,6 +661,7 @@ fn read_leg(file: &WellFile, leg: &WellLeg) -> Result<LegStations, PipelineError
         md,
         inc,
         azi,
+        toolface,
         read: LegAsRead::default(),
     })
 }

@@ -40,6 +40,8 @@ pub(crate) struct LegAsRead {
     pub(crate) md: Vec<f64>,
     pub(crate) inc: Vec<f64>,
     pub(crate) azi: Vec<f64>,
+    /// Each station's measured toolface, rad (NaN where none: a station list).
+    pub(crate) toolface: Vec<f64>,
 }
 
 /// The overlap rows of every leg with the leg above. `joined`: the definitive trajectory
@@ -77,8 +79,14 @@ pub(crate) fn overlaps(
         let tvd_of = |md: f64| joined.at_md(md).map_or(0.0, |p| p.tvd) * to_m;
         let above_arcs =
             arcs(above_read, method).map_err(|e| fault(format!("the leg above: {e}")))?;
-        let above_rows = Angles::of(above_read, &tvd_of, to_m);
-        let own_rows = Angles::of(read, &tvd_of, to_m);
+        // The measured toolface, unless the legs' tools take the borehole's.
+        let measured = |l: &DefinitiveLeg| {
+            l.uncertainty
+                .as_ref()
+                .is_none_or(|u| u.toolface != crate::uncertainty::Toolface::Borehole)
+        };
+        let above_rows = Angles::of(above_read, &tvd_of, to_m, measured(above));
+        let own_rows = Angles::of(read, &tvd_of, to_m, measured(leg));
         let mut here = Angles::default();
         let mut there = Angles::default();
         // Where each overlap MD lies on the leg above: at one of its stations, or a point
@@ -234,11 +242,15 @@ struct Angles {
     inc: Vec<f64>,
     azi: Vec<f64>,
     tvd: Vec<f64>,
+    /// The toolface a Rev 0-2 tool reads: the measured one where the leg has it, else the
+    /// borehole's (docs/model.md#the-toolface-of-the-rev-0-2-terms).
+    toolface: Vec<f64>,
 }
 
 impl Angles {
-    /// A leg's stations as read, in metres and radians, TVD by `tvd_of` (metres).
-    fn of(read: &LegAsRead, tvd_of: &dyn Fn(f64) -> f64, to_m: f64) -> Self {
+    /// A leg's stations as read, in metres and radians, TVD by `tvd_of` (metres), with
+    /// their measured toolface (when `measured` and the leg has one) or the borehole's.
+    fn of(read: &LegAsRead, tvd_of: &dyn Fn(f64) -> f64, to_m: f64, measured: bool) -> Self {
         let mut a = Angles::default();
         for k in 0..read.md.len() {
             a.push(
@@ -248,6 +260,15 @@ impl Angles {
                 tvd_of(read.md[k]),
             );
         }
+        let borehole = boresight_uncertainty::borehole_toolface(&a.inc, &a.azi);
+        a.toolface = borehole
+            .iter()
+            .enumerate()
+            .map(|(k, b)| match read.toolface.get(k) {
+                Some(t) if measured && t.is_finite() => *t,
+                _ => *b,
+            })
+            .collect();
         a
     }
 
@@ -264,7 +285,7 @@ impl Angles {
             inc: &self.inc,
             azi: &self.azi,
             tvd: &self.tvd,
-            toolface: None,
+            toolface: Some(&self.toolface),
         }
     }
 }

@@ -42,9 +42,9 @@ pub struct Args {
     #[arg(long, value_name = "DEG/100FT", value_parser = non_negative,
           default_value_t = boresight_pipeline::XCL_TORTUOSITY_DEG_PER_100FT)]
     pub xcl_tortuosity: f64,
-    /// The toolface a Rev 0-2 tool's sensor terms read: borehole = the toolface of the
-    /// hole's own curvature (as `trajectory --toolface`); measured refuses such a tool (the
-    /// joined well carries no run's own toolface).
+    /// The toolface a Rev 0-2 tool's sensor terms read: measured = a log leg's stations'
+    /// solved toolface (a station-list leg under such a tool is refused); borehole = the
+    /// toolface of the hole's own curvature at every station (as `trajectory --toolface`).
     #[arg(long, value_enum, default_value_t = ToolfaceArg::Measured)]
     pub toolface: ToolfaceArg,
     /// Write the overlap QC (each leg's own stations above its start against the leg
