@@ -186,6 +186,17 @@ impl<L: Clone> Expr<L> {
         }
     }
 
+    /// Whether some leaf is one `f` says yes to (no allocation: asked of every term at
+    /// every walk).
+    pub fn any_leaf(&self, f: &impl Fn(&L) -> bool) -> bool {
+        match self {
+            Expr::Num(_) => false,
+            Expr::Leaf(l) => f(l),
+            Expr::Call1(_, a) => a.any_leaf(f),
+            Expr::Call2(_, a, b) => a.any_leaf(f) || b.any_leaf(f),
+        }
+    }
+
     /// Every leaf, in order.
     pub fn leaves(&self, out: &mut Vec<L>) {
         match self {

@@ -630,12 +630,15 @@ impl ErrorModel {
     /// The names of the terms whose weights read `var` (`TF`: the terms that need a
     /// toolface).
     pub fn terms_using(&self, var: StationVar) -> Vec<String> {
+        let wanted = |v: &Var| *v == Var::Station(var);
         self.terms
             .iter()
             .filter(|t| {
-                let mut leaves = Vec::new();
-                t.weights.leaves(&mut leaves);
-                leaves.contains(&Var::Station(var))
+                let w = &t.weights;
+                w.depth.any_leaf(&wanted)
+                    || w.inclination.any_leaf(&wanted)
+                    || w.azimuth.any_leaf(&wanted)
+                    || w.singular.iter().flatten().any(|e| e.any_leaf(&wanted))
             })
             .map(|t| t.name.clone())
             .collect()
