@@ -377,16 +377,36 @@ fn every_pair_of_a_field_once_and_as_a_scan_of_each_well() {
         .collect();
     let scanned: Vec<(String, f64)> = s.text("well").into_iter().zip(s.col("min_sf")).collect();
     assert_eq!(led, scanned);
-    // --all has no reference to draw around.
+    // --all --plot draws the well of the pair of least SF, against the wells it leads.
+    let svg = dir.path().join("x.svg");
     let out = boresight()
         .args(["scan", "--all", "--field"])
         .arg(&field)
         .args(MODEL)
-        .args(["-o", "-", "--plot"])
-        .arg(dir.path().join("x.svg"))
+        .args(["--radius", "500", "-o"])
+        .arg(dir.path().join("rows2.csv"))
+        .arg("--plot")
+        .arg(&svg)
         .output()
         .expect("runs"); // ok: test
-    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let worst = (0..min_sf.len())
+        .min_by(|&a, &b| min_sf[a].total_cmp(&min_sf[b]))
+        .expect("pairs"); // ok: test
+    let (r, w) = (&refs[worst], &wells[worst]);
+    assert!(
+        stderr.contains(&format!(
+            "the plot draws {r} (in the pair of least SF, with {w})"
+        )),
+        "{stderr}"
+    );
+    let text = std::fs::read_to_string(&svg).expect("svg"); // ok: test
+    assert!(
+        text.contains("Travelling cylinder")
+            && text.contains(r.as_str())
+            && text.contains(w.as_str())
+    );
 }
 
 /// The scan's plot: the spider, the travelling cylinder (high side up, or north up), the

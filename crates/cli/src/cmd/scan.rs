@@ -84,7 +84,8 @@ pub struct Args {
     pub text: TextArgs,
     /// Also draw the scan as an SVG: the spider around the reference's slot, the
     /// travelling cylinder, the ladder and the separation factor of the wells within the
-    /// radius (the 30 of least SF, when there are more), shaded by --rule.
+    /// radius (the 30 of least SF, when there are more), shaded by --rule. With --all: the
+    /// well in the pair of least SF, against the wells it is the reference of.
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
     #[command(flatten)]
@@ -140,6 +141,57 @@ fn draw(
     let svg = render(&traces, units.name(), &Bands::default(), Some(&plot))?;
     write_bytes(path, svg.as_bytes())?;
     Ok(())
+}
+
+/// `scan --all --plot`: the clearance plots of the well in the pair of least SF, as the
+/// reference it is in its pairs (each pair is computed once, with one of its wells as
+/// the reference), against the wells it is paired with there.
+fn draw_worst_pair(
+    path: &Path,
+    wells: &[OffsetWell],
+    pairs: &boresight_pipeline::FieldPairs,
+    args: &Args,
+    units: Units,
+) -> Result<()> {
+    let least = |o: &boresight_pipeline::OffsetClearance| {
+        o.minimum().map_or(f64::INFINITY, |r| {
+            if r.approach.sf.is_nan() {
+                f64::INFINITY
+            } else {
+                r.approach.sf
+            }
+        })
+    };
+    let Some(worst) = (0..pairs.clearances.len())
+        .min_by(|&a, &b| least(&pairs.clearances[a]).total_cmp(&least(&pairs.clearances[b])))
+    else {
+        eprintln!("scan: no pair within the radius: no plot drawn");
+        return Ok(());
+    };
+    let name = &pairs.references[worst];
+    let Some(reference) = wells.iter().find(|w| &w.name == name) else {
+        bail!("scan: the well {name} of the pair of least SF is not in the field");
+    };
+    let found: Vec<boresight_pipeline::OffsetClearance> = pairs
+        .references
+        .iter()
+        .zip(&pairs.clearances)
+        .filter(|(r, _)| *r == name)
+        .map(|(_, c)| c.clone())
+        .collect();
+    eprintln!(
+        "scan: the plot draws {name} (in the pair of least SF, with {}) against the {} well(s) it is the reference of",
+        pairs.clearances[worst].name,
+        found.len()
+    );
+    draw(
+        path,
+        (name, &reference.trajectory),
+        wells,
+        &found,
+        args,
+        units,
+    )
 }
 
 /// A field well as computed: its trajectory, and what was assumed of its file.
@@ -340,9 +392,6 @@ fn faults_said(faults: &[String], args: &Args) -> Result<()> {
 
 /// `scan --all`: every pair of the field's wells within the radius.
 fn run_all(args: &Args, units: Units, outputs: &[&Path]) -> Result<Outcome> {
-    if args.plot.is_some() {
-        bail!("--plot draws one reference's scan, not every pair of a field (give REF)");
-    }
     check_outputs("scan", &args.error_model, outputs)?;
     let (field, uncertainty) = run_model(
         "scan",
@@ -364,6 +413,9 @@ fn run_all(args: &Args, units: Units, outputs: &[&Path]) -> Result<Outcome> {
         args.radius * units.per_metre(),
     )?;
     let report = alarms(&pairs.clearances, &args.rule);
+    if let Some(path) = &args.plot {
+        draw_worst_pair(path, &wells, &pairs, args, units)?;
+    }
     let run = ScanRun {
         clearance: ClearanceRun {
             reference: "every well of the field",
