@@ -81,9 +81,10 @@ pub(crate) fn minima_between(
         return Ok(Vec::new());
     }
     let spans: Vec<(f64, f64)> = brackets.iter().map(|&(_, lo, hi)| (lo, hi)).collect();
-    // Brent's points one at a time cost nothing but their own terms when both walks are
-    // kept; a well too long to keep is walked again for every round, and then the fewer
-    // rounds of the batched grid cost less.
+    // Brent's points one at a time cost nothing but their own terms (or a few stations'
+    // from a checkpoint) when both walks are kept; a well that is not (a program of several
+    // legs, a continuous gyro) is walked again for every round, and then the fewer rounds
+    // of the batched grid cost less.
     let best = if reference.kept.is_kept() && offset.kept.is_kept() {
         by_brent(&spans, reference, offset, rule)?
     } else {

@@ -11,8 +11,9 @@ use crate::well_model::WellModel;
 use crate::{PipelineError, PositionUncertainty};
 
 /// A trajectory's position uncertainty at its stations, and what the covariance at any
-/// point of its arc needs without a new walk (when the well is short enough to keep it:
-/// `boresight_uncertainty::KEEP_LIMIT`; otherwise each question walks the well).
+/// point of its arc needs without a new walk (every station's state, or on a long well a
+/// checkpoint every few stations: `boresight_uncertainty::KEEP_LIMIT`; a program of several
+/// legs or a continuous gyro keeps none, and each question walks the well).
 #[derive(Debug)]
 pub(crate) struct KeptUncertainty {
     /// The stations' covariances, in the trajectory's units².

@@ -176,7 +176,7 @@ pub fn propagate_legs(
             kept: None,
             bias: None,
         };
-        walk.rows(&used, leg.start..end, &mut out, &mut None)?;
+        walk.rows(&used, leg.start..end, &mut out[leg.start..end], &mut None)?;
         for (t, &u) in map.iter().enumerate() {
             state[u] = walk.running[t];
         }

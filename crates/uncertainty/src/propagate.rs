@@ -97,8 +97,10 @@ pub fn propagate_biased(
     walk_down(model, field, survey, per_source, &[], false, true).map(|w| (w.0, w.3))
 }
 
-/// [`propagate_with`], keeping what later points need ([`Kept`]) when `keep` is set and the
-/// well is short enough for it: `None` otherwise (beyond [`KEEP_LIMIT`] values).
+/// [`propagate_with`], keeping what later points need ([`Kept`]) when `keep` is set: every
+/// station's state on a short well, every few stations' on a long one (at most
+/// [`KEEP_LIMIT`] states in all); `None` under a gyro model with continuous ranges (its
+/// points are walked again).
 #[allow(clippy::type_complexity)] // the three results of one walk
 pub fn propagate_kept(
     model: &ErrorModel,
@@ -111,8 +113,9 @@ pub fn propagate_kept(
     walk_down(model, field, survey, per_source, points, keep, false).map(|w| (w.0, w.1, w.2))
 }
 
-/// Stations × terms kept at most by [`propagate_kept`] (176 bytes each: 23 MB), beyond
-/// which points are evaluated by walking the well again.
+/// Stations × terms kept at most by [`propagate_kept`] (176 bytes each: 23 MB). A longer
+/// well keeps a checkpoint every few stations instead, and a point walks on from the one
+/// above it.
 pub const KEEP_LIMIT: usize = 1 << 17;
 
 /// What a point between stations needs from the walk down the well, kept per station:
@@ -126,9 +129,12 @@ pub struct Kept {
     used: [bool; ALL_COLUMNS],
     surface_allowance: bool,
     stations: usize,
-    /// `running[k * terms + t]`: term t at station k.
+    /// Stations between checkpoints: 1 keeps every station (and its weights).
+    stride: usize,
+    /// `running[(k / stride) * terms + t]`: term t at station k, for every k a multiple of
+    /// the stride.
     running: Vec<Running>,
-    /// `weights[k * terms + t]`: term t's weights at station k.
+    /// With a stride of 1, `weights[k * terms + t]`: term t's weights at station k.
     weights: Vec<[f64; 6]>,
 }
 
@@ -151,6 +157,9 @@ impl Kept {
             return Ok(at_points);
         }
         let terms = self.bound.len();
+        if self.stride > 1 {
+            return self.points_from_checkpoints(model, field, survey, points);
+        }
         let (order, sorted, point_weights) =
             point_weights(&self.bound, &self.used, model, field, survey, points);
         let mut walk = Walk {
@@ -180,6 +189,64 @@ impl Kept {
         }
         drop(walk);
         give_back(point_weights);
+        Ok(at_points)
+    }
+}
+
+impl Kept {
+    /// [`Kept::points`] from checkpoints: the points of each interval from a walk that
+    /// starts at the checkpoint above it, with the arithmetic of the whole walk (the same
+    /// covariances, bit for bit).
+    fn points_from_checkpoints(
+        &self,
+        model: &ErrorModel,
+        field: &Field,
+        survey: &Survey<'_>,
+        points: &[Virtual],
+    ) -> Result<Vec<Covariance>, UncertaintyError> {
+        let terms = self.bound.len();
+        let mut order: Vec<usize> = (0..points.len()).collect();
+        order.sort_by_key(|&i| points[i].interval);
+        let mut at_points = vec![Covariance::default(); points.len()];
+        // The covariances of the stations walked again: from a checkpoint to the point's
+        // interval, at most a stride of them.
+        let mut scratch = vec![Covariance::default(); self.stride];
+        let mut from = 0;
+        while from < order.len() {
+            let k = points[order[from]].interval;
+            let to = from
+                + order[from..]
+                    .iter()
+                    .take_while(|&&i| points[i].interval == k)
+                    .count();
+            let group: Vec<Virtual> = order[from..to].iter().map(|&i| points[i]).collect();
+            let (_, sorted, point_weights) =
+                point_weights(&self.bound, &self.used, model, field, survey, &group);
+            let c = k - k % self.stride;
+            let at = (c / self.stride) * terms..(c / self.stride + 1) * terms;
+            let mut walk = Walk {
+                model,
+                bound: &self.bound,
+                survey,
+                field,
+                surface_allowance: self.surface_allowance,
+                running: self.running[at].to_vec(),
+                carried: None,
+                points: &sorted,
+                point_weights: &point_weights,
+                next_point: 0,
+                at_points: vec![Covariance::default(); sorted.len()],
+                kept: None,
+                bias: None,
+            };
+            walk.rows(&self.used, c..k + 1, &mut scratch[..k + 1 - c], &mut None)?;
+            for (j, &i) in order[from..to].iter().enumerate() {
+                at_points[i] = walk.at_points[j];
+            }
+            drop(walk);
+            give_back(point_weights);
+            from = to;
+        }
         Ok(at_points)
     }
 }
@@ -336,7 +403,8 @@ fn walk_down(
     }
     let used = used_columns(&bound);
     let (order, sorted, point_weights) = point_weights(&bound, &used, model, field, survey, points);
-    let keep = keep && n.saturating_mul(bound.len()) <= KEEP_LIMIT;
+    // Every station's state when the well is short enough, else every stride-th's.
+    let stride = n.saturating_mul(bound.len()).div_ceil(KEEP_LIMIT).max(1);
     let mut walk = Walk {
         model,
         bound: &bound,
@@ -351,8 +419,9 @@ fn walk_down(
         at_points: vec![Covariance::default(); sorted.len()],
         kept: keep.then(|| {
             (
-                Vec::with_capacity(n * bound.len()),
-                Vec::with_capacity(n * bound.len()),
+                Vec::with_capacity(n.div_ceil(stride) * bound.len()),
+                Vec::with_capacity(if stride == 1 { n * bound.len() } else { 0 }),
+                stride,
             )
         }),
         bias: bias.then(|| vec![[0.0; 3]; n]),
@@ -364,11 +433,12 @@ fn walk_down(
     let kept = walk.kept.take();
     let biases = walk.bias.take().unwrap_or_default();
     drop(walk); // its borrow of `bound`
-    let kept = kept.map(|(running, weights)| Kept {
+    let kept = kept.map(|(running, weights, stride)| Kept {
         bound,
         used,
         surface_allowance,
         stations: n,
+        stride,
         running,
         weights,
     });
@@ -462,9 +532,9 @@ pub(crate) struct Walk<'a> {
     pub(crate) point_weights: &'a BlockWeights,
     pub(crate) next_point: usize,
     pub(crate) at_points: Vec<Covariance>,
-    /// When kept ([`Kept`]): the running sums and weights of every term at every station
-    /// reached so far.
-    pub(crate) kept: Option<(Vec<Running>, Vec<[f64; 6]>)>,
+    /// When kept ([`Kept`]): the running sums of every term at every stride-th station
+    /// reached so far, the weights too with a stride of 1, and the stride.
+    pub(crate) kept: Option<(Vec<Running>, Vec<[f64; 6]>, usize)>,
     /// When asked: the bias terms' sum at every station of the survey.
     pub(crate) bias: Option<Vec<[f64; 3]>>,
 }
@@ -623,8 +693,8 @@ fn error_vectors(b: &Bound, w: [f64; 6], l: &Levers) -> Result<([f64; 3], [f64; 
 }
 
 impl Walk<'_> {
-    /// Walks the stations `rows` into `out` (the whole survey's rows), the weights of the
-    /// next block evaluated on another thread while this block is propagated.
+    /// Walks the stations `rows` into `out` (`out[0]` for the first of `rows`), the weights
+    /// of the next block evaluated on another thread while this block is propagated.
     pub(crate) fn rows(
         &mut self,
         used: &[bool; ALL_COLUMNS],
@@ -648,7 +718,7 @@ impl Walk<'_> {
         }
         while start < n {
             let end = (start + BLOCK).min(n);
-            let block_rows = &mut out[start..end];
+            let block_rows = &mut out[start - rows.start..end - rows.start];
             let (walked, ()) = rayon::join(
                 || self.block(&here, start, block_rows, per_source, gyro.as_ref()),
                 || {
@@ -707,9 +777,13 @@ impl Walk<'_> {
         w_k: &dyn Fn(usize) -> [f64; 6],
     ) -> Result<(), UncertaintyError> {
         // The walk reaches each station here once, before the station's own errors.
-        if let Some((running, weights)) = self.kept.as_mut() {
+        if let Some((running, weights, stride)) = self.kept.as_mut()
+            && k.is_multiple_of(*stride)
+        {
             running.extend_from_slice(&self.running);
-            weights.extend((0..self.bound.len()).map(w_k));
+            if *stride == 1 {
+                weights.extend((0..self.bound.len()).map(w_k));
+            }
         }
         while self.next_point < self.points.len() && self.points[self.next_point].interval == k {
             let j = self.next_point;

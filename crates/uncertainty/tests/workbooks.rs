@@ -390,3 +390,48 @@ fn points_of_a_kept_propagation_are_those_of_the_walk() {
         assert!(kept.points(&model, &field, &survey, &[outside]).is_err());
     }
 }
+
+/// A well too long to keep every station's state keeps a checkpoint every few stations:
+/// its points are still, bit for bit, those of a walk given them, in every tie-on mode,
+/// in the first interval, at and just after a checkpoint, and near the well's end.
+#[test]
+fn points_of_a_checkpointed_propagation_are_those_of_the_walk() {
+    use boresight_uncertainty::{KEEP_LIMIT, TieOn, propagate_kept, propagate_with};
+    let w = workbook(3);
+    let model = model_at(Revision::Rev51);
+    // Well 3 repeated down a longer hole: a smooth survey of more stations than the kept
+    // limit allows per term (stride 3 or more).
+    let base = w.md.len();
+    let stations = KEEP_LIMIT / model.terms.len() * 2 + 7;
+    let (mut md, mut inc, mut azi) = (Vec::new(), Vec::new(), Vec::new());
+    for k in 0..stations {
+        let (lap, j) = (k / base, k % base);
+        md.push(w.md[j] + lap as f64 * (w.md[base - 1] + 30.0));
+        inc.push(w.inc[j].min(1.4));
+        azi.push(w.azi[j]);
+    }
+    let tvd: Vec<f64> = md.iter().zip(&inc).map(|(m, i)| m * i.cos()).collect();
+    let survey = Survey::new(&md, &inc, &azi, &tvd);
+    let n = md.len();
+    let mut points = Vec::new();
+    for k in [0, 1, 2, 3, 4, 5, 6, n / 2, n / 2 + 1, n - 3, n - 2] {
+        let f = 0.37;
+        points.push(boresight_uncertainty::Virtual {
+            interval: k,
+            md: md[k] + f * (md[k + 1] - md[k]),
+            inc: inc[k] + f * (inc[k + 1] - inc[k]),
+            azi: azi[k + 1],
+            tvd: tvd[k] + f * (tvd[k + 1] - tvd[k]),
+        });
+    }
+    points.swap(0, 5);
+    for tie_on in [TieOn::Exact, TieOn::Station, TieOn::Uncorrelated] {
+        let field = boresight_uncertainty::Field { tie_on, ..w.field };
+        let (want_stations, want) = propagate_with(&model, &field, &survey, None, &points).unwrap();
+        let (stations, _, kept) = propagate_kept(&model, &field, &survey, None, &[], true).unwrap();
+        assert_eq!(stations, want_stations, "{tie_on:?}");
+        let kept = kept.expect("a long well keeps checkpoints");
+        let got = kept.points(&model, &field, &survey, &points).unwrap();
+        assert_eq!(got, want, "{tie_on:?}");
+    }
+}
