@@ -131,6 +131,9 @@ pub struct Kept {
     stations: usize,
     /// Stations between checkpoints: 1 keeps every station (and its weights).
     stride: usize,
+    /// The model's id, and whether its terms read the toolface.
+    model_id: String,
+    reads_toolface: bool,
     /// `running[(k / stride) * terms + t]`: term t at station k, for every k a multiple of
     /// the stride.
     running: Vec<Running>,
@@ -151,7 +154,8 @@ impl Kept {
         if survey.md.len() != self.stations || model.terms.len() != self.bound.len() {
             return Err(UncertaintyError::Lengths);
         }
-        check(model, field, survey, points)?;
+        let known = (model.id == self.model_id).then_some(self.reads_toolface);
+        check_with(model, field, survey, points, known)?;
         let mut at_points = vec![Covariance::default(); points.len()];
         if self.stations < 2 || points.is_empty() {
             return Ok(at_points);
@@ -294,6 +298,18 @@ pub(crate) fn check(
     survey: &Survey<'_>,
     points: &[Virtual],
 ) -> Result<(), UncertaintyError> {
+    check_with(model, field, survey, points, None)
+}
+
+/// [`check`], told whether the model's terms read the toolface when that is known (a kept
+/// walk knows it: asking the terms again was 4 % of a short field scan).
+fn check_with(
+    model: &ErrorModel,
+    field: &Field,
+    survey: &Survey<'_>,
+    points: &[Virtual],
+    reads_toolface: Option<bool>,
+) -> Result<(), UncertaintyError> {
     let n = survey.md.len();
     if survey.inc.len() != n || survey.azi.len() != n || survey.tvd.len() != n {
         return Err(UncertaintyError::Lengths);
@@ -305,7 +321,7 @@ pub(crate) fn check(
                 return Err(UncertaintyError::Toolface { row });
             }
         }
-        None => {
+        None if reads_toolface != Some(false) => {
             let terms = model.terms_using(crate::StationVar::Tf);
             if !terms.is_empty() {
                 return Err(UncertaintyError::NoToolface {
@@ -314,6 +330,7 @@ pub(crate) fn check(
                 });
             }
         }
+        None => {}
     }
     for (what, value) in [
         ("gravity", field.gravity),
@@ -439,6 +456,8 @@ fn walk_down(
         surface_allowance,
         stations: n,
         stride,
+        model_id: model.id.clone(),
+        reads_toolface: !model.terms_using(crate::StationVar::Tf).is_empty(),
         running,
         weights,
     });
