@@ -527,9 +527,11 @@ pub(crate) fn at_points_as_stations<T: Send>(
 pub(crate) fn used_columns(bound: &[Bound]) -> [bool; ALL_COLUMNS] {
     let mut used = [false; ALL_COLUMNS];
     for b in bound {
+        // A gyro term's poles are evaluated over the block too (crate::gyro_weights).
         b.weights
             .iter()
             .chain(b.singular.iter().flatten())
+            .chain(&b.poles)
             .for_each(|n| n.columns(&mut used));
     }
     used
