@@ -3,15 +3,13 @@
 //! station, and how each term's errors combine at each station. The weights of a block
 //! are evaluated as for any model and then set here, one block after another down the run.
 
-use boresight_types::angle::{wrap_pi_upper, wrap_tau};
-
 use crate::UncertaintyError;
 use crate::expr::{Expr, Fun1};
 use crate::field::Field;
 use crate::gyro::{GyroAxes, GyroMode, GyroRole, Plan, plan};
-use crate::model::{ErrorModel, Propagation, RunVar, StationVar, Var};
+use crate::model::{ErrorModel, Propagation, Var};
 use crate::survey::Survey;
-use crate::weights::{BlockWeights, Bound};
+use crate::weights::{BlockWeights, Bound, weights_at_station};
 
 /// The cosine below which an angle counts as 90° or past it (`cos(π/2)` is 6e-17 in
 /// floating point, not 0): 1e-9 is 90° less 2e-7 degrees.
@@ -59,31 +57,22 @@ impl GyroWeights {
             return Ok(None);
         };
         let plan = plan(&model.id, modes, survey, rows)?;
+        // The stationary terms at each initialisation: its station's values at the
+        // initialisation inclination (C17, C22: the station's stored azimuth, even at
+        // vertical), with the initialisation's noise reduction factor.
         let held = plan
             .inits
             .iter()
             .map(|init| {
-                model
-                    .terms
-                    .iter()
-                    .map(|t| {
-                        let env = |v: &Var| held_value(v, init.station, init.inc, survey, field);
-                        let nrf = modes.init_factor;
-                        let at = |e: &Expr<Var>| scalar(e, &env, nrf);
-                        let w = &t.weights;
-                        let s = w.singular.as_ref();
-                        [
-                            at(&w.depth),
-                            at(&w.inclination),
-                            at(&w.azimuth),
-                            s.map_or(0.0, |s| at(&s[0])),
-                            s.map_or(0.0, |s| at(&s[1])),
-                            s.map_or(0.0, |s| at(&s[2])),
-                        ]
-                    })
-                    .collect()
+                weights_at_station(
+                    model,
+                    field,
+                    survey,
+                    (init.station, init.inc),
+                    modes.init_factor,
+                )
             })
-            .collect();
+            .collect::<Result<Vec<_>, _>>()?;
         Ok(Some(GyroWeights {
             plan,
             held,
@@ -235,50 +224,5 @@ fn turns(e: &Expr<Var>) -> bool {
         Expr::Num(_) | Expr::Leaf(_) => false,
         Expr::Call1(f, a) => *f == Fun1::TurnSign || turns(a),
         Expr::Call2(_, a, b) => turns(a) || turns(b),
-    }
-}
-
-/// A station value at initialisation station `j`, with the inclination `inc` the held
-/// terms are evaluated at (C17, C22: the station's stored azimuth, even at vertical).
-fn held_value(v: &Var, j: usize, inc: f64, s: &Survey<'_>, field: &Field) -> f64 {
-    let prev = j.saturating_sub(1);
-    let azt = wrap_tau(s.azi[j] + field.convergence);
-    match *v {
-        Var::Station(StationVar::Inc) => inc,
-        Var::Station(StationVar::AzT) => azt,
-        Var::Station(StationVar::AzM) => wrap_tau(azt - field.declination),
-        Var::Station(StationVar::Az) => s.azi[j],
-        Var::Station(StationVar::Md) => s.md[j],
-        Var::Station(StationVar::Tvd) => s.tvd[j],
-        Var::Station(StationVar::MdPrev) => s.md[prev],
-        Var::Station(StationVar::IncPrev) => s.inc[prev],
-        Var::Station(StationVar::AzPrev) => {
-            let azt_prev = wrap_tau(s.azi[prev] + field.convergence);
-            azt - wrap_pi_upper(azt - azt_prev)
-        }
-        Var::Station(StationVar::Tf) => s.toolface.map_or(0.0, |t| t[j]),
-        Var::Run(RunVar::Dip) => field.dip,
-        Var::Run(RunVar::GField) => field.gravity,
-        Var::Run(RunVar::BField) => field.b_total,
-        Var::Run(RunVar::Lat) => field.latitude.unwrap_or(f64::NAN),
-        Var::Run(RunVar::EarthRate) => crate::weights::EARTH_RATE,
-        Var::Run(RunVar::NoiseReduction) | Var::Run(RunVar::Accumulator(..)) => f64::NAN,
-        Var::Given(_) => f64::NAN,
-    }
-}
-
-/// `e` at one point: `env` for the names, `nrf` the noise reduction factor.
-fn scalar(e: &Expr<Var>, env: &dyn Fn(&Var) -> f64, nrf: f64) -> f64 {
-    let bound = e
-        .map_leaves(&mut |v: &Var| {
-            Expr::<()>::Num(match v {
-                Var::Run(RunVar::NoiseReduction) => nrf,
-                v => env(v),
-            })
-        })
-        .folded();
-    match bound {
-        Expr::Num(x) => x,
-        _ => f64::NAN,
     }
 }

@@ -166,21 +166,12 @@ impl Kept {
         }
         let (order, sorted, point_weights) =
             point_weights(&self.bound, &self.used, model, field, survey, points);
-        let mut walk = Walk {
-            model,
-            bound: &self.bound,
-            survey,
-            field,
-            surface_allowance: self.surface_allowance,
-            running: vec![Running::default(); terms],
-            carried: None,
-            points: &sorted,
-            point_weights: &point_weights,
-            next_point: 0,
-            at_points: vec![Covariance::default(); sorted.len()],
-            kept: None,
-            bias: None,
-        };
+        let mut walk = self.walk(
+            (model, field, survey),
+            &sorted,
+            &point_weights,
+            vec![Running::default(); terms],
+        );
         while let Some(v) = sorted.get(walk.next_point) {
             let k = v.interval;
             let at = k * terms..(k + 1) * terms;
@@ -198,6 +189,32 @@ impl Kept {
 }
 
 impl Kept {
+    /// A walk over this kept model's terms, from the running sums `running`, for `points`
+    /// (in interval order) and their weights.
+    fn walk<'a>(
+        &'a self,
+        (model, field, survey): (&'a ErrorModel, &'a Field, &'a Survey<'a>),
+        points: &'a [Virtual],
+        point_weights: &'a BlockWeights,
+        running: Vec<Running>,
+    ) -> Walk<'a> {
+        Walk {
+            model,
+            bound: &self.bound,
+            survey,
+            field,
+            surface_allowance: self.surface_allowance,
+            running,
+            carried: None,
+            points,
+            point_weights,
+            next_point: 0,
+            at_points: vec![Covariance::default(); points.len()],
+            kept: None,
+            bias: None,
+        }
+    }
+
     /// [`Kept::points`] from checkpoints: the points of each interval from a walk that
     /// starts at the checkpoint above it, with the arithmetic of the whole walk (the same
     /// covariances, bit for bit).
@@ -228,21 +245,12 @@ impl Kept {
                 point_weights(&self.bound, &self.used, model, field, survey, &group);
             let c = k - k % self.stride;
             let at = (c / self.stride) * terms..(c / self.stride + 1) * terms;
-            let mut walk = Walk {
-                model,
-                bound: &self.bound,
-                survey,
-                field,
-                surface_allowance: self.surface_allowance,
-                running: self.running[at].to_vec(),
-                carried: None,
-                points: &sorted,
-                point_weights: &point_weights,
-                next_point: 0,
-                at_points: vec![Covariance::default(); sorted.len()],
-                kept: None,
-                bias: None,
-            };
+            let mut walk = self.walk(
+                (model, field, survey),
+                &sorted,
+                &point_weights,
+                self.running[at].to_vec(),
+            );
             walk.rows(&self.used, c..k + 1, &mut scratch[..k + 1 - c], &mut None)?;
             for (j, &i) in order[from..to].iter().enumerate() {
                 at_points[i] = walk.at_points[j];
@@ -498,18 +506,10 @@ pub(crate) fn at_points_as_stations<T: Send>(
             let inc = cut(survey.inc, v.inc);
             let azi = cut(survey.azi, v.azi);
             let tvd = cut(survey.tvd, v.tvd);
-            let toolface = survey.toolface.map(|t| {
-                let span = survey.md[k + 1] - survey.md[k];
-                let f = if span > 0.0 {
-                    (v.md - survey.md[k]) / span
-                } else {
-                    0.0
-                };
-                cut(
-                    t,
-                    t[k] + f * boresight_types::angle::wrap_pi_upper(t[k + 1] - t[k]),
-                )
-            });
+            let toolface = survey
+                .toolface
+                .zip(crate::weights::toolface_at(survey, v))
+                .map(|(t, at)| cut(t, at));
             let sub = Survey {
                 md: &md,
                 inc: &inc,

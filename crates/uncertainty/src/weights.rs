@@ -378,24 +378,91 @@ pub(crate) fn fill_columns(
         c.clear();
     }
     for k in start..end {
-        // The tie-in has no station above: its weights (used for its own error, TieOn)
-        // are those of a station whose leg above is as long as the first leg below, in its
-        // own direction.
-        let prev = match k {
-            0 => {
-                let leg = s.md.get(1).map_or(0.0, |m| m - s.md[0]);
-                [s.md[0] - leg, s.inc[0], s.azi[0]]
-            }
-            _ => [s.md[k - 1], s.inc[k - 1], s.azi[k - 1]],
-        };
         let tf = s.toolface.map_or(0.0, |t| t[k]);
         push_row(
             cols,
             field,
             [s.md[k], s.inc[k], s.azi[k], s.tvd[k], tf],
-            prev,
+            station_above(s, k),
         );
     }
+}
+
+/// The station above row `k` (md, inc, azi). The tie-in has none: its weights (used for
+/// its own error, TieOn) are those of a station whose leg above is as long as the first
+/// leg below, in its own direction.
+fn station_above(s: &Survey<'_>, k: usize) -> [f64; 3] {
+    match k {
+        0 => {
+            let leg = s.md.get(1).map_or(0.0, |m| m - s.md[0]);
+            [s.md[0] - leg, s.inc[0], s.azi[0]]
+        }
+        _ => [s.md[k - 1], s.inc[k - 1], s.azi[k - 1]],
+    }
+}
+
+/// Every term's six weights at station `k` of `s` evaluated at inclination `inc` instead
+/// of its own, with the noise reduction factor `nrf`: a gyro initialisation's held terms
+/// (docs/model.md#gyro-survey-modes), through the same binding and columns as any station.
+pub(crate) fn weights_at_station(
+    model: &ErrorModel,
+    field: &Field,
+    s: &Survey<'_>,
+    (k, inc): (usize, f64),
+    nrf: f64,
+) -> Result<Vec<[f64; 6]>, UncertaintyError> {
+    let with_nrf = |e: &Expr<Var>| {
+        e.map_leaves(&mut |v| match v {
+            Var::Run(RunVar::NoiseReduction) => Expr::Num(nrf),
+            v => Expr::Leaf(*v),
+        })
+    };
+    let mut at_init = model.clone();
+    for t in &mut at_init.terms {
+        let w = &mut t.weights;
+        w.depth = with_nrf(&w.depth);
+        w.inclination = with_nrf(&w.inclination);
+        w.azimuth = with_nrf(&w.azimuth);
+        if let Some(singular) = &mut w.singular {
+            for e in singular.iter_mut() {
+                *e = with_nrf(e);
+            }
+        }
+    }
+    let bound = bind(&at_init, field)?;
+    let used = crate::propagate::used_columns(&bound);
+    let mut block = BlockWeights::new(bound.len(), 0);
+    let tf = s.toolface.map_or(0.0, |t| t[k]);
+    push_row(
+        &mut block.cols,
+        field,
+        [s.md[k], inc, s.azi[k], s.tvd[k], tf],
+        station_above(s, k),
+    );
+    block.weights(&bound, &used, 1);
+    Ok(block
+        .w
+        .iter()
+        .map(|w| std::array::from_fn(|f| w[f][0]))
+        .collect())
+}
+
+/// How far along its interval `v` lies, by MD (0 in an interval of no length).
+fn fraction_along(s: &Survey<'_>, v: &Virtual) -> f64 {
+    let k = v.interval;
+    let span = s.md[k + 1] - s.md[k];
+    if span > 0.0 {
+        (v.md - s.md[k]) / span
+    } else {
+        0.0
+    }
+}
+
+/// The survey's toolface at `v`: the shorter way round between its interval's two.
+pub(crate) fn toolface_at(s: &Survey<'_>, v: &Virtual) -> Option<f64> {
+    let k = v.interval;
+    s.toolface
+        .map(|t| t[k] + fraction_along(s, v) * wrap_pi_upper(t[k + 1] - t[k]))
 }
 
 /// The columns of points between stations: each one's previous station is the one that
@@ -415,27 +482,12 @@ pub(crate) fn fill_virtual_columns(
         col.clear();
         col.extend(points.iter().map(|v| {
             let k = v.interval;
-            let span = s.md[k + 1] - s.md[k];
-            let f = if span > 0.0 {
-                (v.md - s.md[k]) / span
-            } else {
-                0.0
-            };
-            given[k] + f * (given[k + 1] - given[k])
+            given[k] + fraction_along(s, v) * (given[k + 1] - given[k])
         }));
     }
     for v in points {
         let k = v.interval;
-        let tf = s.toolface.map_or(0.0, |t| {
-            let span = s.md[k + 1] - s.md[k];
-            let f = if span > 0.0 {
-                (v.md - s.md[k]) / span
-            } else {
-                0.0
-            };
-            // The shorter way round between the interval's two toolfaces.
-            t[k] + f * wrap_pi_upper(t[k + 1] - t[k])
-        });
+        let tf = toolface_at(s, v).unwrap_or(0.0);
         push_row(
             cols,
             field,
