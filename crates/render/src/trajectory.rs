@@ -6,6 +6,10 @@ use boresight_survey::{AngleUnit, Columns, Point, TieIn, Trajectory};
 use boresight_types::Units;
 use rayon::prelude::*;
 
+/// Rows below which the per-row conversion stays on one thread: a rayon split wakes the
+/// other thread for a few µs of work.
+const MIN_PARALLEL: usize = 8192;
+
 /// The trajectory table of some rows: `md, inc, azi, tvd, north, east, dls, vsec`.
 pub fn trajectory_table(points: &[Point], units: Units) -> Table {
     let col = |f: &dyn Fn(&Point) -> f64| Values::F64(points.iter().map(f).collect());
@@ -45,6 +49,7 @@ pub fn station_rows(t: Trajectory) -> Table {
     }
     let course = units.dls_course();
     dls.par_iter_mut()
+        .with_min_len(MIN_PARALLEL)
         .for_each(|d| *d = (*d * course).to_degrees());
     let mut table = Table::default();
     for (name, column) in [

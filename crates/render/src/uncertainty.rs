@@ -5,6 +5,10 @@ use boresight_formats::{Table, Values};
 use boresight_pipeline::{Covariance, ErrorModel, Field, HashCheck, PositionUncertainty};
 use boresight_survey::Trajectory;
 
+/// Rows of covariance per piece of parallel work: below it a split wakes the other thread
+/// for less work than the wake-up costs (a clearance-sized well of 81 stations).
+const MIN_PARALLEL_ROWS: usize = 1024;
+
 /// The covariance columns (docs/reference/columns.md), one row per row of the
 /// trajectory, to append to its table: `nn ee vv ne nv ev` (NEV), `hh ll aa hl ha la`
 /// (hole frame), `sigma_h sigma_l sigma_a` (1σ) and the horizontal ellipse at `sigma` σ
@@ -52,6 +56,7 @@ pub fn covariance_columns(
     // interleaved runs).
     let rows: Vec<[f64; 18]> = covariances
         .par_iter()
+        .with_min_len(MIN_PARALLEL_ROWS)
         .enumerate()
         .map(|(k, c)| {
             let nev = c.nev_terms();
@@ -91,6 +96,11 @@ pub fn covariance_columns(
     ];
     let columns: Vec<Vec<f64>> = (0..NAMES.len())
         .into_par_iter()
+        .with_min_len(if rows.len() < MIN_PARALLEL_ROWS * 8 {
+            NAMES.len()
+        } else {
+            1
+        })
         .map(|i| rows.iter().map(|r| r[i]).collect())
         .collect();
     let mut table = Table::default();

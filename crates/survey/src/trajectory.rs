@@ -11,6 +11,10 @@ use rayon::prelude::*;
 
 use crate::SurveyError;
 use crate::kernel::{CHUNK, ChunkOut, ChunkTotal, Kernel};
+
+/// Rows below which a cheap per-row pass stays on one thread: a rayon split wakes the
+/// other thread for a few µs of work (a short well's pass is done before it is up).
+const MIN_PARALLEL: usize = 8192;
 use crate::method::Method;
 use crate::stations::{AngleUnit, Station, Stations, TieIn};
 use crate::validate::{check_tie_in, checked};
@@ -128,8 +132,13 @@ impl Trajectory {
         // The four columns zeroed on both threads at once (memory that the allocator
         // hands back for reuse has to be cleared, 32 MB for a million stations).
         let zeros = || vec![0.0; n];
-        let ((mut tvd, mut north), (mut east, mut dls)) =
-            rayon::join(|| rayon::join(zeros, zeros), || rayon::join(zeros, zeros));
+        // A short well's on this thread: handing 4 small allocations to the other cost more
+        // than they do (the join's wake-up, measured on walks of 81 stations).
+        let ((mut tvd, mut north), (mut east, mut dls)) = if n < CHUNK {
+            ((zeros(), zeros()), (zeros(), zeros()))
+        } else {
+            rayon::join(|| rayon::join(zeros, zeros), || rayon::join(zeros, zeros))
+        };
         (tvd[0], north[0], east[0]) = (tie_in.tvd, tie_in.north, tie_in.east);
         // Chunks of a fixed size, so that the result does not depend on the thread count:
         // each chunk sums its own increments from zero, then the chunks are shifted by
@@ -254,6 +263,7 @@ impl Trajectory {
         let (sin, cos) = self.vs_azimuth.sin_cos();
         self.north
             .par_iter()
+            .with_min_len(MIN_PARALLEL)
             .zip(&self.east)
             .map(|(n, e)| n * cos + e * sin)
             .collect()

@@ -276,26 +276,52 @@ pub(crate) fn point_weights(
     let mut order: Vec<usize> = (0..points.len()).collect();
     order.sort_by_key(|&i| points[i].interval);
     let sorted: Vec<Virtual> = order.iter().map(|&i| points[i]).collect();
-    let mut weights = SCRATCH
-        .with(|s| s.borrow_mut().take())
-        .filter(|w| w.fits(bound.len(), model.given.len()))
-        .unwrap_or_else(|| BlockWeights::new(bound.len(), model.given.len()));
+    let mut weights = scratch_block(bound.len(), model.given.len());
     fill_virtual_columns(&mut weights.cols, survey, field, &model.given, &sorted);
     weights.weights(bound, used, sorted.len());
     (order, sorted, weights)
 }
 
 thread_local! {
-    /// A block of weights kept between the evaluations of points on this thread: the
-    /// search between stations asks for a few points at a time, round after round, and
-    /// allocating a block's 6 columns per term each time was a third of their cost.
-    static SCRATCH: std::cell::RefCell<Option<BlockWeights>> =
-        const { std::cell::RefCell::new(None) };
+    /// Blocks of weights kept between walks on this thread: the search between stations
+    /// asks for a few points at a time, round after round, and a field scan walks one short
+    /// well after another; allocating a block's 6 columns per term each time was a third
+    /// of the points' cost, and the walk's own two blocks 12 % of a scan of 10 wells.
+    static SCRATCH: std::cell::RefCell<Vec<BlockWeights>> =
+        const { std::cell::RefCell::new(Vec::new()) };
 }
 
-/// Returns a block of weights to this thread's [`SCRATCH`].
+/// Blocks kept per thread: a walk's two (the block walked and the next) and its points'.
+const SCRATCH_BLOCKS: usize = 3;
+
+/// Rows of the largest block kept: a long walk's blocks (2,048 rows, 3 MB under a model
+/// of 35 terms) cost little to allocate beside their work, and are not held after it.
+const SCRATCH_ROWS: usize = 512;
+
+/// A block of weights of the shape of `BlockWeights::new(terms, given)`, from this
+/// thread's [`SCRATCH`] when it has one: give it back with [`give_back`].
+pub(crate) fn scratch_block(terms: usize, given: usize) -> BlockWeights {
+    SCRATCH
+        .with(|s| {
+            let mut s = s.borrow_mut();
+            let i = s.iter().position(|w| w.fits(terms, given))?;
+            Some(s.swap_remove(i))
+        })
+        .unwrap_or_else(|| BlockWeights::new(terms, given))
+}
+
+/// Returns a block of weights to this thread's [`SCRATCH`] (a small one, while it has
+/// room).
 pub(crate) fn give_back(weights: BlockWeights) {
-    SCRATCH.with(|s| *s.borrow_mut() = Some(weights));
+    if weights.rows_held() > SCRATCH_ROWS {
+        return;
+    }
+    SCRATCH.with(|s| {
+        let mut s = s.borrow_mut();
+        if s.len() < SCRATCH_BLOCKS {
+            s.push(weights);
+        }
+    });
 }
 
 /// The survey, field and points a walk can take: lengths that agree, a finite field, MDs
@@ -458,6 +484,7 @@ fn walk_down(
     let kept = walk.kept.take();
     let biases = walk.bias.take().unwrap_or_default();
     drop(walk); // its borrow of `bound`
+    give_back(point_weights);
     let kept = kept.map(|(running, weights, stride)| Kept {
         bound,
         used,
@@ -725,8 +752,8 @@ impl Walk<'_> {
     ) -> Result<(), UncertaintyError> {
         let (bound, given, survey, field) =
             (self.bound, &self.model.given, self.survey, self.field);
-        let mut here = BlockWeights::new(bound.len(), given.len());
-        let mut next = BlockWeights::new(bound.len(), given.len());
+        let mut here = scratch_block(bound.len(), given.len());
+        let mut next = scratch_block(bound.len(), given.len());
         let n = rows.end;
         let mut start = rows.start;
         // A gyro model's run: its modes, held terms and accumulators (crate::gyro_weights).
@@ -740,15 +767,18 @@ impl Walk<'_> {
         while start < n {
             let end = (start + BLOCK).min(n);
             let block_rows = &mut out[start - rows.start..end - rows.start];
+            if end == n {
+                // The last block (a short well's only one): nothing to evaluate beside it.
+                self.block(&here, start, block_rows, per_source, gyro.as_ref())?;
+                break;
+            }
             let (walked, ()) = rayon::join(
                 || self.block(&here, start, block_rows, per_source, gyro.as_ref()),
                 || {
-                    if end < n {
-                        let next_end = (end + BLOCK).min(n);
-                        next.evaluate(bound, given, used, survey, field, end, next_end);
-                        if let (Some(g), Some(a)) = (&gyro, acc.as_mut()) {
-                            g.apply(bound, &mut next, survey, end, next_end, a);
-                        }
+                    let next_end = (end + BLOCK).min(n);
+                    next.evaluate(bound, given, used, survey, field, end, next_end);
+                    if let (Some(g), Some(a)) = (&gyro, acc.as_mut()) {
+                        g.apply(bound, &mut next, survey, end, next_end, a);
                     }
                 },
             );
@@ -756,6 +786,8 @@ impl Walk<'_> {
             std::mem::swap(&mut here, &mut next);
             start = end;
         }
+        give_back(here);
+        give_back(next);
         Ok(())
     }
 

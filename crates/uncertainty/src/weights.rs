@@ -240,6 +240,18 @@ impl BlockWeights {
         }
     }
 
+    /// The most rows any of its columns (weights, inputs, scratch) holds room for.
+    pub(crate) fn rows_held(&self) -> usize {
+        self.w
+            .iter()
+            .flatten()
+            .chain(&self.cols)
+            .chain(&self.pool)
+            .map(Vec::capacity)
+            .max()
+            .unwrap_or(0)
+    }
+
     /// Whether this block has the shape of [`BlockWeights::new`]`(terms, given)`.
     pub(crate) fn fits(&self, terms: usize, given: usize) -> bool {
         self.w.len() == terms && self.cols.len() == ALL_COLUMNS + given
