@@ -50,30 +50,6 @@ pub fn covariance_columns(
     sigma: f64,
 ) -> Table {
     use rayon::prelude::*;
-    // Each row's 18 values (NEV, HLA, the σ along H, L, A, the ellipse) worked out in
-    // parallel, then laid out as columns: on a 100 k-station trajectory these were 14 % of
-    // the command's cycles, all on one core (the Parquet run's median 342 -> 328 ms over 9
-    // interleaved runs).
-    let rows: Vec<[f64; 18]> = covariances
-        .par_iter()
-        .with_min_len(MIN_PARALLEL_ROWS)
-        .enumerate()
-        .map(|(k, c)| {
-            let nev = c.nev_terms();
-            let hla = c.hla_terms(inc[k], azi[k]);
-            let (major, minor, ellipse_azi) = c.horizontal_ellipse(sigma);
-            let mut row = [0.0; 18];
-            row[..6].copy_from_slice(&nev);
-            row[6..12].copy_from_slice(&hla);
-            for i in 0..3 {
-                row[12 + i] = sigma_of(hla[i]);
-            }
-            row[15] = major;
-            row[16] = minor;
-            row[17] = ellipse_azi.to_degrees();
-            row
-        })
-        .collect();
     const NAMES: [&str; 18] = [
         "nn",
         "ee",
@@ -94,15 +70,43 @@ pub fn covariance_columns(
         "ellipse_minor",
         "ellipse_azi",
     ];
-    let columns: Vec<Vec<f64>> = (0..NAMES.len())
-        .into_par_iter()
-        .with_min_len(if rows.len() < MIN_PARALLEL_ROWS * 8 {
-            NAMES.len()
-        } else {
-            1
-        })
-        .map(|i| rows.iter().map(|r| r[i]).collect())
+    // Each row's 18 values (NEV, HLA, the σ along H, L, A, the ellipse) worked out in
+    // parallel, pieces of rows at a time, each written straight into its columns: on a
+    // 100 k-station trajectory these were 14 % of the command's cycles, all on one core
+    // (the Parquet run's median 342 -> 328 ms over 9 interleaved runs); through a table of
+    // rows laid out as columns after, 14 MB more to fill and read back.
+    let n = covariances.len();
+    let mut columns: Vec<Vec<f64>> = (0..NAMES.len()).map(|_| vec![0.0; n]).collect();
+    let mut pieces: Vec<Vec<&mut [f64]>> = (0..n.div_ceil(MIN_PARALLEL_ROWS))
+        .map(|_| Vec::with_capacity(NAMES.len()))
         .collect();
+    for column in &mut columns {
+        for (piece, part) in pieces.iter_mut().zip(column.chunks_mut(MIN_PARALLEL_ROWS)) {
+            piece.push(part);
+        }
+    }
+    pieces
+        .into_par_iter()
+        .enumerate()
+        .for_each(|(p, mut piece)| {
+            let from = p * MIN_PARALLEL_ROWS;
+            let rows = piece.first().map_or(0, |part| part.len());
+            for j in 0..rows {
+                let k = from + j;
+                let c = &covariances[k];
+                let nev = c.nev_terms();
+                let hla = c.hla_terms(inc[k], azi[k]);
+                let (major, minor, ellipse_azi) = c.horizontal_ellipse(sigma);
+                let values = nev
+                    .into_iter()
+                    .chain(hla)
+                    .chain(hla[..3].iter().map(|&v| sigma_of(v)))
+                    .chain([major, minor, ellipse_azi.to_degrees()]);
+                for (part, v) in piece.iter_mut().zip(values) {
+                    part[j] = v;
+                }
+            }
+        });
     let mut table = Table::default();
     for (name, column) in NAMES.into_iter().zip(columns) {
         table.push(name, Values::F64(column));
