@@ -2,6 +2,11 @@
 """Times whole commands side by side, interleaved (A, B, A, B, ...), so that the machine's
 load drifts over both alike; prints min, median and max wall time of each, and the ratios.
 
+Each round starts one command later than the one before (A B C, B C A, C A B, ...): the
+command that runs right after a heavy one pays for it (after welleng's 3.8 s in Python the
+next boresight run took 35-50 ms longer, whichever build it was), and a fixed order would
+charge that to the same command every round.
+
     python3 scripts/bench/side_by_side.py RUNS 'command A' 'command B' [...]
 """
 import shlex
@@ -17,8 +22,9 @@ def main():
     times = {c: [] for c in commands}
     for c in commands:  # one warm-up each
         subprocess.run(shlex.split(c), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
-    for _ in range(runs):
-        for c in commands:
+    for r in range(runs):
+        shift = r % len(commands)
+        for c in commands[shift:] + commands[:shift]:
             t0 = time.perf_counter()
             subprocess.run(shlex.split(c), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
             times[c].append(time.perf_counter() - t0)
