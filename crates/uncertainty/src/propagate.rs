@@ -944,8 +944,127 @@ impl Walk<'_> {
         Ok(())
     }
 
-    /// The stations `start..start + rows.len()`, from their block's weights.
+    /// The stations `start..start + rows.len()`, from their block's weights: term by term
+    /// where nothing needs the terms' states station by station, else station by station.
     fn block(
+        &mut self,
+        weights: &BlockWeights,
+        start: usize,
+        rows: &mut [Covariance],
+        per_source: &mut Option<PerSource<'_>>,
+        gyro: Option<&GyroWeights>,
+    ) -> Result<(), UncertaintyError> {
+        let no_points = self
+            .points
+            .get(self.next_point)
+            .is_none_or(|v| v.interval >= start + rows.len());
+        let plain = gyro.is_none()
+            && per_source.is_none()
+            && self.kept.is_none()
+            && self.bias.is_none()
+            && no_points;
+        if !plain || rows.len() < 2 {
+            return self.block_by_station(weights, start, rows, per_source, gyro);
+        }
+        // The tie-in station as always; the rest term by term.
+        let before = self.running.clone();
+        let first = usize::from(start == 0);
+        if first == 1 {
+            self.block_by_station(weights, 0, &mut rows[..1], per_source, None)?;
+        }
+        if self.block_by_term(weights, start, first, rows).is_none() {
+            // A weight or a sum that failed: the block walked again station by station,
+            // which names the first station and term at fault as it always has.
+            self.running = before;
+            return self.block_by_station(weights, start, rows, per_source, None);
+        }
+        Ok(())
+    }
+
+    /// The block's stations from `first` on, one term at a time down all of them: each
+    /// term's six weight columns and the stations' levers read in order, where station by
+    /// station reads 6 columns of every term at each station (210 streams under A001Mc).
+    /// Each station's total is still the sum over the terms in their order, so the
+    /// covariances are the same bit for bit. `None` where a weight or a total is not finite
+    /// (the caller walks the block again to name it).
+    fn block_by_term(
+        &mut self,
+        weights: &BlockWeights,
+        start: usize,
+        first: usize,
+        rows: &mut [Covariance],
+    ) -> Option<()> {
+        let n = self.survey.md.len();
+        let levers: Vec<Levers> = (first..rows.len())
+            .map(|j| {
+                let k = start + j;
+                let next = (k + 1 < n).then(|| self.station(k + 1));
+                Levers::new(
+                    self.field,
+                    self.station(k - 1),
+                    self.station(k),
+                    next,
+                    k == 1 && self.surface_allowance,
+                )
+            })
+            .collect();
+        let uncorrelated_tie = self.field.tie_on == TieOn::Uncorrelated;
+        let mut totals = vec![[0.0; 6]; levers.len()];
+        for ((b, w), r) in self
+            .bound
+            .iter()
+            .zip(&weights.w)
+            .zip(self.running.iter_mut())
+        {
+            for (i, (l, total)) in levers.iter().zip(totals.iter_mut()).enumerate() {
+                let j = first + i;
+                let w_j = [w[0][j], w[1][j], w[2][j], w[3][j], w[4][j], w[5][j]];
+                let (e_star, e) = error_vectors(b, w_j, l).ok()?;
+                if b.bias {
+                    for (sum, x) in r.systematic_sum.iter_mut().zip(e) {
+                        *sum += x;
+                    }
+                    continue;
+                }
+                let mut contribution = if b.random {
+                    let mut c = outer(&e_star);
+                    add_to(&mut c, &r.random_sum);
+                    add_to(&mut r.random_sum, &outer(&e));
+                    c
+                } else {
+                    let s: [f64; 3] = std::array::from_fn(|i| r.systematic_sum[i] + e_star[i]);
+                    for (sum, x) in r.systematic_sum.iter_mut().zip(e) {
+                        *sum += x;
+                    }
+                    let mut c = outer(&s);
+                    if r.closed {
+                        add_to(&mut c, &r.random_sum);
+                    }
+                    c
+                };
+                if uncorrelated_tie {
+                    add_to(&mut contribution, &r.tie);
+                }
+                add_to(total, &contribution);
+            }
+        }
+        for (row, mut total) in rows[first..].iter_mut().zip(totals) {
+            if let Some(carried) = &self.carried {
+                add_to(&mut total, carried);
+            }
+            if !total.iter().all(|x| x.is_finite()) {
+                return None;
+            }
+            *row = Covariance {
+                nev: to_matrix(&total),
+            };
+        }
+        Some(())
+    }
+
+    /// The stations `start..start + rows.len()`, from their block's weights, one station
+    /// at a time (every term at it).
+    fn block_by_station(
         &mut self,
         weights: &BlockWeights,
         start: usize,

@@ -5,4 +5,5 @@ mod legs;
 mod properties;
 mod spe67616;
 mod spe90408;
+mod walk_order;
 mod workbooks;
