@@ -11,13 +11,13 @@ use rayon::prelude::*;
 
 use crate::SurveyError;
 use crate::kernel::{CHUNK, ChunkOut, ChunkTotal, Kernel};
+use crate::method::Method;
+use crate::stations::{AngleUnit, Station, Stations, TieIn};
+use crate::validate::{check_tie_in, checked};
 
 /// Rows below which a cheap per-row pass stays on one thread: a rayon split wakes the
 /// other thread for a few µs of work (a short well's pass is done before it is up).
 const MIN_PARALLEL: usize = 8192;
-use crate::method::Method;
-use crate::stations::{AngleUnit, Station, Stations, TieIn};
-use crate::validate::{check_tie_in, checked};
 
 /// A point of the trajectory: a station or a position between stations.
 #[derive(Debug, Clone, Copy, PartialEq)]

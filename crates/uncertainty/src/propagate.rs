@@ -35,6 +35,39 @@ pub(crate) struct Running {
 }
 
 impl Running {
+    /// A station's error vectors `e*` (the station as the last) and `e` (on both legs)
+    /// taken into the term's sums: the term's contribution at the station, and the sums
+    /// moved past it (SPE 67616 Appendix A). `random` as the term propagates there; `tie`
+    /// adds the tie-in's own error carried uncorrelated ([`TieOn::Uncorrelated`]).
+    #[inline(always)]
+    pub(crate) fn step(
+        &mut self,
+        random: bool,
+        (e_star, e): ([f64; 3], [f64; 3]),
+        tie: bool,
+    ) -> SixTerms {
+        let mut c = if random {
+            let mut c = outer(&e_star);
+            add_to(&mut c, &self.random_sum);
+            add_to(&mut self.random_sum, &outer(&e));
+            c
+        } else {
+            let s: [f64; 3] = std::array::from_fn(|i| self.systematic_sum[i] + e_star[i]);
+            for (sum, x) in self.systematic_sum.iter_mut().zip(e) {
+                *sum += x;
+            }
+            let mut c = outer(&s);
+            if self.closed {
+                add_to(&mut c, &self.random_sum);
+            }
+            c
+        };
+        if tie {
+            add_to(&mut c, &self.tie);
+        }
+        c
+    }
+
     /// The term's covariance at a point that adds no error of its own (a station of a leg
     /// whose model does not have the term).
     pub(crate) fn carried(&self, random: bool) -> SixTerms {
@@ -822,6 +855,18 @@ impl Walk<'_> {
         [self.survey.md[k], self.survey.inc[k], self.survey.azi[k]]
     }
 
+    /// The levers of station `k` (not the tie-in) between its two legs.
+    fn levers_at(&self, k: usize) -> Levers {
+        let next = (k + 1 < self.survey.md.len()).then(|| self.station(k + 1));
+        Levers::new(
+            self.field,
+            self.station(k - 1),
+            self.station(k),
+            next,
+            k == 1 && self.surface_allowance,
+        )
+    }
+
     /// The covariance at every point of interval `k`, from the running sums before
     /// station `k`'s errors are added. `w_k` are station k's weights.
     fn points_in(
@@ -994,19 +1039,8 @@ impl Walk<'_> {
         first: usize,
         rows: &mut [Covariance],
     ) -> Option<()> {
-        let n = self.survey.md.len();
         let levers: Vec<Levers> = (first..rows.len())
-            .map(|j| {
-                let k = start + j;
-                let next = (k + 1 < n).then(|| self.station(k + 1));
-                Levers::new(
-                    self.field,
-                    self.station(k - 1),
-                    self.station(k),
-                    next,
-                    k == 1 && self.surface_allowance,
-                )
-            })
+            .map(|j| self.levers_at(start + j))
             .collect();
         let uncorrelated_tie = self.field.tie_on == TieOn::Uncorrelated;
         let mut totals = vec![[0.0; 6]; levers.len()];
@@ -1026,26 +1060,7 @@ impl Walk<'_> {
                     }
                     continue;
                 }
-                let mut contribution = if b.random {
-                    let mut c = outer(&e_star);
-                    add_to(&mut c, &r.random_sum);
-                    add_to(&mut r.random_sum, &outer(&e));
-                    c
-                } else {
-                    let s: [f64; 3] = std::array::from_fn(|i| r.systematic_sum[i] + e_star[i]);
-                    for (sum, x) in r.systematic_sum.iter_mut().zip(e) {
-                        *sum += x;
-                    }
-                    let mut c = outer(&s);
-                    if r.closed {
-                        add_to(&mut c, &r.random_sum);
-                    }
-                    c
-                };
-                if uncorrelated_tie {
-                    add_to(&mut contribution, &r.tie);
-                }
-                add_to(total, &contribution);
+                add_to(total, &r.step(b.random, (e_star, e), uncorrelated_tie));
             }
         }
         for (row, mut total) in rows[first..].iter_mut().zip(totals) {
@@ -1072,7 +1087,6 @@ impl Walk<'_> {
         per_source: &mut Option<PerSource<'_>>,
         gyro: Option<&GyroWeights>,
     ) -> Result<(), UncertaintyError> {
-        let n = self.survey.md.len();
         for (j, row) in rows.iter_mut().enumerate() {
             let k = start + j;
             let w_k = |t: usize| -> [f64; 6] { std::array::from_fn(|f| weights.w[t][f][j]) };
@@ -1089,14 +1103,7 @@ impl Walk<'_> {
                 continue;
             }
             self.points_in(k, &w_k)?;
-            let next = (k + 1 < n).then(|| self.station(k + 1));
-            let l = Levers::new(
-                self.field,
-                self.station(k - 1),
-                self.station(k),
-                next,
-                k == 1 && self.surface_allowance,
-            );
+            let l = self.levers_at(k);
             let uncorrelated_tie = self.field.tie_on == TieOn::Uncorrelated;
             let mut total = [0.0; 6];
             for (t, b) in self.bound.iter().enumerate() {
@@ -1124,26 +1131,7 @@ impl Walk<'_> {
                     }
                     continue;
                 }
-                let contribution = if random {
-                    let mut c = outer(&e_star);
-                    add_to(&mut c, &r.random_sum);
-                    add_to(&mut r.random_sum, &outer(&e));
-                    c
-                } else {
-                    let s: [f64; 3] = std::array::from_fn(|i| r.systematic_sum[i] + e_star[i]);
-                    for (sum, x) in r.systematic_sum.iter_mut().zip(e) {
-                        *sum += x;
-                    }
-                    let mut c = outer(&s);
-                    if r.closed {
-                        add_to(&mut c, &r.random_sum);
-                    }
-                    c
-                };
-                let mut contribution = contribution;
-                if uncorrelated_tie {
-                    add_to(&mut contribution, &r.tie);
-                }
+                let contribution = r.step(random, (e_star, e), uncorrelated_tie);
                 add_to(&mut total, &contribution);
                 if let Some(cb) = per_source.as_mut() {
                     cb(
