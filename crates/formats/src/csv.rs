@@ -10,6 +10,7 @@ use rayon::prelude::*;
 
 use crate::column_units::{TextOptions, column_unit};
 use crate::error::{FormatError, Result};
+use crate::shortest::SHORTEST_MAX;
 use crate::table::{Table, Values};
 
 impl Table {
@@ -39,64 +40,142 @@ impl Table {
             let units: Vec<&str> = names.iter().map(|n| column_unit(n, feet)).collect();
             writeln!(out, "{}", units.join(","))?;
         }
-        // Rows are formatted in parallel, a few blocks at a time, and written in order:
-        // shortest-form numbers are most of a large table's time (26 columns × 100 k rows
-        // of an error-model trajectory), and a wave of blocks bounds the text held at once.
-        let rows = self.rows();
-        let mut start = 0;
-        while start < rows {
-            let wave: Vec<std::ops::Range<usize>> = (0..WAVE)
-                .map(|b| start + b * BLOCK_ROWS)
-                .take_while(|&from| from < rows)
-                .map(|from| from..(from + BLOCK_ROWS).min(rows))
-                .collect();
-            let texts: Vec<String> = wave
-                .par_iter()
-                .map(|range| {
-                    let mut text = String::with_capacity(range.len() * 16 * self.columns.len());
-                    for i in range.clone() {
-                        self.push_csv_row(&mut text, i, precision);
-                    }
-                    text
-                })
-                .collect();
-            for text in &texts {
-                out.write_all(text.as_bytes())?;
-            }
-            start = wave.last().map_or(rows, |r| r.end);
+        // Rows are formatted in parallel, a wave of blocks at a time, and written in order
+        // while the next wave is formatted: shortest-form numbers are most of a large
+        // table's time (26 columns × 100 k rows of an error-model trajectory), and a wave
+        // bounds the text held at once. Formatting a wave and then writing it, with nothing
+        // formatted meanwhile, left a core idle for 20 % of a 100 k-station run.
+        let blocks: Vec<std::ops::Range<usize>> = (0..self.rows())
+            .step_by(BLOCK_ROWS)
+            .map(|from| from..(from + BLOCK_ROWS).min(self.rows()))
+            .collect();
+        let mut waves = blocks.chunks(WAVE);
+        let mut spare: Vec<Text> = Vec::new();
+        let mut ready = match waves.next() {
+            Some(wave) => self.format_wave(wave, precision, Vec::new()),
+            None => return Ok(()),
+        };
+        for wave in waves {
+            let mut next = Vec::new();
+            let mut written = Ok(());
+            let (next_slot, pool) = (&mut next, std::mem::take(&mut spare));
+            rayon::in_place_scope(|scope| {
+                scope.spawn(move |_| *next_slot = self.format_wave(wave, precision, pool));
+                written = write_texts(out, &ready);
+            });
+            written?;
+            spare.append(&mut ready);
+            ready = next;
         }
-        Ok(())
+        write_texts(out, &ready)
+    }
+
+    /// The CSV text of each block of `wave`, formatted in parallel, each into a buffer of
+    /// `spare` where one is left (their pages already mapped).
+    fn format_wave(
+        &self,
+        wave: &[std::ops::Range<usize>],
+        precision: Option<usize>,
+        mut spare: Vec<Text>,
+    ) -> Vec<Text> {
+        let buffers: Vec<Text> = wave
+            .iter()
+            .map(|_| spare.pop().unwrap_or_default())
+            .collect();
+        wave.par_iter()
+            .zip(buffers)
+            .map(|(range, mut text)| {
+                text.clear();
+                for i in range.clone() {
+                    self.push_csv_row(&mut text, i, precision);
+                }
+                text
+            })
+            .collect()
     }
 
     /// Row `i` as a CSV line, its newline included.
-    fn push_csv_row(&self, line: &mut String, i: usize, precision: Option<usize>) {
+    fn push_csv_row(&self, line: &mut Text, i: usize, precision: Option<usize>) {
         for (k, (_, values)) in self.columns.iter().enumerate() {
             if k > 0 {
-                line.push(',');
+                line.push_byte(b',');
             }
             match values {
                 Values::F64(v) if precision.is_none() && v[i].is_finite() => {
-                    crate::shortest::push_shortest(line, v[i]);
+                    line.push_shortest(v[i]);
                 }
                 Values::Str(v) => push_csv_text(line, &v[i]),
-                _ => line.push_str(&values.text(i, precision)),
+                _ => line.push(values.text(i, precision).as_bytes()),
             }
         }
-        line.push('\n');
+        line.push_byte(b'\n');
     }
 }
 
-/// Rows formatted by one task, and tasks in one wave (see `write_csv_with`).
-const BLOCK_ROWS: usize = 4096;
-const WAVE: usize = 4;
+/// Writes each text of a wave, in order.
+fn write_texts(out: &mut dyn Write, texts: &[Text]) -> std::io::Result<()> {
+    texts.iter().try_for_each(|t| out.write_all(t.as_bytes()))
+}
 
-fn push_csv_text(line: &mut String, text: &str) {
+/// Rows formatted by one task, and tasks in one wave (see `write_csv_with`): a wave of
+/// 8 k rows of 26 numbers is about 4 MB.
+const BLOCK_ROWS: usize = 1024;
+const WAVE: usize = 8;
+
+/// A block's CSV text: the bytes written so far and room after them, grown as needed, so
+/// that a number is put straight into place ([`crate::shortest::put_shortest`]).
+#[derive(Debug, Default)]
+struct Text {
+    bytes: Vec<u8>,
+    end: usize,
+}
+
+impl Text {
+    /// Empties the text, its room kept.
+    fn clear(&mut self) {
+        self.end = 0;
+    }
+
+    /// What has been written.
+    fn as_bytes(&self) -> &[u8] {
+        &self.bytes[..self.end]
+    }
+
+    /// At least `n` bytes of room after the text.
+    #[inline]
+    fn room(&mut self, n: usize) -> &mut [u8] {
+        if self.bytes.len() < self.end + n {
+            let grown = (self.end + n).max(2 * self.bytes.len()).max(1 << 16);
+            self.bytes.resize(grown, 0);
+        }
+        &mut self.bytes[self.end..]
+    }
+
+    fn push(&mut self, text: &[u8]) {
+        self.room(text.len())[..text.len()].copy_from_slice(text);
+        self.end += text.len();
+    }
+
+    #[inline]
+    fn push_byte(&mut self, byte: u8) {
+        self.room(1)[0] = byte;
+        self.end += 1;
+    }
+
+    #[inline]
+    fn push_shortest(&mut self, x: f64) {
+        let n = crate::shortest::put_shortest(self.room(SHORTEST_MAX), x);
+        self.end += n;
+    }
+}
+
+fn push_csv_text(line: &mut Text, text: &str) {
     if text.contains([',', '"', '\n', '\r']) {
-        line.push('"');
-        line.push_str(&text.replace('"', "\"\""));
-        line.push('"');
+        line.push_byte(b'"');
+        line.push(text.replace('"', "\"\"").as_bytes());
+        line.push_byte(b'"');
     } else {
-        line.push_str(text);
+        line.push(text.as_bytes());
     }
 }
 
