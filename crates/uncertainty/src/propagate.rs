@@ -644,7 +644,10 @@ struct Levers {
     assigned: bool,
 }
 
-fn direction(inc: f64, azi: f64) -> ([f64; 3], [f64; 3], [f64; 3]) {
+/// The along-hole direction at (inc, azi) and its derivatives by inclination and azimuth.
+type Direction = ([f64; 3], [f64; 3], [f64; 3]);
+
+fn direction(inc: f64, azi: f64) -> Direction {
     let (si, ci) = inc.sin_cos();
     let (sa, ca) = azi.sin_cos();
     (
@@ -685,19 +688,35 @@ impl Levers {
         next: Option<[f64; 3]>,
         first: bool,
     ) -> Levers {
-        let (t_prev, _, _) = direction(prev[1], prev[2]);
-        let (t_here, dt_di, dt_da) = direction(here[1], here[2]);
-        let d_md = here[0] - prev[0];
+        let next = next.map(|nx| (nx[0], direction(nx[1], nx[2]).0));
+        Levers::of_directions(
+            field,
+            (prev[0], direction(prev[1], prev[2]).0),
+            (here, direction(here[1], here[2])),
+            next,
+            first,
+        )
+    }
+
+    /// [`Levers::new`] from the directions worked out already: the MD and along-hole
+    /// direction of the station above, this station and its direction triple, and the MD
+    /// and direction of the next (a block's stations share each direction with their
+    /// neighbours: three `sin_cos` pairs per station became one, [`block_levers`]).
+    fn of_directions(
+        field: &Field,
+        (prev_md, t_prev): (f64, [f64; 3]),
+        (here, (t_here, dt_di, dt_da)): ([f64; 3], Direction),
+        next: Option<(f64, [f64; 3])>,
+        first: bool,
+    ) -> Levers {
+        let d_md = here[0] - prev_md;
         let a_depth: [f64; 3] = std::array::from_fn(|i| 0.5 * (t_prev[i] + t_here[i]));
         let (ab_depth, d_md_next) = match next {
             None => (a_depth, 0.0),
-            Some(nx) => {
-                let t_next = direction(nx[1], nx[2]).0;
-                (
-                    std::array::from_fn(|i| 0.5 * (t_prev[i] - t_next[i])),
-                    nx[0] - here[0],
-                )
-            }
+            Some((next_md, t_next)) => (
+                std::array::from_fn(|i| 0.5 * (t_prev[i] - t_next[i])),
+                next_md - here[0],
+            ),
         };
         let vertical = here[1] < field.vertical_inc_limit;
         // The Rev 5 slot allowance (ISCWSA Error Model Definition §4.7.1.1, eq. 32): a
@@ -724,6 +743,39 @@ impl Levers {
             assigned: field.depth_at == DepthAt::Assigned,
         }
     }
+}
+
+/// The levers of stations `from..to` of `survey` (`from` at least 1: the tie-in has its
+/// own, [`Levers::tie`]), each station's direction worked out once and shared with its
+/// neighbours' levers. The same numbers as [`Levers::new`] station by station.
+fn block_levers(
+    field: &Field,
+    survey: &Survey<'_>,
+    surface_allowance: bool,
+    from: usize,
+    to: usize,
+) -> Vec<Levers> {
+    let n = survey.md.len();
+    // Directions of the stations from..=to (the one after the block too, where there is
+    // one) and the one above the block.
+    let last = to.min(n - 1);
+    let dirs: Vec<Direction> = (from - 1..=last)
+        .map(|k| direction(survey.inc[k], survey.azi[k]))
+        .collect();
+    (from..to)
+        .map(|k| {
+            let d = k + 1 - from; // this station's index in `dirs`
+            let here = [survey.md[k], survey.inc[k], survey.azi[k]];
+            let next = (k + 1 < n).then(|| (survey.md[k + 1], dirs[d + 1].0));
+            Levers::of_directions(
+                field,
+                (survey.md[k - 1], dirs[d - 1].0),
+                (here, dirs[d]),
+                next,
+                k == 1 && surface_allowance,
+            )
+        })
+        .collect()
 }
 
 /// Which weight of a term failed.
@@ -793,30 +845,45 @@ impl Walk<'_> {
         let gyro = GyroWeights::new(self.model, field, survey, rows.clone())?;
         let mut acc = gyro.as_ref().map(GyroWeights::start);
         let first_end = (start + BLOCK).min(n);
+        // The levers of a block walked term by term are worked out beside its weights
+        // (the walk's own thread is the longer of the two).
+        let by_term =
+            gyro.is_none() && per_source.is_none() && self.kept.is_none() && self.bias.is_none();
+        let surface_allowance = self.surface_allowance;
+        let levers_of = move |from: usize, to| {
+            if by_term {
+                block_levers(field, survey, surface_allowance, from.max(1), to)
+            } else {
+                Vec::new()
+            }
+        };
         here.evaluate(bound, given, used, survey, field, start, first_end);
         if let (Some(g), Some(a)) = (&gyro, acc.as_mut()) {
             g.apply(bound, &mut here, survey, start, first_end, a);
         }
+        let mut levers = levers_of(start, first_end);
         while start < n {
             let end = (start + BLOCK).min(n);
             let block_rows = &mut out[start - rows.start..end - rows.start];
             if end == n {
                 // The last block (a short well's only one): nothing to evaluate beside it.
-                self.block(&here, start, block_rows, per_source, gyro.as_ref())?;
+                self.block(&here, &levers, start, block_rows, per_source, gyro.as_ref())?;
                 break;
             }
-            let (walked, ()) = rayon::join(
-                || self.block(&here, start, block_rows, per_source, gyro.as_ref()),
+            let (walked, next_levers) = rayon::join(
+                || self.block(&here, &levers, start, block_rows, per_source, gyro.as_ref()),
                 || {
                     let next_end = (end + BLOCK).min(n);
                     next.evaluate(bound, given, used, survey, field, end, next_end);
                     if let (Some(g), Some(a)) = (&gyro, acc.as_mut()) {
                         g.apply(bound, &mut next, survey, end, next_end, a);
                     }
+                    levers_of(end, next_end)
                 },
             );
             walked?;
             std::mem::swap(&mut here, &mut next);
+            levers = next_levers;
             start = end;
         }
         give_back(here);
@@ -994,6 +1061,7 @@ impl Walk<'_> {
     fn block(
         &mut self,
         weights: &BlockWeights,
+        levers: &[Levers],
         start: usize,
         rows: &mut [Covariance],
         per_source: &mut Option<PerSource<'_>>,
@@ -1017,7 +1085,10 @@ impl Walk<'_> {
         if first == 1 {
             self.block_by_station(weights, 0, &mut rows[..1], per_source, None)?;
         }
-        if self.block_by_term(weights, start, first, rows).is_none() {
+        if self
+            .block_by_term(weights, levers, start, first, rows)
+            .is_none()
+        {
             // A weight or a sum that failed: the block walked again station by station,
             // which names the first station and term at fault as it always has.
             self.running = before;
@@ -1035,13 +1106,24 @@ impl Walk<'_> {
     fn block_by_term(
         &mut self,
         weights: &BlockWeights,
+        levers: &[Levers],
         start: usize,
         first: usize,
         rows: &mut [Covariance],
     ) -> Option<()> {
-        let levers: Vec<Levers> = (first..rows.len())
-            .map(|j| self.levers_at(start + j))
-            .collect();
+        let computed;
+        let levers = if levers.len() == rows.len() - first {
+            levers
+        } else {
+            computed = block_levers(
+                self.field,
+                self.survey,
+                self.surface_allowance,
+                start + first,
+                start + rows.len(),
+            );
+            &computed
+        };
         let uncorrelated_tie = self.field.tie_on == TieOn::Uncorrelated;
         let mut totals = vec![[0.0; 6]; levers.len()];
         for ((b, w), r) in self

@@ -3,6 +3,7 @@
 //! (docs/model.md#position-uncertainty).
 
 use boresight_types::angle::{wrap_pi_upper, wrap_tau};
+use rayon::prelude::*;
 
 use crate::UncertaintyError;
 use crate::expr::{Expr, Fun1, Fun2};
@@ -289,21 +290,49 @@ impl BlockWeights {
                 _ => out.extend(head[base].iter().map(|x| x.tan())),
             }
         }
-        for (b, w) in bound.iter().zip(self.w.iter_mut()) {
-            for column in w.iter_mut() {
-                if column.len() < len {
-                    column.resize(len, 0.0);
-                }
+        let cols = &self.cols;
+        if len < PARALLEL_ROWS {
+            for (b, w) in bound.iter().zip(self.w.iter_mut()) {
+                term_weights(b, w, cols, len, &mut self.pool);
             }
-            let (weights, singular) = w.split_at_mut(3);
-            for (node, out) in b.weights.iter().zip(weights) {
-                node.eval(&self.cols, &mut out[..len], &mut self.pool);
-            }
-            if let Some(s) = &b.singular {
-                for (node, out) in s.iter().zip(singular) {
-                    node.eval(&self.cols, &mut out[..len], &mut self.pool);
-                }
-            }
+            return;
+        }
+        // A long well's next block is evaluated while the walk propagates this one: split
+        // over the terms, the walk's thread takes its share once its own block is done.
+        bound
+            .par_iter()
+            .zip(self.w.par_iter_mut())
+            .with_min_len(TERMS_PER_TASK)
+            .for_each_init(Vec::new, |pool, (b, w)| term_weights(b, w, cols, len, pool));
+    }
+}
+
+/// Rows of a block from which its terms' weights are evaluated in parallel.
+const PARALLEL_ROWS: usize = 512;
+
+/// Terms evaluated by one task of a block's weights.
+const TERMS_PER_TASK: usize = 4;
+
+/// One term's weights (and singular forms) over the `len` rows of `cols`.
+fn term_weights(
+    b: &Bound,
+    w: &mut [Vec<f64>; 6],
+    cols: &[Vec<f64>],
+    len: usize,
+    pool: &mut Vec<Vec<f64>>,
+) {
+    for column in w.iter_mut() {
+        if column.len() < len {
+            column.resize(len, 0.0);
+        }
+    }
+    let (weights, singular) = w.split_at_mut(3);
+    for (node, out) in b.weights.iter().zip(weights) {
+        node.eval(cols, &mut out[..len], pool);
+    }
+    if let Some(s) = &b.singular {
+        for (node, out) in s.iter().zip(singular) {
+            node.eval(cols, &mut out[..len], pool);
         }
     }
 }
