@@ -80,19 +80,7 @@ pub enum Outcome {
     Flagged,
 }
 
-/// Turns transparent huge pages off for the process: the kernel zeroes a whole 2 MB page
-/// at the first touch of any byte of it, and a short command touches a little of many
-/// (each thread's heap, each column). On a scan of 10 wells of 81 stations this was 40 %
-/// of the CPU (task-clock 42-77 ms with them, 32-36 ms without; median wall 42 -> 37 ms,
-/// 11 interleaved runs); the 100 k-station trajectory showed no difference beyond the
-/// machine's noise. Where the kernel refuses, nothing changes.
-fn small_pages() {
-    #[cfg(target_os = "linux")]
-    let _ = rustix::thread::disable_transparent_huge_pages(true);
-}
-
 fn main() -> ExitCode {
-    small_pages();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) if !e.use_stderr() => {
