@@ -18,6 +18,7 @@ static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 mod args;
 mod cmd;
 mod hints;
+mod pages;
 mod plot;
 mod progress;
 mod survey_input;
@@ -81,6 +82,7 @@ pub enum Outcome {
 }
 
 fn main() -> ExitCode {
+    pages::small();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) if !e.use_stderr() => {

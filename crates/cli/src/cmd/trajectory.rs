@@ -66,6 +66,9 @@ pub fn run(args: &Args) -> Result<Outcome> {
         .or_else(|| boresight_pipeline::slot_tie_in(&survey))
         .unwrap_or_default();
     let stations = survey.md.len();
+    if stations >= crate::pages::LARGE_SURVEY {
+        crate::pages::huge();
+    }
     let radians = survey_input::radians_warning(&survey, &source);
     let t = survey_input::compute(&mut survey, &source, &tie_in, &args.survey_args)?;
     let mut summary = trajectory_summary(&t);
