@@ -223,6 +223,74 @@ pub fn csv_table(path: &Path, bytes: &[u8]) -> Result<Table> {
 mod tests {
     use super::*;
 
+    /// A writer that takes `room` bytes and then fails.
+    struct FailsAfter {
+        room: usize,
+    }
+
+    impl Write for FailsAfter {
+        fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+            if self.room == 0 {
+                return Err(std::io::Error::other("disk full"));
+            }
+            let n = buf.len().min(self.room);
+            self.room -= n;
+            Ok(n)
+        }
+
+        fn flush(&mut self) -> std::io::Result<()> {
+            Ok(())
+        }
+    }
+
+    /// A write that fails in any wave, the first or one written while the next is being
+    /// formatted, is the writer's error.
+    #[test]
+    fn a_failed_write_is_the_error() {
+        let rows = 3 * WAVE * BLOCK_ROWS;
+        let mut table = Table::default();
+        table.push(
+            "x",
+            Values::F64((0..rows).map(|i| i as f64 * 0.1).collect()),
+        );
+        let mut whole = Vec::new();
+        table.write_csv(&mut whole, None).expect("write"); // ok: test
+        for room in [0, 100, whole.len() / 2, whole.len() - 1] {
+            let failed = table.write_csv(&mut FailsAfter { room }, None);
+            assert_eq!(
+                failed.map_err(|e| e.to_string()),
+                Err("disk full".to_string()),
+                "room {room}"
+            );
+        }
+        assert!(
+            table
+                .write_csv(&mut FailsAfter { room: whole.len() }, None)
+                .is_ok()
+        );
+    }
+
+    /// Text among numbers, a missing number, non-finite ones and a number with a positive
+    /// exponent come out as each cell's own text.
+    #[test]
+    fn a_row_of_many_kinds_of_cell() {
+        let mut table = Table::default();
+        for k in 0..19 {
+            table.push(&format!("c{k}"), Values::F64(vec![k as f64 + 0.5, 1e16]));
+        }
+        table.push("name", Values::Str(vec!["a,b".into(), "c".into()]));
+        table.push("opt", Values::OptF64(vec![None, Some(2.5)]));
+        table.push("bad", Values::F64(vec![f64::NAN, f64::NEG_INFINITY]));
+        let mut out = Vec::new();
+        table.write_csv(&mut out, None).expect("write"); // ok: test
+        let text = String::from_utf8(out).expect("utf-8"); // ok: test
+        let lines: Vec<&str> = text.lines().collect();
+        let numbers: Vec<String> = (0..19).map(|k| format!("{}", k as f64 + 0.5)).collect();
+        assert_eq!(lines[1], format!("{},\"a,b\",,NaN", numbers.join(",")));
+        let big = vec!["1e16"; 19].join(",");
+        assert_eq!(lines[2], format!("{big},c,2.5,-inf"));
+    }
+
     /// Rows formatted in parallel blocks come out in order, each once, over several waves
     /// and a ragged last block.
     #[test]
