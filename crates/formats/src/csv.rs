@@ -43,8 +43,9 @@ impl Table {
         // Rows are formatted in parallel, a wave of blocks at a time, and written in order
         // while the next wave is formatted: shortest-form numbers are most of a large
         // table's time (26 columns × 100 k rows of an error-model trajectory), and a wave
-        // bounds the text held at once. Formatting a wave and then writing it, with nothing
-        // formatted meanwhile, left a core idle for 20 % of a 100 k-station run.
+        // bounds the text held at once. Formatting a wave and then writing it left the
+        // formatting threads waiting while the main thread wrote (8 % of a 100 k-station
+        // run's CPU samples).
         let blocks: Vec<std::ops::Range<usize>> = (0..self.rows())
             .step_by(BLOCK_ROWS)
             .map(|from| from..(from + BLOCK_ROWS).min(self.rows()))

@@ -847,8 +847,7 @@ impl Walk<'_> {
         let first_end = (start + BLOCK).min(n);
         // The levers of a block walked term by term are worked out beside its weights
         // (the walk's own thread is the longer of the two).
-        let by_term =
-            gyro.is_none() && per_source.is_none() && self.kept.is_none() && self.bias.is_none();
+        let by_term = self.by_term(per_source.is_some(), gyro.is_some());
         let surface_allowance = self.surface_allowance;
         let levers_of = move |from: usize, to| {
             if by_term {
@@ -920,6 +919,13 @@ impl Walk<'_> {
 
     fn station(&self, k: usize) -> [f64; 3] {
         [self.survey.md[k], self.survey.inc[k], self.survey.azi[k]]
+    }
+
+    /// Whether the walk's blocks go term by term ([`Walk::block_by_term`]): nothing needs
+    /// every term's state at each station (no per-source breakdown, kept walk, gyro modes
+    /// or bias). A block with points between its stations still goes station by station.
+    fn by_term(&self, per_source: bool, gyro: bool) -> bool {
+        !per_source && !gyro && self.kept.is_none() && self.bias.is_none()
     }
 
     /// The levers of station `k` (not the tie-in) between its two legs.
@@ -1071,11 +1077,7 @@ impl Walk<'_> {
             .points
             .get(self.next_point)
             .is_none_or(|v| v.interval >= start + rows.len());
-        let plain = gyro.is_none()
-            && per_source.is_none()
-            && self.kept.is_none()
-            && self.bias.is_none()
-            && no_points;
+        let plain = self.by_term(per_source.is_some(), gyro.is_some()) && no_points;
         if !plain || rows.len() < 2 {
             return self.block_by_station(weights, start, rows, per_source, gyro);
         }
@@ -1085,10 +1087,7 @@ impl Walk<'_> {
         if first == 1 {
             self.block_by_station(weights, 0, &mut rows[..1], per_source, None)?;
         }
-        if self
-            .block_by_term(weights, levers, start, first, rows)
-            .is_none()
-        {
+        if self.block_by_term(weights, levers, first, rows).is_none() {
             // A weight or a sum that failed: the block walked again station by station,
             // which names the first station and term at fault as it always has.
             self.running = before;
@@ -1102,28 +1101,18 @@ impl Walk<'_> {
     /// station reads 6 columns of every term at each station (210 streams under A001Mc).
     /// Each station's total is still the sum over the terms in their order, so the
     /// covariances are the same bit for bit. `None` where a weight or a total is not finite
-    /// (the caller walks the block again to name it).
+    /// (the caller walks the block again to name it). `levers` are the block's stations'
+    /// from its `first` on, worked out beside its weights ([`block_levers`]).
     fn block_by_term(
         &mut self,
         weights: &BlockWeights,
         levers: &[Levers],
-        start: usize,
         first: usize,
         rows: &mut [Covariance],
     ) -> Option<()> {
-        let computed;
-        let levers = if levers.len() == rows.len() - first {
-            levers
-        } else {
-            computed = block_levers(
-                self.field,
-                self.survey,
-                self.surface_allowance,
-                start + first,
-                start + rows.len(),
-            );
-            &computed
-        };
+        if levers.len() != rows.len() - first {
+            return None; // not this block's levers: the caller walks it station by station
+        }
         let uncorrelated_tie = self.field.tie_on == TieOn::Uncorrelated;
         let mut totals = vec![[0.0; 6]; levers.len()];
         for ((b, w), r) in self

@@ -44,13 +44,7 @@ fn both(
     Result<Vec<Covariance>, UncertaintyError>,
 ) {
     let (md, inc, azi, tvd) = well();
-    let survey = Survey {
-        md: &md,
-        inc: &inc,
-        azi: &azi,
-        tvd: &tvd,
-        toolface: None,
-    };
+    let survey = Survey::new(&md, &inc, &azi, &tvd);
     let mut sink = |_: usize, _: usize, _: &Covariance| {};
     (
         propagate(model, field, &survey, None),
